@@ -36,6 +36,7 @@ redline_test(sim_vehicle_tests
   sim/simulation_test.cpp)
 redline_test(sim_scenario_tests sim/scenarios/scenarios_test.cpp)
 redline_test(sim_ai_tests sim/ai/ai_driver_test.cpp)
+redline_test(sim_world_tests sim/world/physics_world_test.cpp)
 redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progress_test.cpp
   sim/race/race_test.cpp)
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp

@@ -100,6 +100,22 @@ bool PhysicsWorld::touchesWall(const btRigidBody& body, const btRigidBody& wall_
   return false;
 }
 
+std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>>
+PhysicsWorld::touchingPairs() const {
+  std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>> pairs;
+  btDispatcher* dispatcher = world_->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      if (manifold->getContactPoint(c).getDistance() < 0.01f) {
+        pairs.emplace_back(manifold->getBody0(), manifold->getBody1());
+        break;
+      }
+    }
+  }
+  return pairs;
+}
+
 void PhysicsWorld::step(double dt_s) { world_->stepSimulation(static_cast<btScalar>(dt_s), 0); }
 
 }  // namespace redline

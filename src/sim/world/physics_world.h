@@ -3,9 +3,11 @@
 // tick's fixed dt and no internal substeps, so Bullet never sees wall-clock time.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 class btBroadphaseInterface;
+class btCollisionObject;
 class btCollisionDispatcher;
 class btCollisionShape;
 class btDefaultCollisionConfiguration;
@@ -41,6 +43,10 @@ class PhysicsWorld {
 
   /// Bodies touching a static body whose contact normal is within 45° of horizontal: a wall hit.
   [[nodiscard]] bool touchesWall(const btRigidBody& body, const btRigidBody& wall_body) const;
+
+  /// Every pair of bodies in touch this tick (a contact point within 1 cm), each pair once.
+  [[nodiscard]] std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>>
+  touchingPairs() const;
 
   /// One tick: Bullet's stepSimulation(dt, 0) integrates exactly `dt_s` once.
   void step(double dt_s);
