@@ -30,6 +30,7 @@ Json carJson(const CarRaceResult& c) {
   j["distance_m"] = std::round(c.distance_m * 10) / 10;
   j["max_speed_kmh"] = std::round(c.max_speed_kmh * 10) / 10;
   j["wall_hits"] = c.wall_hits;
+  j["car_contacts"] = c.car_contacts;
   j["wrong_way_events"] = c.wrong_way_events;
   j["resets"] = c.resets;
   j["finished"] = c.finished;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <memory>
 
+#include <btBulletDynamicsCommon.h>
+
 #include "core/units.h"
 #include "sim/ai/speed_profile.h"
 #include "sim/simulation.h"
@@ -29,6 +31,7 @@ struct Entrant {
   CarRaceResult result;
   double stuck_s = 0;
   bool touching_wall = false;
+  bool touching_car = false;
 };
 
 }  // namespace
@@ -71,6 +74,13 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   std::vector<DriverInput> inputs(entrants.size());
   std::vector<TrafficCar> field, traffic;
   std::vector<TelemetrySample> telemetry;
+  std::vector<bool> touching_cars;
+  auto carIndexOf = [&](const btCollisionObject* body) {
+    for (std::size_t j = 0; j < entrants.size(); ++j) {
+      if (&sim.vehicle(static_cast<int>(j)).chassisBody() == body) return static_cast<int>(j);
+    }
+    return -1;
+  };
   const double dt = sim.clock().dt();
   const double give_up_s = kMaxSecondsPerLap * options.laps;
   while (sim.clock().seconds() < give_up_s) {
@@ -91,6 +101,12 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     }
     sim.step(inputs);
     const double now = sim.clock().seconds();
+    // Car-to-car contacts: a pair of chassis in touch this tick. Counted per car on onset.
+    touching_cars.assign(entrants.size(), false);
+    for (const auto& [a, b] : sim.world().touchingPairs()) {
+      const int ia = carIndexOf(a), ib = carIndexOf(b);
+      if (ia >= 0 && ib >= 0) touching_cars[static_cast<std::size_t>(ia)] = touching_cars[static_cast<std::size_t>(ib)] = true;
+    }
     bool all_done = true;
     for (std::size_t i = 0; i < entrants.size(); ++i) {
       Entrant& e = entrants[i];
@@ -101,9 +117,11 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
         if (static_cast<int>(e.result.laps.size()) >= options.laps) e.result.finished = true;
       }
       e.result.max_speed_kmh = std::max(e.result.max_speed_kmh, units::mpsToKmh(groundSpeedMps(s)));
-      const bool touching = sim.world().touchesWall(v.chassisBody(), walls);
-      if (touching && !e.touching_wall) ++e.result.wall_hits;
-      e.touching_wall = touching;
+      const bool on_wall = sim.world().touchesWall(v.chassisBody(), walls);
+      if (on_wall && !e.touching_wall) ++e.result.wall_hits;
+      e.touching_wall = on_wall;
+      if (touching_cars[i] && !e.touching_car) ++e.result.car_contacts;
+      e.touching_car = touching_cars[i];
       // Stuck against something, or upset: back onto the road where it is, facing the right way.
       e.stuck_s = (groundSpeedMps(s) < kStuckSpeedMps || s.up_z < kUpsetUpZ) ? e.stuck_s + dt : 0;
       if (e.stuck_s > kStuckAfterS && now > kStuckAfterS) {

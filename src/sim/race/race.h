@@ -49,6 +49,7 @@ struct CarRaceResult {
   double distance_m = 0;
   double max_speed_kmh = 0;
   int wall_hits = 0;
+  int car_contacts = 0;       ///< Times the car came into contact with another car.
   int wrong_way_events = 0;
   int resets = 0;             ///< Times the car was put back on the road (stuck or upside down).
   bool finished = false;
