@@ -7,14 +7,20 @@ namespace redline {
 namespace {
 constexpr double kCarWidthM = 2.0;
 constexpr double kSideRoomM = 0.8;      // Clearance kept to a car alongside (m).
+constexpr double kInLineRoomM = 0.3;    // Side to side closer than a body width plus this is touching (m).
+constexpr double kYieldMps = 2.0;       // Kept off its line by a car alongside, the AI drops back this much (m/s)...
+constexpr double kYieldAheadM = 2.5;    // Closer than this along the road, two cars are level (m).
+constexpr double kHeldUpMps = 1.5;      // Passes only a car this much slower than the line's speed where it is (m/s).
+constexpr double kPassFromM = 15;       // ...and only from within this much of its following gap (m).
+constexpr double kPassRoomM = 80;       // A pass needs this much road past the car without...
+constexpr double kPassNoBrakeShare = 0.85;  // ...the line's speed falling below this share of mine (-).
 constexpr double kAlongsideM = 5.0;     // Closer than this along the road counts as alongside (m).
 constexpr double kLookForTrafficM = 60;
 constexpr double kMinGapM = 7;          // Following: nose-to-nose gap at rest (m)...
 constexpr double kTimeGapS = 0.6;       // ...plus this much time at speed (s).
 constexpr double kGapGain = 0.5;        // Closing speed allowed per metre of spare gap (1/s).
-constexpr double kShiftRateMps = 2.5;   // How fast the AI moves across the road to pass (m/s).
 constexpr double kPassOffsetM = 3.2;
-constexpr double kPassEdgeRoomM = 1.2;  // Off its line, the car's centre stays this far inside the road (m).
+constexpr double kPassEdgeRoomM = 2.0;  // Off its line, the car's centre stays this far inside the road (m).
 constexpr double kJoinRateMps = 4.0;    // How fast a car off the grid moves onto its line (m/s).
 constexpr double kOffLineSlowdown = 0.03;  // Off its line the profile's speed is too much: −3%/m.
 constexpr double kIntegralLimitMS = 10;    // Anti-windup bound on ∫e dt (m·s).
@@ -45,6 +51,8 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
     joined_ = true;
   }
   const double half = c[index].half_width_m - kPassEdgeRoomM;
+  bool beside = false;           // Whether a car is alongside.
+  double lo = -half, hi = half;  // Where my line may go across the road, for the cars beside me (m).
   // Distance along the road from me to `t`, the short way round (m; negative: behind).
   auto gapTo = [&](const TrafficCar& t) {
     double gap = t.lap_distance_m - lap_distance_m;
@@ -68,25 +76,77 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
     const double gap = gapTo(t);
     const double across = t.lateral_m - my_lateral;  // Positive: it is to my left.
     if (std::fabs(gap) < kAlongsideM) {
-      if (std::fabs(across) < kCarWidthM + kSideRoomM) {
-        wanted_shift += across > 0 ? -kPassOffsetM : kPassOffsetM;
+      if (std::fabs(across) >= car_.chassis.body_width_m) {
+        // Beside me: my line may come no nearer to it than a body width and kSideRoomM, but
+        // that never pushes me away from where I am (two cars pushing each other off wander
+        // across the road together, into the wall) unless it is nearly touching.
+        beside = true;
+        const double touch = car_.chassis.body_width_m + kInLineRoomM;
+        if (across > 0) {
+          hi = std::min(hi, std::min(std::max(t.lateral_m - kCarWidthM - kSideRoomM, my_lateral),
+                                     t.lateral_m - touch));
+        } else {
+          lo = std::max(lo, std::max(std::min(t.lateral_m + kCarWidthM + kSideRoomM, my_lateral),
+                                     t.lateral_m + touch));
+        }
+        // Kept off my line by it, and not ahead of it: drop back and tuck in behind, as a driver
+        // yields into a corner they cannot take side by side.
+        const double my_line = r.offset_m[static_cast<std::size_t>(c.wrap(index))] + join_m_;
+        const bool kept_off = across > 0 ? my_line > t.lateral_m - kCarWidthM - kSideRoomM
+                                         : my_line < t.lateral_m + kCarWidthM + kSideRoomM;
+        // Level with it, the one of the two farther from the line yields (on a tie, the one on
+        // the right), so that two cars never both wait for the other.
+        const bool level = std::fabs(gap) < kYieldAheadM;
+        const double mine = std::fabs(my_lateral - my_line), its = std::fabs(t.lateral_m - my_line);
+        const bool yield = kept_off && (level ? (mine > its || (mine == its && across > 0)) : gap > 0);
+        if (yield) speed_cap = std::min(speed_cap, t.speed_mps - kYieldMps);
+        continue;
       }
-      continue;
+      if (gap <= 0) continue;  // Nose to tail, behind me: its job to keep off.
     }
-    if (gap < 0 || gap > kLookForTrafficM || std::fabs(across) > kCarWidthM + kSideRoomM) continue;
+    // Ahead in my lane: follow it. Ahead in my line's lane, once I have pulled out to pass it:
+    // keep passing (dropping the pass as soon as it is out of my lane would weave).
+    const bool in_my_lane = std::fabs(across) <= kCarWidthM + kSideRoomM;
+    const bool in_lines_lane = std::fabs(t.lateral_m - (my_lateral - shift_m_)) <= kCarWidthM + kSideRoomM;
+    if (gap < 0 || gap > kLookForTrafficM || !(in_my_lane || in_lines_lane)) continue;
     const double wanted_gap = kMinGapM + kTimeGapS * speed;
-    speed_cap = std::min(speed_cap, t.speed_mps + kGapGain * (gap - wanted_gap));
+    if (in_my_lane) speed_cap = std::min(speed_cap, t.speed_mps + kGapGain * (gap - wanted_gap));
     const double pass = t.lateral_m > 0 ? std::max(-half - t.lateral_m, -kPassOffsetM)
                                         : std::min(half - t.lateral_m, kPassOffsetM);
     // Pull out only into road no other car holds; otherwise follow. (Off a grid of two columns,
     // each car behind would otherwise pull out into the other column.)
-    if (!taken(my_lateral + pass, t)) wanted_shift += pass;
+    // And only past a car that holds me up, slower than the line's speed where it is: behind
+    // a car as fast as mine, pulling out gains nothing and puts two cars side by side.
+    const double line_there = r.speed_mps[static_cast<std::size_t>(c.wrap(index + static_cast<int>(gap / spacing)))];
+    // Nor into a braking zone or a bend: off its line in a corner the car is on a tighter path
+    // than the profile's speed allows, and runs wide.
+    double slowest_ahead = 1e9, tightest_ahead = 0;
+    for (int i = 0, n = static_cast<int>((gap + kPassRoomM) / spacing); i <= n; ++i) {
+      const std::size_t j = static_cast<std::size_t>(c.wrap(index + i));
+      slowest_ahead = std::min(slowest_ahead, r.speed_mps[j]);
+      tightest_ahead = std::max(tightest_ahead, std::fabs(r.curvature[j]));
+    }
+    const bool held_up = t.speed_mps < line_there - kHeldUpMps && gap < wanted_gap + kPassFromM &&
+                         slowest_ahead > kPassNoBrakeShare * speed &&
+                         tightest_ahead < settings_.pass_max_curvature_per_m;
+    if (held_up && !taken(my_lateral + pass, t)) wanted_shift += pass;
   }
+  // Beside a car, hold my place across the road (the bounds above keep me off it) rather than
+  // drift back onto the line under it.
+  if (beside && wanted_shift == 0) wanted_shift = shift_m_;
   wanted_shift = std::clamp(wanted_shift, -kPassOffsetM, kPassOffsetM);
-  const double step = kShiftRateMps * dt_s;
+  const double step = settings_.shift_rate_mps * dt_s;
   shift_m_ += std::clamp(wanted_shift - shift_m_, -step, step);
   const double join_step = kJoinRateMps * dt_s;
   join_m_ -= std::clamp(join_m_, -join_step, join_step);
+  {
+    // Keep the line I follow out of the road beside the cars alongside: the shift takes up
+    // what the line, the pass or the join would move into it. Squeezed, hold where I am.
+    const double line_here = r.offset_m[static_cast<std::size_t>(c.wrap(index))] + join_m_;
+    const double wanted = line_here + shift_m_;
+    const double allowed = lo > hi ? my_lateral : std::clamp(wanted, lo, hi);
+    if (allowed != wanted) shift_m_ = allowed - line_here;
+  }
 
   // Steering (positive right; curvature and offsets positive left), on the shifted line a short
   // preview ahead of the car.

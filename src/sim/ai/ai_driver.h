@@ -8,6 +8,16 @@
 // speed, the heading error, the cross-track error, damping on the yaw rate against the line's
 // (r_line = v·κ; without it the loop weaves at 250 km/h), and a little integral action that takes
 // up whatever understeer K_us does not.
+//
+// Traffic, the rules a driver follows (each measured against a pack; docs/design.md):
+//  - a car ahead in my lane: keep a time gap behind it;
+//  - pass it only if it holds me up (slower than the line's speed where it is), from close
+//    behind, on a stretch with no braking zone and no bend ahead, into road no other car holds;
+//  - a car beside me: my line comes no nearer to it than a body width and a margin, but it
+//    never pushes me off where I am (two cars shoving each other drift into the wall together);
+//    beside it, I hold my place across the road;
+//  - kept off my line by a car beside me, I yield (drop back and tuck in) unless I am ahead;
+//    level, the one farther from the line yields, so that exactly one of two does.
 
 #include <vector>
 
@@ -31,6 +41,10 @@ struct AiSettings {
   /// Lock allowed beyond what the grip supports at this speed, for corrections (rad); tires with
   /// slip angles need some, the classic model's rigid ones almost none.
   double steer_allowance_rad = 0.03;
+  /// Pulls out to pass only where the line ahead bends less than this (1/m): off its line in a
+  /// bend the car is on a tighter path than its speed profile allows.
+  double pass_max_curvature_per_m = 1.0 / 100;
+  double shift_rate_mps = 2.5;   ///< How fast the AI moves across the road to pass (m/s).
   double steer_grip_g = 1.1;     ///< The grip that bounds the lock: δ ≤ L·g·this/v² (g).
 };
 
@@ -54,6 +68,7 @@ class AiDriver {
   void rejoin() {
     joined_ = false;
     integral_ = 0;
+    shift_m_ = 0;
   }
 
  private:

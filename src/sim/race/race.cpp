@@ -22,6 +22,8 @@ constexpr double kMaxSecondsPerLap = 600;
 // The share of the classic model's step-friction grip the AI plans with (-).
 constexpr double kClassicGripMargin = 0.75;
 constexpr double kClassicCrossTrackGain = 3.0;  // k of the Stanley controller (1/s).
+constexpr double kClassicPassMaxCurvature = 1.0 / 400;  // Bends it may pass in (1/m).
+constexpr double kClassicShiftRateMps = 1.5;  // Across the road to pass, gently (m/s).
 // A rolling start is no faster than this (m/s).
 constexpr double kRollingStartMaxMps = 30;
 
@@ -46,6 +48,9 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     options.ai.understeer_rad_per_g = 0;
     options.ai.grip_margin = std::min(options.ai.grip_margin, kClassicGripMargin);
     options.ai.cross_track_gain = kClassicCrossTrackGain;
+    // Its rear friction steps down when the car slides, so it passes only on near-straights.
+    options.ai.pass_max_curvature_per_m = kClassicPassMaxCurvature;
+    options.ai.shift_rate_mps = kClassicShiftRateMps;
   }
   Simulation sim(options.tick_hz);
   const btRigidBody& walls = addTrackToWorld(sim.world(), track);

@@ -90,5 +90,71 @@ TEST_F(AiDriverTest, PullsOutToPassOnlyIntoFreeRoad) {
   EXPECT_NEAR(blocked, alone, 1e-6) << "pulled out into another car";
 }
 
+// Issue 3: "with several cars it avoids the others". Off the grid, the car on the far side
+// from the line must not steer into the car that is on it.
+TEST_F(AiDriverTest, NeverSteersIntoACarBesideIt) {
+  const double lane = line_.offset_m[0];
+  // 2.8 m right of my line (a body width and the side room), a car level with me on it.
+  const VehicleState me = carAt(lane - 2.8, 40);
+  const TrafficCar on_my_line{0.0, lane, 40.0};
+  const double holding = driveFor1s(carAt(lane, 40), {}).steer;  // Steady on a line: no correction.
+  const double alone = driveFor1s(me, {}).steer;
+  const double beside = driveFor1s(me, {on_my_line}).steer;
+  EXPECT_LT(alone, holding - 0.02) << "alone it would steer left, onto its line";
+  EXPECT_NEAR(beside, holding, 0.005) << "steered towards the car beside it";
+}
+
+TEST_F(AiDriverTest, KeptOffItsLineByACarLevelWithItYields) {
+  const double lane = line_.offset_m[0];
+  const VehicleState me = carAt(lane - 3, 40);
+  const DriverInput alone = driveFor1s(me, {});
+  const DriverInput beside = driveFor1s(me, {{0.0, lane, 40.0}});
+  EXPECT_GT(alone.throttle, 0.0f);
+  EXPECT_LT(beside.throttle, alone.throttle) << "did not drop back";
+}
+
+TEST_F(AiDriverTest, OfTwoCarsLevelOnlyTheOneOffTheLineYields) {
+  // The same pair seen from the car on the line: it keeps its pace.
+  const double lane = line_.offset_m[0];
+  const VehicleState on_line = carAt(lane, 40);
+  const DriverInput alone = driveFor1s(on_line, {});
+  const DriverInput beside = driveFor1s(on_line, {{0.0, lane - 3, 40.0}});
+  EXPECT_EQ(beside.throttle, alone.throttle);
+  EXPECT_EQ(beside.brake, alone.brake);
+}
+
+TEST_F(AiDriverTest, DoesNotPullOutToPassACarAsFastAsTheLine) {
+  const double lane = line_.offset_m[0];
+  const VehicleState me = carAt(lane, 40);
+  const double at_line_speed = line_.speed_mps[8];  // Where the car ahead is, 30 m on.
+  const double alone = driveFor1s(me, {}).steer;
+  const double behind = driveFor1s(me, {{30.0, lane, at_line_speed}}).steer;
+  EXPECT_NEAR(behind, alone, 1e-6) << "pulled out behind a car it cannot pass";
+}
+
+TEST(AiDriverInABend, DoesNotPullOutToPassInATightBend) {
+  // A 60 m circle: a bend all the way round, with a much slower car just ahead.
+  std::vector<Vec3> p;
+  for (int i = 0; i < 1000; ++i) {
+    const double a = 2 * units::kPi * i / 1000.0;
+    p.push_back({60 * std::cos(a), 60 * std::sin(a), 0});
+  }
+  const Centerline c(p, kHalfWidthM);
+  RacingLine line = computeRacingLine(c, 2.4);
+  fillSpeedProfile(line, carLimits(test::shippedR8(), VehicleModel::Sim, 0.88));
+  VehicleState s;
+  s.position = {60 - line.offset_m[0], 0, 0.5};
+  s.velocity = {0, 15, 0};
+  s.forward_speed_mps = 15;
+  auto steerAfter1s = [&](const std::vector<TrafficCar>& traffic) {
+    AiDriver driver(c, line, test::shippedR8());
+    DriverInput in;
+    for (int i = 0; i < 240; ++i) in = driver.drive(s, 0, 0.0, traffic, 1.0 / 240);
+    return in.steer;
+  };
+  const TrafficCar slow{15.0, line.offset_m[0], 5.0};
+  EXPECT_NEAR(steerAfter1s({slow}), steerAfter1s({}), 1e-6) << "pulled out to pass in the bend";
+}
+
 }  // namespace
 }  // namespace redline

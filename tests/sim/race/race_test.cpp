@@ -95,12 +95,29 @@ TEST(Race, TheSameRaceGivesTheSameState) {
             runRace(defaultTrack(), test::shippedR8(), options).state_hash);
 }
 
-TEST(Race, SeveralCarsAllFinish) {
+// Issue 3: "with several cars it avoids the others". Six cars off a two-column grid merge
+// onto one line, follow, and finish without touching one another or a wall, on either model.
+class APackOnTheDefaultTrack : public ::testing::TestWithParam<VehicleModel> {};
+
+TEST_P(APackOnTheDefaultTrack, FinishesWithoutContact) {
   RaceOptions options;
   options.cars = 6;
+  options.model = GetParam();
   const RaceResult r = runRace(defaultTrack(), test::shippedR8(), options);
   ASSERT_EQ(r.cars.size(), 6u);
-  for (const CarRaceResult& c : r.cars) EXPECT_TRUE(c.finished);
+  for (std::size_t i = 0; i < r.cars.size(); ++i) {
+    const CarRaceResult& c = r.cars[i];
+    EXPECT_TRUE(c.finished) << "car " << i;
+    EXPECT_EQ(c.car_contacts, 0) << "car " << i;
+    EXPECT_EQ(c.wall_hits, 0) << "car " << i;
+    EXPECT_EQ(c.resets, 0) << "car " << i;
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(BothModels, APackOnTheDefaultTrack,
+                         ::testing::Values(VehicleModel::Sim, VehicleModel::Classic),
+                         [](const ::testing::TestParamInfo<VehicleModel>& i) {
+                           return std::string(i.param == VehicleModel::Sim ? "Sim" : "Classic");
+                         });
 
 }  // namespace redline
