@@ -82,13 +82,17 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
                        track.centerline.lateralOffset(entrants[j].progress->index(), o.position),
                        o.forward_speed_mps});
     }
-    for (std::size_t i = 0; i < entrants.size(); ++i) {
+    // A replay's inputs stand in for the AI drivers' (whose own state never reaches the physics).
+    const bool replaying = static_cast<bool>(options.input_source);
+    if (replaying && !options.input_source(sim.clock().count(), inputs)) break;
+    for (std::size_t i = 0; !replaying && i < entrants.size(); ++i) {
       traffic.assign(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(i));
       traffic.insert(traffic.end(), field.begin() + static_cast<std::ptrdiff_t>(i) + 1, field.end());
       const Entrant& e = entrants[i];
       inputs[i] = e.driver->drive(sim.vehicle(static_cast<int>(i)).state(), e.progress->index(),
                                   e.progress->lapDistanceM(), traffic, dt);
     }
+    if (options.on_inputs) options.on_inputs(sim.clock().count(), inputs);
     sim.step(inputs);
     const double now = sim.clock().seconds();
     bool all_done = true;
@@ -99,6 +103,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
       if (auto lap = e.progress->update(s.position, s.velocity, now, dt); lap && !e.result.finished) {
         e.result.laps.push_back(*lap);
         if (static_cast<int>(e.result.laps.size()) >= options.laps) e.result.finished = true;
+        if (options.on_lap) options.on_lap(static_cast<int>(i), *lap, e.result);
       }
       e.result.max_speed_kmh = std::max(e.result.max_speed_kmh, units::mpsToKmh(groundSpeedMps(s)));
       const bool touching = sim.world().touchesWall(v.chassisBody(), walls);

@@ -4,11 +4,13 @@
 // fallback.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/ai/ai_driver.h"
+#include "sim/driver_input.h"
 #include "sim/track/track.h"
 #include "sim/track/track_progress.h"
 #include "sim/vehicle/vehicle_model.h"
@@ -30,6 +32,8 @@ struct TelemetrySample {
   bool wrong_way = false;
 };
 
+struct CarRaceResult;
+
 struct RaceOptions {
   int laps = 1;
   int cars = 1;
@@ -41,6 +45,18 @@ struct RaceOptions {
   /// Record the first car's telemetry every this many ticks (0: none). 4 at 240 Hz is 60 Hz.
   int telemetry_every_ticks = 0;
   AiSettings ai;
+
+  // Hooks for replays and records. The sim stays free of files: the app decides what to do with
+  // what these see. All are optional; without them the race is the AI's, as before.
+
+  /// Where set, every car's input for tick `tick` (0-based) comes from here instead of the AI
+  /// drivers (a replay). Returns false when it has no input for that tick; the race ends there.
+  std::function<bool(std::int64_t tick, std::vector<DriverInput>& inputs)> input_source;
+  /// Sees every car's input of each tick, just before the step (a replay recorder).
+  std::function<void(std::int64_t tick, const std::vector<DriverInput>& inputs)> on_inputs;
+  /// Called the tick a car completes a lap, with the car's result so far (the lap included), so
+  /// a record can be kept as the race goes rather than only at its end.
+  std::function<void(int car, const LapRecord& lap, const CarRaceResult& so_far)> on_lap;
 };
 
 struct CarRaceResult {
