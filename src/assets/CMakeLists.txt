@@ -1,7 +1,11 @@
-# assets: sim + toml++ + assimp: car configs, track specs, track meshes in and out, data paths.
+# assets: sim + toml++ + assimp + SQLite: car configs, track specs, track meshes in and out, data
+# paths, and the player's records (lap store, replay files).
 add_library(redline_assets STATIC toml_table_reader.cpp car_loader.cpp data_paths.cpp
   track_spec.cpp track_builder.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
-  city_generator.cpp heightmap.cpp)
-target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE tomlplusplus::tomlplusplus assimp::assimp)
+  city_generator.cpp heightmap.cpp
+  records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp
+  records/lap_store.cpp)
+target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE tomlplusplus::tomlplusplus assimp::assimp
+  SQLite::SQLite3)
 target_compile_definitions(redline_assets PRIVATE REDLINE_DATA_DIR="${REDLINE_DATA_DIR}")
 redline_warnings(redline_assets)

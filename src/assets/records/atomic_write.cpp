@@ -1,0 +1,67 @@
+#include "assets/records/atomic_write.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace redline {
+namespace {
+
+std::string errnoText() { return std::strerror(errno); }
+
+// write(2) may write less than asked; loop until all is out or it fails.
+bool writeAll(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<bool> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes,
+                                 const std::string& key) {
+  // The pid keeps two runs writing the same target from sharing a temporary.
+  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return Error{path.string(), 0, key, "a writable file path", errnoText()};
+  const bool written = writeAll(fd, bytes) && ::fsync(fd) == 0;
+  const std::string why = written ? "" : errnoText();
+  ::close(fd);
+  if (!written) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    return Error{path.string(), 0, key, "a writable file path", why};
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string rename_why = errnoText();
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    return Error{path.string(), 0, key, "a writable file path", rename_why};
+  }
+  return true;
+}
+
+Result<std::string> readWholeFile(const std::filesystem::path& path, const std::string& what) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !std::filesystem::is_regular_file(path, ec)) {
+    return Error{path.string(), 0, "", what, "no such file or no permission"};
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{path.string(), 0, "", what, "a read error"};
+  return text.str();
+}
+
+}  // namespace redline

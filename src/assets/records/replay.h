@@ -1,0 +1,40 @@
+#pragma once
+// A replay is the initial config plus the input stream (shared/DESIGN.md, "The loop"): what
+// `redline drive --record F` saves and `redline replay F` runs again. It carries the car file's
+// own bytes, so it replays the setup that was driven even after the car file changes, and the
+// recorded outcome, so a replay can tell when it no longer reproduces the run.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/driver_input.h"
+
+namespace redline {
+
+struct Replay {
+  // The run's settings.
+  std::string track;              ///< The --track argument as recorded (a name or a path).
+  std::uint64_t track_hash = 0;   ///< contentHash of the track spec's bytes when recorded.
+  std::string car;                ///< The --car argument as recorded, for messages and records.
+  std::string car_toml;           ///< The car file's bytes: the setup that was driven.
+  std::string model;              ///< "sim" or "classic".
+  int laps = 1;
+  int cars = 1;
+  int tick_hz = 240;
+  bool rolling_start = true;
+  std::uint64_t seed = 0;
+
+  /// Every car's input for every tick, tick after tick: inputs[tick * cars + car].
+  std::vector<DriverInput> inputs;
+
+  // The recorded run's outcome.
+  std::uint64_t state_hash = 0;
+  std::vector<std::vector<double>> lap_times_s;  ///< Per car, per lap (s), bit-exact.
+
+  [[nodiscard]] std::int64_t ticks() const {
+    return cars > 0 ? static_cast<std::int64_t>(inputs.size()) / cars : 0;
+  }
+};
+
+}  // namespace redline

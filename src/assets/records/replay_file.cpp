@@ -1,0 +1,267 @@
+#include "assets/records/replay_file.h"
+
+#include <bit>
+#include <cstring>
+
+#include "assets/records/atomic_write.h"
+#include "assets/records/content_hash.h"
+
+namespace redline {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "The replay codec copies floats as little-endian words; add a byte swap here to "
+              "build on a big-endian machine.");
+
+// Limits a decoder trusts before it allocates: the CLI's own ranges for laps and cars, and a
+// string no car or track file comes near (bytes).
+constexpr int kMaxCars = 64;
+constexpr int kMaxLaps = 1000;
+constexpr std::uint32_t kMaxStringBytes = 16u << 20;
+
+// One byte per car per tick says which of the input's floats changed since that car's previous
+// tick; only those follow, as their 32-bit patterns. The handbrake and gear request are so small
+// they live in the same byte. An AI or a player holds a pedal for long stretches, so most ticks
+// cost one to three floats, not four.
+constexpr std::uint8_t kSteerChanged = 1u << 0;
+constexpr std::uint8_t kThrottleChanged = 1u << 1;
+constexpr std::uint8_t kBrakeChanged = 1u << 2;
+constexpr std::uint8_t kClutchChanged = 1u << 3;
+constexpr std::uint8_t kHandbrake = 1u << 4;
+constexpr int kGearShift = 5;  // Bits 5..7: the GearRequest (0..5).
+constexpr std::uint8_t kMaxGearRequest = static_cast<std::uint8_t>(GearRequest::Neutral);
+
+std::uint32_t bitsOf(float v) { return std::bit_cast<std::uint32_t>(v); }
+
+class Writer {
+ public:
+  void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void i32(int v) { u32(static_cast<std::uint32_t>(v)); }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void str(const std::string& s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    out_ += s;
+  }
+  void raw(const char* p, std::size_t n) { out_.append(p, n); }
+  [[nodiscard]] std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+// Reads fields in order; the first read past the end, or the first value out of range, becomes
+// the Error, and every later read is a no-op, so a decoder can read on and check once.
+class Reader {
+ public:
+  Reader(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+
+  std::uint8_t u8(const char* key) {
+    if (!need(1, key)) return 0;
+    return static_cast<std::uint8_t>(bytes_[at_++]);
+  }
+  std::uint32_t u32(const char* key) {
+    if (!need(4, key)) return 0;
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(bytes_[at_++])} << (8 * i);
+    return v;
+  }
+  std::uint64_t u64(const char* key) {
+    if (!need(8, key)) return 0;
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= std::uint64_t{static_cast<std::uint8_t>(bytes_[at_++])} << (8 * i);
+    return v;
+  }
+  int i32(const char* key, int lo, int hi) {
+    const int v = static_cast<int>(u32(key));
+    if (ok() && (v < lo || v > hi)) {
+      fail(key, "a value from " + std::to_string(lo) + " to " + std::to_string(hi),
+           std::to_string(v));
+    }
+    return v;
+  }
+  double f64(const char* key) { return std::bit_cast<double>(u64(key)); }
+  std::string str(const char* key) {
+    const std::uint32_t n = u32(key);
+    if (ok() && n > kMaxStringBytes) {
+      fail(key, "a string under 16 MiB", std::to_string(n) + " bytes");
+    }
+    if (!need(n, key)) return {};
+    std::string s(bytes_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+
+  [[nodiscard]] bool need(std::size_t n, const char* key) {
+    if (!ok()) return false;
+    if (bytes_.size() - at_ < n) {
+      fail(key, std::to_string(n) + " more bytes at byte " + std::to_string(at_),
+           "the end of the file at byte " + std::to_string(bytes_.size()) + " (truncated)");
+      return false;
+    }
+    return true;
+  }
+  void fail(const std::string& key, const std::string& expected, const std::string& got) {
+    if (ok()) error_ = Error{path_, 0, key, expected, got};
+  }
+  [[nodiscard]] bool ok() const { return error_.expected.empty(); }
+  [[nodiscard]] const Error& error() const { return error_; }
+  [[nodiscard]] std::size_t offset() const { return at_; }
+  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - at_; }
+
+ private:
+  std::string_view bytes_;
+  std::string path_;
+  std::size_t at_ = 0;
+  Error error_;
+};
+
+void writeInputs(Writer& w, const Replay& r) {
+  std::vector<DriverInput> previous(static_cast<std::size_t>(r.cars));
+  for (std::size_t k = 0; k < r.inputs.size(); ++k) {
+    const DriverInput& in = r.inputs[k];
+    DriverInput& was = previous[k % previous.size()];
+    std::uint8_t flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(in.gear) << kGearShift);
+    if (bitsOf(in.steer) != bitsOf(was.steer)) flags |= kSteerChanged;
+    if (bitsOf(in.throttle) != bitsOf(was.throttle)) flags |= kThrottleChanged;
+    if (bitsOf(in.brake) != bitsOf(was.brake)) flags |= kBrakeChanged;
+    if (bitsOf(in.clutch) != bitsOf(was.clutch)) flags |= kClutchChanged;
+    if (in.handbrake) flags |= kHandbrake;
+    w.u8(flags);
+    if (flags & kSteerChanged) w.u32(bitsOf(in.steer));
+    if (flags & kThrottleChanged) w.u32(bitsOf(in.throttle));
+    if (flags & kBrakeChanged) w.u32(bitsOf(in.brake));
+    if (flags & kClutchChanged) w.u32(bitsOf(in.clutch));
+    was = in;
+  }
+}
+
+void readInputs(Reader& rd, Replay& r, std::uint64_t ticks) {
+  // Every input takes at least its flags byte: a count the file cannot hold is a damaged or
+  // truncated file, found before allocating for it (and before the product can overflow).
+  const std::uint64_t count = ticks <= rd.remaining() ? ticks * static_cast<std::uint64_t>(r.cars) : ticks;
+  if (count > rd.remaining()) {
+    rd.fail("inputs", std::to_string(count) + " inputs (at least as many bytes) after byte " +
+                          std::to_string(rd.offset()),
+            std::to_string(rd.remaining()) + " bytes left (truncated)");
+    return;
+  }
+  r.inputs.resize(static_cast<std::size_t>(count));
+  std::vector<DriverInput> previous(static_cast<std::size_t>(r.cars));
+  for (std::size_t k = 0; k < r.inputs.size() && rd.ok(); ++k) {
+    DriverInput in = previous[k % previous.size()];
+    const std::uint8_t flags = rd.u8("inputs");
+    const std::uint8_t gear = static_cast<std::uint8_t>(flags >> kGearShift);
+    if (gear > kMaxGearRequest) {
+      rd.fail("inputs", "a gear request from 0 to 5", std::to_string(gear) + " at tick " +
+                                                          std::to_string(k / previous.size()));
+    }
+    in.gear = static_cast<GearRequest>(gear);
+    in.handbrake = (flags & kHandbrake) != 0;
+    if (flags & kSteerChanged) in.steer = std::bit_cast<float>(rd.u32("inputs"));
+    if (flags & kThrottleChanged) in.throttle = std::bit_cast<float>(rd.u32("inputs"));
+    if (flags & kBrakeChanged) in.brake = std::bit_cast<float>(rd.u32("inputs"));
+    if (flags & kClutchChanged) in.clutch = std::bit_cast<float>(rd.u32("inputs"));
+    r.inputs[k] = in;
+    previous[k % previous.size()] = in;
+  }
+}
+
+}  // namespace
+
+std::string encodeReplay(const Replay& r) {
+  Writer w;
+  w.raw(kReplayMagic, sizeof kReplayMagic);
+  w.u32(kReplayFormatVersion);
+  w.str(r.track);
+  w.u64(r.track_hash);
+  w.str(r.car);
+  w.str(r.car_toml);
+  w.str(r.model);
+  w.i32(r.laps);
+  w.i32(r.cars);
+  w.i32(r.tick_hz);
+  w.u8(r.rolling_start ? 1 : 0);
+  w.u64(r.seed);
+  w.u64(static_cast<std::uint64_t>(r.ticks()));
+  writeInputs(w, r);
+  w.u64(r.state_hash);
+  for (const std::vector<double>& laps : r.lap_times_s) {
+    w.u32(static_cast<std::uint32_t>(laps.size()));
+    for (double t : laps) w.f64(t);
+  }
+  // The checksum covers everything before it: a flipped bit anywhere is found, not replayed.
+  w.u64(contentHash(w.bytes()));
+  return std::move(w.bytes());
+}
+
+Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
+  const std::string magic_text(kReplayMagic, sizeof kReplayMagic);
+  if (bytes.size() < sizeof kReplayMagic || bytes.substr(0, sizeof kReplayMagic) != magic_text) {
+    return Error{path, 0, "magic", "a Redline replay (a file starting '" + magic_text + "')",
+                 bytes.size() < sizeof kReplayMagic ? "a file of " + std::to_string(bytes.size()) + " bytes"
+                                                   : "other bytes"};
+  }
+  Reader rd(bytes.substr(sizeof kReplayMagic), path);
+  const std::uint32_t version = rd.u32("format_version");
+  if (rd.ok() && (version == 0 || version > kReplayFormatVersion)) {
+    return Error{path, 0, "format_version",
+                 "format version " + std::to_string(kReplayFormatVersion) +
+                     " or older (a newer Redline wrote this replay?)",
+                 std::to_string(version)};
+  }
+  Replay r;
+  r.track = rd.str("track");
+  r.track_hash = rd.u64("track_hash");
+  r.car = rd.str("car");
+  r.car_toml = rd.str("car_toml");
+  r.model = rd.str("model");
+  r.laps = rd.i32("laps", 1, kMaxLaps);
+  r.cars = rd.i32("cars", 1, kMaxCars);
+  r.tick_hz = rd.i32("tick_hz", 1, 100000);
+  const std::uint8_t rolling = rd.u8("rolling_start");
+  if (rd.ok() && rolling > 1) rd.fail("rolling_start", "0 or 1", std::to_string(rolling));
+  r.rolling_start = rolling == 1;
+  r.seed = rd.u64("seed");
+  const std::uint64_t ticks = rd.u64("ticks");
+  if (rd.ok()) readInputs(rd, r, ticks);
+  r.state_hash = rd.u64("state_hash");
+  for (int car = 0; car < r.cars && rd.ok(); ++car) {
+    const std::uint32_t n = rd.u32("lap_times_s");
+    if (rd.ok() && n > static_cast<std::uint32_t>(r.laps)) {
+      rd.fail("lap_times_s", "at most " + std::to_string(r.laps) + " laps", std::to_string(n));
+    }
+    std::vector<double> laps;
+    for (std::uint32_t k = 0; k < n && rd.ok(); ++k) laps.push_back(rd.f64("lap_times_s"));
+    r.lap_times_s.push_back(std::move(laps));
+  }
+  const std::size_t checked = sizeof kReplayMagic + rd.offset();
+  const std::uint64_t checksum = rd.u64("checksum");
+  if (!rd.ok()) return rd.error();
+  if (rd.remaining() != 0) {
+    return Error{path, 0, "checksum", "the end of the file after the checksum",
+                 std::to_string(rd.remaining()) + " more bytes"};
+  }
+  if (const std::uint64_t actual = contentHash(bytes.substr(0, checked)); actual != checksum) {
+    return Error{path, 0, "checksum", "the checksum the file was written with (the file is damaged)",
+                 "bytes that do not match it"};
+  }
+  return r;
+}
+
+Result<bool> writeReplayFile(const std::filesystem::path& path, const Replay& replay) {
+  return writeFileAtomically(path, encodeReplay(replay), "--record");
+}
+
+Result<Replay> readReplayFile(const std::filesystem::path& path) {
+  const Result<std::string> bytes = readWholeFile(path, "a readable replay file (.rlr)");
+  if (!bytes) return bytes.error();
+  return decodeReplay(bytes.value(), path.string());
+}
+
+}  // namespace redline

@@ -1,0 +1,26 @@
+#pragma once
+// The replay file (.rlr), format version 1; docs/design.md, "Replays", lays it out byte by byte.
+// Binary and little-endian: floats travel as their bit patterns, so the inputs come back bit for
+// bit and the re-simulation reproduces the state hash exactly.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "assets/records/replay.h"
+#include "core/error.h"
+
+namespace redline {
+
+inline constexpr char kReplayMagic[8] = {'R', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
+inline constexpr std::uint32_t kReplayFormatVersion = 1;
+
+std::string encodeReplay(const Replay& replay);
+/// `path` is only used in messages.
+Result<Replay> decodeReplay(std::string_view bytes, const std::string& path);
+
+/// Written to a temporary file and renamed into place.
+Result<bool> writeReplayFile(const std::filesystem::path& path, const Replay& replay);
+Result<Replay> readReplayFile(const std::filesystem::path& path);
+
+}  // namespace redline
