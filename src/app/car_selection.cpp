@@ -1,29 +1,61 @@
 #include "app/car_selection.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "assets/car_loader.h"
+#include "assets/records/atomic_write.h"
+#include "assets/records/content_hash.h"
 #include "assets/data_paths.h"
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 
 namespace redline {
 
+namespace {
+
+std::optional<Error> unknownCarName(const CommonOptions& options, const std::filesystem::path& path) {
+  const bool by_name = path.string() != options.car;
+  if (!by_name || std::filesystem::exists(path)) return std::nullopt;
+  std::string names;
+  for (const std::string& name : shippedCars()) names += (names.empty() ? "" : ", ") + name;
+  return Error{"", 0, "--car", "a shipped car (" + names + ") or a path to a .toml file",
+               "'" + options.car + "'"};
+}
+
+}  // namespace
+
 Result<CarSettings> loadSelectedCar(const CommonOptions& options) {
   const std::filesystem::path path = resolveCarPath(options.car);
-  const bool by_name = path.string() != options.car;
-  if (by_name && !std::filesystem::exists(path)) {
-    std::string names;
-    for (const std::string& name : shippedCars()) names += (names.empty() ? "" : ", ") + name;
-    return Error{"", 0, "--car", "a shipped car (" + names + ") or a path to a .toml file",
-                 "'" + options.car + "'"};
-  }
+  if (const std::optional<Error> e = unknownCarName(options, path)) return *e;
   return loadCarFile(path);
+}
+
+Result<SelectedCar> loadSelectedCarWithSource(const CommonOptions& options) {
+  const std::filesystem::path path = resolveCarPath(options.car);
+  if (const std::optional<Error> e = unknownCarName(options, path)) return *e;
+  Result<std::string> toml =
+      readWholeFile(path, "a readable car file (data/cars/NAME.toml or a path)");
+  if (!toml) return toml.error();
+  Result<CarSettings> settings = parseCarToml(toml.value(), path.string());
+  if (!settings) return settings.error();
+  SelectedCar car{std::move(settings.value()), path.stem().string(), std::move(toml.value()), 0, true};
+  car.setup_hash = contentHash(car.toml);
+  // Stock means the shipped file of the same name, byte for byte; a car with no shipped file of
+  // its name is a modified setup by definition.
+  const Result<std::string> shipped = readWholeFile(resolveCarPath(car.id), "a shipped car file");
+  car.modified = !shipped || contentHash(shipped.value()) != car.setup_hash;
+  return car;
+}
+
+std::filesystem::path selectedTrackPath(const std::string& requested) {
+  const std::string name = requested.empty() || requested == "default" ? kDefaultTrack : requested;
+  return resolveTrackPath(name);
 }
 
 Result<Track> loadSelectedTrack(const std::string& requested) {
   const std::string name = requested.empty() || requested == "default" ? kDefaultTrack : requested;
-  const std::filesystem::path path = resolveTrackPath(name);
+  const std::filesystem::path path = selectedTrackPath(requested);
   if (path.string() != name && !std::filesystem::exists(path)) {
     std::string names;
     for (const std::string& n : shippedTracks()) names += (names.empty() ? "" : ", ") + n;

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
 #include "app/common_options.h"
 #include "core/error.h"
 #include "sim/track/track.h"
@@ -10,6 +14,22 @@ namespace redline {
 
 /// Loads the car that --car names, with an error that lists the shipped cars for a bad name.
 Result<CarSettings> loadSelectedCar(const CommonOptions& options);
+
+/// A car together with the file it came from: what a record or a replay needs to say which
+/// setup was driven.
+struct SelectedCar {
+  CarSettings settings;
+  std::string id;             ///< The file name without .toml, e.g. "audi_r8".
+  std::string toml;           ///< The file's bytes, exactly as parsed.
+  std::uint64_t setup_hash;   ///< contentHash(toml).
+  bool modified;              ///< Not byte for byte the shipped car file of the same id.
+};
+
+/// As loadSelectedCar, keeping the file's bytes; the settings are parsed from those same bytes.
+Result<SelectedCar> loadSelectedCarWithSource(const CommonOptions& options);
+
+/// The spec file that --track names ("default" or empty: the default track's).
+std::filesystem::path selectedTrackPath(const std::string& name_or_path);
 
 /// Loads and builds the track that --track names ("default" or empty: the default track).
 Result<Track> loadSelectedTrack(const std::string& name_or_path);

@@ -1,40 +1,25 @@
 #include "app/drive_command.h"
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <system_error>
 
 #include "app/car_selection.h"
-#include "app/result_json.h"
-#include "core/state_hash.h"
+#include "app/lap_recorder.h"
+#include "app/race_json.h"
+#include "app/records_path.h"
+#include "assets/records/atomic_write.h"
+#include "assets/records/content_hash.h"
+#include "assets/records/driver_name.h"
+#include "assets/records/lap_store.h"
+#include "assets/records/replay_file.h"
 #include "sim/race/race.h"
 
 namespace redline {
 namespace {
-
-Json round3(double v) { return std::round(v * 1000) / 1000; }
-
-Json carJson(const CarRaceResult& c) {
-  Json j;
-  Json laps = Json::array();
-  for (const LapRecord& lap : c.laps) {
-    Json sectors = Json::array();
-    for (double s : lap.sector_times_s) sectors.push_back(round3(s));
-    laps.push_back({{"lap", lap.lap}, {"time_s", round3(lap.time_s)}, {"sectors_s", sectors}});
-  }
-  j["laps"] = laps;
-  j["best_lap_s"] = c.best_lap_s ? round3(*c.best_lap_s) : Json(nullptr);
-  j["distance_m"] = std::round(c.distance_m * 10) / 10;
-  j["max_speed_kmh"] = std::round(c.max_speed_kmh * 10) / 10;
-  j["wall_hits"] = c.wall_hits;
-  j["wrong_way_events"] = c.wrong_way_events;
-  j["resets"] = c.resets;
-  j["finished"] = c.finished;
-  return j;
-}
 
 // The CSV of shared/CLI.md, written to a temporary name and renamed into place.
 Result<bool> writeTelemetry(const std::string& path, const std::vector<TelemetrySample>& rows) {
@@ -60,45 +45,100 @@ Result<bool> writeTelemetry(const std::string& path, const std::vector<Telemetry
   return true;
 }
 
+// A --record path whose folder is missing would only fail after the race; say so before it.
+std::optional<Error> unwritableRecordPath(const std::string& record) {
+  const std::filesystem::path path(record);
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    return Error{record, 0, "--record", "a file path in an existing directory", "no directory " + dir.string()};
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return Error{record, 0, "--record", "a file path", "a directory"};
+  }
+  return std::nullopt;
+}
+
+int badInput(const Error& e) {
+  std::cerr << "redline: " << e.message() << '\n';
+  return kExitBadInput;
+}
+
 }  // namespace
 
 int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
   const Result<VehicleModel> model = selectedModel(options);
-  const Result<CarSettings> car = model ? loadSelectedCar(options) : Result<CarSettings>(model.error());
-  const Result<Track> track = car ? loadSelectedTrack(options.track) : Result<Track>(car.error());
-  if (!track) {
-    std::cerr << "redline: " << track.error().message() << '\n';
-    return kExitBadInput;
+  if (!model) return badInput(model.error());
+  const Result<SelectedCar> car = loadSelectedCarWithSource(options);
+  if (!car) return badInput(car.error());
+  const Result<Track> track = loadSelectedTrack(options.track);
+  if (!track) return badInput(track.error());
+  const Result<std::string> name = validDriverName(drive.name);
+  if (!name) return badInput(name.error());
+  if (!drive.record.empty()) {
+    if (const std::optional<Error> e = unwritableRecordPath(drive.record)) return badInput(*e);
   }
+  // The records are opened before the race, so a bad --db costs no race.
+  const Result<std::filesystem::path> db_path = recordsDatabasePath(drive.db, true);
+  if (!db_path) return badInput(db_path.error());
+  Result<LapStore> store = LapStore::open(db_path.value(), LapStore::Mode::CreateIfMissing, "--db");
+  if (!store) return badInput(store.error());
+
+  const std::string model_name = modelName(model.value());
+  LapRecorder recorder(store.value(), RunIdentity{name.value(), car.value().id, model_name,
+                                                  car.value().setup_hash, car.value().modified,
+                                                  track.value().name});
   RaceOptions race;
   race.laps = drive.laps;
   race.cars = drive.cars;
   race.model = model.value();
   if (!drive.telemetry.empty()) race.telemetry_every_ticks = 4;  // 60 Hz at 240 Hz.
-  const RaceResult r = runRace(track.value(), car.value(), race);
-  if (!drive.telemetry.empty()) {
-    if (const Result<bool> w = writeTelemetry(drive.telemetry, r.telemetry); !w) {
-      std::cerr << "redline: " << w.error().message() << '\n';
-      return kExitBadInput;
-    }
+  race.on_lap = [&recorder](int i, const LapRecord& lap, const CarRaceResult& so_far) {
+    recorder.onLap(i, lap, so_far);
+  };
+
+  Replay replay;
+  if (!drive.record.empty()) {
+    replay.track = options.track;
+    const Result<std::string> spec = readWholeFile(selectedTrackPath(options.track), "a track spec");
+    replay.track_hash = spec ? contentHash(spec.value()) : 0;
+    replay.car = options.car;
+    replay.car_toml = car.value().toml;
+    replay.model = model_name;
+    replay.laps = race.laps;
+    replay.cars = race.cars;
+    replay.tick_hz = race.tick_hz;
+    replay.rolling_start = race.rolling_start;
+    replay.seed = options.seed;
+    race.on_inputs = [&replay](std::int64_t, const std::vector<DriverInput>& inputs) {
+      replay.inputs.insert(replay.inputs.end(), inputs.begin(), inputs.end());
+    };
   }
 
-  Json j;
-  j["track"] = r.track;
-  j["model"] = modelName(model.value());
-  const Json first = carJson(r.cars.front());
-  for (const auto& [key, value] : first.items()) j[key] = value;
-  j["sim_seconds"] = round3(r.sim_seconds);
-  j["state_hash"] = toHex64(r.state_hash);
-  if (drive.cars > 1) {
-    Json cars = Json::array();
-    for (const CarRaceResult& c : r.cars) cars.push_back(carJson(c));
-    j["cars"] = cars;
+  const RaceResult r = runRace(track.value(), car.value().settings, race);
+  if (!drive.telemetry.empty()) {
+    if (const Result<bool> w = writeTelemetry(drive.telemetry, r.telemetry); !w) return badInput(w.error());
   }
+  if (!drive.record.empty()) {
+    replay.state_hash = r.state_hash;
+    for (const CarRaceResult& c : r.cars) {
+      std::vector<double>& times = replay.lap_times_s.emplace_back();
+      for (const LapRecord& lap : c.laps) times.push_back(lap.time_s);
+    }
+    if (const Result<bool> w = writeReplayFile(drive.record, replay); !w) return badInput(w.error());
+  }
+
+  const Json j = raceJson(r, model_name);
   if (options.json) {
     std::cout << j.dump() << '\n';
   } else {
     std::cout << "drive\n" << toText(j);
+  }
+  if (recorder.error()) {
+    // The race ran; its laps from the failure on are not in the records. Not the user's input.
+    std::cerr << "redline: a lap could not be stored (" << recorder.committed()
+              << " were before it): " << recorder.error()->message() << '\n';
+    return kExitRuntime;
   }
   return kExitOk;
 }

@@ -7,7 +7,9 @@
 #include "app/bench_command.h"
 #include "app/common_options.h"
 #include "app/drive_command.h"
+#include "app/leaderboard_command.h"
 #include "app/play_command.h"
+#include "app/replay_command.h"
 #include "app/test_command.h"
 #include "app/track_command.h"
 #include "app/version.h"
@@ -91,6 +93,18 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--telemetry", drive.telemetry, "Write the first car's telemetry CSV here");
   std::string driver = "auto";
   drive_cmd->add_option("--driver", driver, "Who drives: auto (the AI)")->check(CLI::IsMember({"auto"}));
+  drive_cmd->add_option("--name", drive.name, "Driver name the laps are stored under")->capture_default_str();
+  drive_cmd->add_option("--db", drive.db, "Lap records database (default: $XDG_DATA_HOME/redline/records.db)");
+  drive_cmd->add_option("--record", drive.record, "Save the run as a replay file here");
+
+  std::string replay_path;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Run a recorded race again from its inputs");
+  replay_cmd->add_option("file", replay_path, "Replay file (from drive --record)")->required();
+
+  LeaderboardOptions board;
+  CLI::App* board_cmd = app.add_subcommand("leaderboard", "Each driver's best lap on a track");
+  board_cmd->add_option("--db", board.db, "Lap records database (default: $XDG_DATA_HOME/redline/records.db)");
+  board_cmd->add_flag("--stock-only", board.stock_only, "Only laps on the shipped car files' setups");
 
   CLI::App* track_cmd = app.add_subcommand("track", "Track information and export");
   track_cmd->require_subcommand(1);
@@ -119,6 +133,8 @@ int main(int argc, char** argv) {
     if (test_cmd->parsed()) return runTestCommand(test_name, common);
     if (bench_cmd->parsed()) return runBenchCommand(bench, common);
     if (drive_cmd->parsed()) return runDriveCommand(drive, common);
+    if (replay_cmd->parsed()) return runReplayCommand(replay_path, common);
+    if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
     return runPlayCommand(play, common);
