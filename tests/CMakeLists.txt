@@ -41,8 +41,14 @@ redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progr
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp)
-redline_test(app_tests app/cli_test.cpp)
+redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp)
 add_dependencies(app_tests redline)
+# The player's records: lap store, replay files, driver names, the race hooks they hang on, and
+# the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
+# the files the store must refuse.
+redline_test(records_tests assets/records/lap_store_test.cpp assets/records/replay_file_test.cpp
+  assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
+target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
 
 # No uninitialised memory may reach the physics (docs/design.md, "Determinism"): a whole brake
 # test under valgrind's memcheck, in the normal build (ASan and valgrind do not mix).

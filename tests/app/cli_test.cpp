@@ -37,7 +37,9 @@ fs::path scratch() {
 
 CommandRun redline(const std::string& args) {
   const fs::path dir = scratch();
-  const std::string cmd = std::string(REDLINE_BINARY) + " " + args + " >" + (dir / "out").string() +
+  // Lap records go to the scratch directory, never into the user's own.
+  const std::string cmd = "XDG_DATA_HOME=" + dir.string() + " " + std::string(REDLINE_BINARY) + " " +
+                          args + " >" + (dir / "out").string() +
                           " 2>" + (dir / "err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
