@@ -59,7 +59,9 @@ class Writer {
 // the Error, and every later read is a no-op, so a decoder can read on and check once.
 class Reader {
  public:
-  Reader(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  /// Reads from byte `start` on; offsets in messages count from the file's first byte.
+  Reader(std::string_view bytes, const std::string& path, std::size_t start)
+      : bytes_(bytes), path_(path), at_(start) {}
 
   std::uint8_t u8(const char* key) {
     if (!need(1, key)) return 0;
@@ -207,7 +209,7 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
                  bytes.size() < sizeof kReplayMagic ? "a file of " + std::to_string(bytes.size()) + " bytes"
                                                    : "other bytes"};
   }
-  Reader rd(bytes.substr(sizeof kReplayMagic), path);
+  Reader rd(bytes, path, sizeof kReplayMagic);
   const std::uint32_t version = rd.u32("format_version");
   if (rd.ok() && (version == 0 || version > kReplayFormatVersion)) {
     return Error{path, 0, "format_version",
@@ -240,7 +242,7 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
     for (std::uint32_t k = 0; k < n && rd.ok(); ++k) laps.push_back(rd.f64("lap_times_s"));
     r.lap_times_s.push_back(std::move(laps));
   }
-  const std::size_t checked = sizeof kReplayMagic + rd.offset();
+  const std::size_t checked = rd.offset();
   const std::uint64_t checksum = rd.u64("checksum");
   if (!rd.ok()) return rd.error();
   if (rd.remaining() != 0) {
