@@ -49,6 +49,12 @@ Result<bool> writeFileAtomically(const std::filesystem::path& path, std::string_
     std::filesystem::remove(tmp, ignored);
     return Error{path.string(), 0, key, "a writable file path", rename_why};
   }
+  // The rename is only durable once the directory's entry is on disk too.
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  if (const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
   return true;
 }
 

@@ -125,7 +125,9 @@ class Reader {
 
 void writeInputs(Writer& w, const Replay& r) {
   std::vector<DriverInput> previous(static_cast<std::size_t>(r.cars));
-  for (std::size_t k = 0; k < r.inputs.size(); ++k) {
+  // Whole ticks only: the tick count written before these is what the reader goes by.
+  const std::size_t count = static_cast<std::size_t>(r.ticks()) * previous.size();
+  for (std::size_t k = 0; k < count; ++k) {
     const DriverInput& in = r.inputs[k];
     DriverInput& was = previous[k % previous.size()];
     std::uint8_t flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(in.gear) << kGearShift);
@@ -193,7 +195,10 @@ std::string encodeReplay(const Replay& r) {
   w.u64(static_cast<std::uint64_t>(r.ticks()));
   writeInputs(w, r);
   w.u64(r.state_hash);
-  for (const std::vector<double>& laps : r.lap_times_s) {
+  // One list per car, as many as the header says, however many the caller filled in.
+  for (std::size_t car = 0; car < static_cast<std::size_t>(r.cars); ++car) {
+    const std::vector<double> none;
+    const std::vector<double>& laps = car < r.lap_times_s.size() ? r.lap_times_s[car] : none;
     w.u32(static_cast<std::uint32_t>(laps.size()));
     for (double t : laps) w.f64(t);
   }
