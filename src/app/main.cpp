@@ -133,7 +133,17 @@ int main(int argc, char** argv) {
     if (test_cmd->parsed()) return runTestCommand(test_name, common);
     if (bench_cmd->parsed()) return runBenchCommand(bench, common);
     if (drive_cmd->parsed()) return runDriveCommand(drive, common);
-    if (replay_cmd->parsed()) return runReplayCommand(replay_path, common);
+    if (replay_cmd->parsed()) {
+      // A replay races what it was recorded with; a --car here would silently be ignored.
+      for (const char* flag : {"--car", "--track", "--model"}) {
+        if (app.get_option(flag)->count() > 0) {
+          std::cerr << "redline: key '" << flag << "': expected no " << flag
+                    << " with replay (it races the car, track and model it was recorded with)\n";
+          return kExitBadInput;
+        }
+      }
+      return runReplayCommand(replay_path, common);
+    }
     if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);

@@ -182,6 +182,7 @@ TEST(RecordsCli, BrokenReplaysAreExitTwoNamingTheFile) {
   EXPECT_NE(r.err.find("newer"), std::string::npos) << r.err;
 
   expectOneLineNaming(redline("replay " + fresh("none.rlr").string()), "none.rlr");
+  expectOneLineNaming(redline("replay " + rlr.string() + " --car audi_r8"), "--car");
   expectOneLineNaming(redline("drive --record /nonexistent/dir/r.rlr"), "--record");
 }
 
