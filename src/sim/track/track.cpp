@@ -15,7 +15,7 @@ Pose Track::gridPose(int slot) const {
   const CenterlinePoint& p = centerline[-back];
   const double side = (slot % 2 == 0 ? 1.0 : -1.0) * std::min(3.0, 0.5 * p.half_width_m);
   Pose pose;
-  pose.ground = {p.position.x + p.left.x * side, p.position.y + p.left.y * side, p.position.z};
+  pose.ground = {p.position.x + p.left.x * side, p.position.y + p.left.y * side, p.surfaceZ(side)};  // On a banked road, the slot is above or below the centre.
   pose.heading_rad = std::atan2(p.tangent.x, p.tangent.y);
   return pose;
 }

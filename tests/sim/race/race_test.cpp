@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -61,11 +63,30 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(TrackAndModel{"greeble_city", VehicleModel::Sim},
                       TrackAndModel{"greeble_city", VehicleModel::Classic},
                       TrackAndModel{"hill_circuit", VehicleModel::Sim},
-                      TrackAndModel{"hill_circuit", VehicleModel::Classic}),
+                      TrackAndModel{"hill_circuit", VehicleModel::Classic},
+                      TrackAndModel{"proving_ground", VehicleModel::Sim},
+                      TrackAndModel{"proving_ground", VehicleModel::Classic}),
     [](const ::testing::TestParamInfo<TrackAndModel>& p) {
-      const std::string track = p.param.track == "greeble_city" ? "GreebleCity" : "HillCircuit";
+      const std::string track = p.param.track == "greeble_city"  ? "GreebleCity"
+                                : p.param.track == "hill_circuit" ? "HillCircuit"
+                                                                  : "ProvingGround";
       return track + (p.param.model == VehicleModel::Sim ? "Sim" : "Classic");
     });
+
+// The proving ground's grid lies where its last turn's banking eases out: a slot beside the
+// centre is above or below it, and a car set down at the centre's height starts inside the road.
+TEST(Race, GridSlotsSitOnABankedRoad) {
+  const Track& track = shippedTrack("proving_ground");
+  double most_off_centre_m = 0;
+  for (int slot = 0; slot < 24; ++slot) {
+    const Pose pose = track.gridPose(slot);
+    const CenterlinePoint& p = track.centerline[track.centerline.nearest(pose.ground)];
+    const double left = track.centerline.lateralOffset(track.centerline.nearest(pose.ground), pose.ground);
+    EXPECT_NEAR(pose.ground.z, p.surfaceZ(left), 0.02) << "slot " << slot;
+    most_off_centre_m = std::max(most_off_centre_m, std::fabs(pose.ground.z - p.position.z));
+  }
+  EXPECT_GT(most_off_centre_m, 0.1) << "the grid is not on a banked stretch: the test shows nothing";
+}
 
 TEST(Race, TheAiLapsTheDefaultTrackCleanlyAndConsistently) {
   RaceOptions options;
