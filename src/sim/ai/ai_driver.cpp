@@ -11,8 +11,10 @@ constexpr double kInLineRoomM = 0.3;    // Side to side closer than a body width
 constexpr double kYieldMps = 2.0;       // Kept off its line by a car alongside, the AI drops back this much (m/s)...
 constexpr double kYieldAheadM = 2.5;    // Closer than this along the road, two cars are level (m).
 constexpr double kHeldUpMps = 1.5;      // Passes only a car this much slower than the line's speed where it is (m/s).
+constexpr double kHeldUpForS = 1.0;     // ...for this long: a car braking for a corner is not holding me up (s)...
+constexpr double kPassUnderWayM = 0.5;  // Pulled out this far, a pass is under way (m).
 constexpr double kPassFromM = 15;       // ...and only from within this much of its following gap (m).
-constexpr double kPassRoomM = 80;       // A pass needs this much road past the car without...
+constexpr double kPassRoomS = 4;        // A pass needs this long at my speed past the car without...
 constexpr double kPassNoBrakeShare = 0.85;  // ...the line's speed falling below this share of mine (-).
 constexpr double kAlongsideM = 5.0;     // Closer than this along the road counts as alongside (m).
 constexpr double kLookForTrafficM = 60;
@@ -52,6 +54,7 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   }
   const double half = c[index].half_width_m - kPassEdgeRoomM;
   bool beside = false;           // Whether a car is alongside.
+  bool held_up_now = false;      // Whether a car ahead holds me up this tick.
   double lo = -half, hi = half;  // Where my line may go across the road, for the cars beside me (m).
   // Distance along the road from me to `t`, the short way round (m; negative: behind).
   auto gapTo = [&](const TrafficCar& t) {
@@ -121,16 +124,23 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
     // Nor into a braking zone or a bend: off its line in a corner the car is on a tighter path
     // than the profile's speed allows, and runs wide.
     double slowest_ahead = 1e9, tightest_ahead = 0;
-    for (int i = 0, n = static_cast<int>((gap + kPassRoomM) / spacing); i <= n; ++i) {
+    for (int i = 0, n = static_cast<int>((gap + kPassRoomS * speed) / spacing); i <= n; ++i) {
       const std::size_t j = static_cast<std::size_t>(c.wrap(index + i));
       slowest_ahead = std::min(slowest_ahead, r.speed_mps[j]);
       tightest_ahead = std::max(tightest_ahead, std::fabs(r.curvature[j]));
     }
-    const bool held_up = t.speed_mps < line_there - kHeldUpMps && gap < wanted_gap + kPassFromM &&
-                         slowest_ahead > kPassNoBrakeShare * speed &&
-                         tightest_ahead < settings_.pass_max_curvature_per_m;
-    if (held_up && !taken(my_lateral + pass, t)) wanted_shift += pass;
+    const bool held_up = t.speed_mps < line_there - kHeldUpMps && gap < wanted_gap + kPassFromM;
+    const bool clear_road = slowest_ahead > kPassNoBrakeShare * speed &&
+                            tightest_ahead < settings_.pass_max_curvature_per_m;
+    // A pass under way (pulled out towards its side) goes on into the braking zone rather than
+    // swerve back onto the line there; the bounds and the yield rule see it through.
+    const bool under_way = pass * shift_m_ > 0 && std::fabs(shift_m_) > kPassUnderWayM;
+    held_up_now = held_up_now || held_up;
+    if (held_up && (under_way || (clear_road && held_up_s_ >= kHeldUpForS)) && !taken(my_lateral + pass, t)) {
+      wanted_shift += pass;
+    }
   }
+  held_up_s_ = held_up_now ? held_up_s_ + dt_s : 0;
   // Beside a car, hold my place across the road (the bounds above keep me off it) rather than
   // drift back onto the line under it.
   if (beside && wanted_shift == 0) wanted_shift = shift_m_;

@@ -69,6 +69,7 @@ class AiDriver {
     joined_ = false;
     integral_ = 0;
     shift_m_ = 0;
+    held_up_s_ = 0;
   }
 
  private:
@@ -77,6 +78,7 @@ class AiDriver {
   CarSettings car_;
   AiSettings settings_;
   double shift_m_ = 0;     // Sideways from the racing line, to pass or make room (m).
+  double held_up_s_ = 0;   // How long a car ahead has held me up (s).
   double integral_ = 0;    // ∫ cross-track error (m·s).
   double join_m_ = 0;      // Sideways from the line at the start, easing to zero (m).
   bool joined_ = false;    // Whether the first call has set join_m_ to where the car starts.

@@ -40,12 +40,15 @@ class AiDriverTest : public ::testing::Test {
     return s;
   }
 
-  /// Drives one second with the world frozen, so that rate-limited moves have happened.
-  DriverInput driveFor1s(const VehicleState& s, const std::vector<TrafficCar>& traffic) {
+  /// Drives `seconds` with the world frozen, so that rate-limited moves have happened.
+  DriverInput driveFor(double seconds, const VehicleState& s, const std::vector<TrafficCar>& traffic) {
     AiDriver driver(centerline_, line_, test::shippedR8());
     DriverInput in;
-    for (int i = 0; i < 240; ++i) in = driver.drive(s, 0, 0.0, traffic, 1.0 / 240);
+    for (int i = 0; i < static_cast<int>(seconds * 240); ++i) in = driver.drive(s, 0, 0.0, traffic, 1.0 / 240);
     return in;
+  }
+  DriverInput driveFor1s(const VehicleState& s, const std::vector<TrafficCar>& traffic) {
+    return driveFor(1.0, s, traffic);
   }
 
   Centerline centerline_;
@@ -79,15 +82,24 @@ TEST_F(AiDriverTest, PullsOutToPassOnlyIntoFreeRoad) {
   const double lane = line_.offset_m[0];
   const VehicleState me = carAt(lane, 40);
   const TrafficCar slow{30.0, lane, 30.0};
-  const double alone = driveFor1s(me, {}).steer;
-  const double passing = driveFor1s(me, {slow}).steer;
+  const double alone = driveFor(2.0, me, {}).steer;
+  const double passing = driveFor(2.0, me, {slow}).steer;
   EXPECT_GT(std::fabs(passing - alone), 0.01) << "no move to pass";
   // The same, with the road it would pull out into already held by a car beside it.
   const double side = passing > alone ? -1.0 : 1.0;  // Steering right moves to negative lateral.
   const double beside = lane + side * 3.2;
   const TrafficCar holder{32.0, beside, 30.0};
-  const double blocked = driveFor1s(me, {slow, holder}).steer;
+  const double blocked = driveFor(2.0, me, {slow, holder}).steer;
   EXPECT_NEAR(blocked, alone, 1e-6) << "pulled out into another car";
+}
+
+TEST_F(AiDriverTest, WaitsASecondBehindACarBeforePassingIt) {
+  // A car braking for a corner is slower than the line for a moment, and is no reason to pass.
+  const double lane = line_.offset_m[0];
+  const VehicleState me = carAt(lane, 40);
+  const TrafficCar slow{30.0, lane, 30.0};
+  EXPECT_NEAR(driveFor(0.8, me, {slow}).steer, driveFor(0.8, me, {}).steer, 1e-6) << "pulled out at once";
+  EXPECT_GT(std::fabs(driveFor(2.0, me, {slow}).steer - driveFor(2.0, me, {}).steer), 0.01) << "never pulled out";
 }
 
 // Issue 3: "with several cars it avoids the others". Off the grid, the car on the far side
@@ -127,8 +139,8 @@ TEST_F(AiDriverTest, DoesNotPullOutToPassACarAsFastAsTheLine) {
   const double lane = line_.offset_m[0];
   const VehicleState me = carAt(lane, 40);
   const double at_line_speed = line_.speed_mps[8];  // Where the car ahead is, 30 m on.
-  const double alone = driveFor1s(me, {}).steer;
-  const double behind = driveFor1s(me, {{30.0, lane, at_line_speed}}).steer;
+  const double alone = driveFor(2.0, me, {}).steer;
+  const double behind = driveFor(2.0, me, {{30.0, lane, at_line_speed}}).steer;
   EXPECT_NEAR(behind, alone, 1e-6) << "pulled out behind a car it cannot pass";
 }
 
@@ -146,14 +158,14 @@ TEST(AiDriverInABend, DoesNotPullOutToPassInATightBend) {
   s.position = {60 - line.offset_m[0], 0, 0.5};
   s.velocity = {0, 15, 0};
   s.forward_speed_mps = 15;
-  auto steerAfter1s = [&](const std::vector<TrafficCar>& traffic) {
+  auto steerAfter2s = [&](const std::vector<TrafficCar>& traffic) {
     AiDriver driver(c, line, test::shippedR8());
     DriverInput in;
-    for (int i = 0; i < 240; ++i) in = driver.drive(s, 0, 0.0, traffic, 1.0 / 240);
+    for (int i = 0; i < 480; ++i) in = driver.drive(s, 0, 0.0, traffic, 1.0 / 240);
     return in.steer;
   };
   const TrafficCar slow{15.0, line.offset_m[0], 5.0};
-  EXPECT_NEAR(steerAfter1s({slow}), steerAfter1s({}), 1e-6) << "pulled out to pass in the bend";
+  EXPECT_NEAR(steerAfter2s({slow}), steerAfter2s({}), 1e-6) << "pulled out to pass in the bend";
 }
 
 }  // namespace
