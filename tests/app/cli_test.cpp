@@ -10,40 +10,20 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/run_redline.h"
+
 namespace redline {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using test::CommandRun;
+using test::lines;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch() { return test::scratch("cli_test"); }
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("redline_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-CommandRun redline(const std::string& args) {
-  const fs::path dir = scratch();
-  // Lap records go to the scratch directory, never into the user's own.
-  const std::string cmd = "XDG_DATA_HOME=" + dir.string() + " " + std::string(REDLINE_BINARY) + " " +
-                          args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-}
+CommandRun redline(const std::string& args) { return test::runRedline(scratch(), args); }
 
 fs::path writeCar(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;
@@ -53,9 +33,6 @@ fs::path writeCar(const std::string& name, const std::string& text) {
 
 std::string shippedCar() { return slurp(fs::path(REDLINE_DATA_DIR) / "cars" / "audi_r8.toml"); }
 
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
 
 }  // namespace
 

@@ -11,46 +11,27 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/run_redline.h"
+
 namespace redline {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using test::CommandRun;
+using test::lines;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("redline_records_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return test::scratch("records_cli_test"); }
 
 // Runs redline with the default records in the scratch directory, never the user's.
-CommandRun redline(const std::string& args) {
-  const fs::path dir = scratch();
-  const std::string cmd = "XDG_DATA_HOME=" + (dir / "xdg").string() + " " + REDLINE_BINARY + " " + args +
-                          " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-}
+CommandRun redline(const std::string& args) { return test::runRedline(scratch(), args); }
 
 fs::path fresh(const std::string& name) {
   const fs::path p = scratch() / name;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
   return p;
 }
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 const std::string kShortLoop = std::string(" --track ") + REDLINE_TEST_DATA_DIR + "/tracks/short_loop.toml";
 

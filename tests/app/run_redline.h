@@ -1,0 +1,48 @@
+#pragma once
+// Runs the redline binary as a user does, for the CLI tests: its exit code, stdout and stderr,
+// with lap records sent to a scratch directory, never into the user's own.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace redline::test {
+
+struct CommandRun {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A directory of this test process's own, under the system's temporary directory.
+inline std::filesystem::path scratch(const std::string& suite) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("redline_" + suite + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// `redline ARGS` with stdin closed and $XDG_DATA_HOME in `dir`.
+inline CommandRun runRedline(const std::filesystem::path& dir, const std::string& args) {
+  const std::string cmd = "XDG_DATA_HOME=" + (dir / "xdg").string() + " " + REDLINE_BINARY + " " + args +
+                          " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+inline int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace redline::test
