@@ -61,3 +61,10 @@ if(VALGRIND AND NOT REDLINE_SANITIZE)
     set_tests_properties(valgrind.BrakeTestReadsNoUninitialisedMemory.${model} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# Controls and force feedback: mapping, rebinding, the feedback model and the 3-axis device
+# through a double (tests/input). The race-run check of the feedback signal is in app_tests.
+redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.cpp
+  input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
+  input/rebind_test.cpp input/feedback/feedback_model_test.cpp
+  input/feedback/haptic3_device_test.cpp)
