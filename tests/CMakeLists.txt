@@ -42,7 +42,7 @@ redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progr
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp)
-redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp)
+redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)
 add_dependencies(app_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
 # the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make

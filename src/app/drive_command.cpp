@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "app/car_selection.h"
+#include "app/ffb_log.h"
 #include "app/lap_recorder.h"
 #include "app/race_json.h"
 #include "app/records_path.h"
@@ -45,16 +46,17 @@ Result<bool> writeTelemetry(const std::string& path, const std::vector<Telemetry
   return true;
 }
 
-// A --record path whose folder is missing would only fail after the race; say so before it.
-std::optional<Error> unwritableRecordPath(const std::string& record) {
+// An output path (--record, --ffb-log) whose folder is missing would only fail after the race;
+// say so before it.
+std::optional<Error> unwritableOutputPath(const std::string& record, const std::string& key) {
   const std::filesystem::path path(record);
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
-    return Error{record, 0, "--record", "a file path in an existing directory", "no directory " + dir.string()};
+    return Error{record, 0, key, "a file path in an existing directory", "no directory " + dir.string()};
   }
   if (std::filesystem::is_directory(path, ec)) {
-    return Error{record, 0, "--record", "a file path", "a directory"};
+    return Error{record, 0, key, "a file path", "a directory"};
   }
   return std::nullopt;
 }
@@ -76,7 +78,10 @@ int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
   const Result<std::string> name = validDriverName(drive.name);
   if (!name) return badInput(name.error());
   if (!drive.record.empty()) {
-    if (const std::optional<Error> e = unwritableRecordPath(drive.record)) return badInput(*e);
+    if (const std::optional<Error> e = unwritableOutputPath(drive.record, "--record")) return badInput(*e);
+  }
+  if (!drive.ffb_log.empty()) {
+    if (const std::optional<Error> e = unwritableOutputPath(drive.ffb_log, "--ffb-log")) return badInput(*e);
   }
   // The records are opened before the race, so a bad --db costs no race.
   const Result<std::filesystem::path> db_path = recordsDatabasePath(drive.db, true);
@@ -96,6 +101,15 @@ int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
   race.on_lap = [&recorder](int i, const LapRecord& lap, const CarRaceResult& so_far) {
     recorder.onLap(i, lap, so_far);
   };
+
+  // The feedback model runs on every tick (its jolts and rumble need each one); the log keeps
+  // 60 Hz like --telemetry.
+  FeedbackLog ffb(1.0 / race.tick_hz, 4);
+  if (!drive.ffb_log.empty()) {
+    race.on_first_car = [&ffb](double t_s, const VehicleState& state, bool in_contact) {
+      ffb.onTick(t_s, state, in_contact);
+    };
+  }
 
   Replay replay;
   if (!drive.record.empty()) {
@@ -118,6 +132,9 @@ int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
   const RaceResult r = runRace(track.value(), car.value().settings, race);
   if (!drive.telemetry.empty()) {
     if (const Result<bool> w = writeTelemetry(drive.telemetry, r.telemetry); !w) return badInput(w.error());
+  }
+  if (!drive.ffb_log.empty()) {
+    if (const Result<bool> w = writeFeedbackLog(drive.ffb_log, ffb.rows()); !w) return badInput(w.error());
   }
   if (!drive.record.empty()) {
     replay.state_hash = r.state_hash;

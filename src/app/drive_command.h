@@ -17,6 +17,7 @@ struct DriveOptions {
   int laps = 1;              ///< --laps
   int cars = 1;              ///< --cars
   std::string telemetry;     ///< --telemetry F.csv (empty: none)
+  std::string ffb_log;       ///< --ffb-log F.csv (empty: none)
   std::string record;        ///< --record F (empty: no replay)
   std::string name = kDefaultDriverName;  ///< --name DRIVER
   std::string db;            ///< --db F (empty: the default records database)

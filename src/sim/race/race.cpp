@@ -143,6 +143,10 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
       }
       all_done = all_done && e.result.finished;
     }
+    if (options.on_first_car) {
+      const Entrant& first = entrants.front();
+      options.on_first_car(now, sim.vehicle(0).state(), first.touching_wall || first.touching_car);
+    }
     if (options.telemetry_every_ticks > 0 && sim.clock().count() % options.telemetry_every_ticks == 0) {
       const VehicleState& s = sim.vehicle(0).state();
       const TrackProgress& p = *entrants.front().progress;

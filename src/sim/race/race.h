@@ -14,6 +14,7 @@
 #include "sim/track/track.h"
 #include "sim/track/track_progress.h"
 #include "sim/vehicle/vehicle_model.h"
+#include "sim/vehicle/vehicle_state.h"
 
 namespace redline {
 
@@ -57,6 +58,9 @@ struct RaceOptions {
   /// Called the tick a car completes a lap, with the car's result so far (the lap included), so
   /// a record can be kept as the race goes rather than only at its end.
   std::function<void(int car, const LapRecord& lap, const CarRaceResult& so_far)> on_lap;
+  /// Sees the first car after every tick: the time (s), its state, and whether its chassis
+  /// touches a wall or another car, for the force-feedback signal (drive --ffb-log).
+  std::function<void(double t_s, const VehicleState& state, bool in_contact)> on_first_car;
 };
 
 struct CarRaceResult {
