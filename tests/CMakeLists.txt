@@ -68,3 +68,5 @@ redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.
   input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
   input/rebind_test.cpp input/feedback/feedback_model_test.cpp
   input/feedback/haptic3_device_test.cpp)
+# The player's settings file: round trip, corrupt-file recovery, bad values.
+redline_test(settings_tests app/settings/settings_file_test.cpp)

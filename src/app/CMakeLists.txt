@@ -1,8 +1,9 @@
 # app: the CLI and (later) the game loop. Everything else links in here.
 add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cpp
   bench_command.cpp play_command.cpp drive_command.cpp track_command.cpp race_json.cpp
-  lap_recorder.cpp records_path.cpp ffb_log.cpp replay_command.cpp leaderboard_command.cpp)
-target_link_libraries(redline_app PUBLIC redline_assets redline_input nlohmann_json::nlohmann_json)
+  lap_recorder.cpp records_path.cpp ffb_log.cpp settings/settings_file.cpp replay_command.cpp leaderboard_command.cpp)
+target_link_libraries(redline_app PUBLIC redline_assets redline_input nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus)
 redline_warnings(redline_app)
 
 add_executable(redline main.cpp)

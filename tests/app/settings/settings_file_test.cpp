@@ -1,0 +1,150 @@
+#include "app/settings/settings_file.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace redline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("redline_settings_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+TEST(SettingsFile, AMissingFileGivesTheDefaultsWithoutAWarning) {
+  const LoadedSettings l = loadSettings(scratch("missing") / "settings.toml");
+  EXPECT_TRUE(l.warnings.empty());
+  EXPECT_EQ(l.settings.display.width_px, 1280);
+  EXPECT_EQ(l.settings.controls.bindings.size(), defaultBindings().size());
+}
+
+TEST(SettingsFile, EverySettingRoundTrips) {
+  Settings s;
+  s.display = {2560, 1440, true, false, 144};
+  s.controls.steer_axis = {0.07, 0.93, 1.7, true};
+  s.controls.brake_axis.gamma = 2.2;
+  s.controls.keyboard.steer_rate_per_s = 3.3;
+  s.controls.bindings[0].sources = {*bindingFromText("key:J"), *bindingFromText("axis:leftx-@0300abcd")};
+  s.feedback.gain = 1.4;
+  s.feedback.aligning_strength = 0.45;
+  s.feedback.rumble_strength = 0.0;
+  s.audio = {0.5, 0.25, 0.125, 1.0};
+  s.units = SpeedUnits::Mph;
+  s.driver_name = "Zoë \"Z\" O'Neil";
+  const fs::path path = scratch("roundtrip") / "sub" / "settings.toml";  // The folder is made.
+  ASSERT_TRUE(saveSettings(path, s));
+  const LoadedSettings l = loadSettings(path);
+  EXPECT_TRUE(l.warnings.empty()) << l.warnings.front();
+  EXPECT_EQ(settingsToml(l.settings), settingsToml(s));
+  EXPECT_EQ(l.settings.display.frame_cap_hz, 144);
+  EXPECT_TRUE(l.settings.controls.steer_axis.inverted);
+  EXPECT_DOUBLE_EQ(l.settings.controls.steer_axis.gamma, 1.7);
+  EXPECT_EQ(l.settings.controls.bindings[0].sources, s.controls.bindings[0].sources);
+  EXPECT_DOUBLE_EQ(l.settings.feedback.gain, 1.4);
+  EXPECT_DOUBLE_EQ(l.settings.audio.tires, 0.125);
+  EXPECT_EQ(l.settings.units, SpeedUnits::Mph);
+  EXPECT_EQ(l.settings.driver_name, s.driver_name);
+  // No temporary is left beside it.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(path.parent_path())) ++files;
+  EXPECT_EQ(files, 1);
+}
+
+TEST(SettingsFile, ACorruptFileIsMovedAsideWithItsBytesAndTheDefaultsAreUsed) {
+  const fs::path dir = scratch("corrupt");
+  const fs::path path = dir / "settings.toml";
+  const std::string bytes = "[display]\nwidth = 1920\nheight = = 1080\n# the rest of a file\n";
+  write(path, bytes);
+  const LoadedSettings l = loadSettings(path);
+  ASSERT_EQ(l.warnings.size(), 1u);
+  EXPECT_EQ(l.warnings[0].find('\n'), std::string::npos);
+  EXPECT_NE(l.warnings[0].find(path.string() + ":3"), std::string::npos) << l.warnings[0];
+  EXPECT_NE(l.warnings[0].find("settings.toml.bak"), std::string::npos) << l.warnings[0];
+  EXPECT_EQ(l.settings.display.width_px, 1280);
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(slurp(dir / "settings.toml.bak"), bytes);
+  // A second corrupt file does not overwrite the first backup.
+  write(path, "not = [toml");
+  loadSettings(path);
+  EXPECT_EQ(slurp(dir / "settings.toml.bak"), bytes);
+  EXPECT_EQ(slurp(dir / "settings.toml.bak.1"), "not = [toml");
+}
+
+TEST(SettingsFile, BadValuesWarnWithFileLineKeyAndExpectedAndKeepTheirDefault) {
+  const std::string text =
+      "units = \"furlongs\"\n"                 // 1
+      "[display]\n"                            // 2
+      "width = 1920\n"                         // 3
+      "height = -5\n"                          // 4
+      "vsync = \"yes\"\n"                      // 5
+      "[feedback]\n"                           // 6
+      "gain = 7.5\n"                           // 7
+      "lateral = 0.4\n"                        // 8
+      "[controls.steer_axis]\n"                // 9
+      "deadzone = 0.95\n"                      // 10
+      "[controls.bindings]\n"                  // 11
+      "gear_up = [\"key:\"]\n"                 // 12
+      "gear_down = [\"key:PageDown\"]\n"       // 13
+      "[audio]\n"                              // 14
+      "volume = 1\n";                          // 15
+  const LoadedSettings l = parseSettings(text, "s.toml");
+  const Settings d;
+  EXPECT_EQ(l.settings.display.width_px, 1920);  // Good values in the same table are kept.
+  EXPECT_EQ(l.settings.display.height_px, d.display.height_px);
+  EXPECT_EQ(l.settings.display.vsync, d.display.vsync);
+  EXPECT_DOUBLE_EQ(l.settings.feedback.gain, d.feedback.gain);
+  EXPECT_DOUBLE_EQ(l.settings.feedback.lateral_strength, 0.4);
+  EXPECT_DOUBLE_EQ(l.settings.controls.steer_axis.deadzone, d.controls.steer_axis.deadzone);
+  EXPECT_EQ(l.settings.units, SpeedUnits::Kmh);
+  EXPECT_EQ(l.settings.controls.bindings[static_cast<int>(Control::GearUp)].sources,
+            d.controls.bindings[static_cast<int>(Control::GearUp)].sources);
+  EXPECT_EQ(bindingText(l.settings.controls.bindings[static_cast<int>(Control::GearDown)].sources.at(0)), "key:PageDown");
+  const std::vector<std::string> expected_starts = {
+      "s.toml:4: key 'display.height': expected an integer in [200, 16384], got -5",
+      "s.toml:5: key 'display.vsync': expected true or false",
+      "s.toml:7: key 'feedback.gain': expected a number in [0, 2], got 7.5",
+      "s.toml:10: key 'controls.steer_axis.deadzone': expected a number in [0, 0.9] (fraction of travel), got 0.95;",
+      "s.toml:12: key 'controls.bindings.gear_up': expected an array of bindings",
+      "s.toml:15: key 'audio.volume': not a setting; ignored",
+      "s.toml:1: key 'units': expected \"kmh\" or \"mph\", got 'furlongs'",
+  };
+  ASSERT_EQ(l.warnings.size(), expected_starts.size());
+  for (const std::string& start : expected_starts) {
+    bool found = false;
+    for (const std::string& w : l.warnings) found = found || w.rfind(start, 0) == 0;
+    EXPECT_TRUE(found) << "no warning starting " << start << " in:\n" << [&] { std::string all; for (const std::string& w : l.warnings) all += w + "\n"; return all; }();
+  }
+}
+
+TEST(SettingsFile, DefaultPathFollowsXdgThenHome) {
+  const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
+  const std::string saved = old_xdg ? old_xdg : "";
+  ::setenv("XDG_CONFIG_HOME", "/x/cfg", 1);
+  EXPECT_EQ(defaultSettingsPath(), fs::path("/x/cfg/redline/settings.toml"));
+  ::unsetenv("XDG_CONFIG_HOME");
+  ::setenv("HOME", std::getenv("HOME") ? std::getenv("HOME") : "/home/u", 1);
+  EXPECT_EQ(defaultSettingsPath(), fs::path(std::getenv("HOME")) / ".config/redline/settings.toml");
+  if (old_xdg) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+}
+
+}  // namespace
+}  // namespace redline
