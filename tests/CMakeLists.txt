@@ -66,7 +66,10 @@ endif()
 # through a double (tests/input). The race-run check of the feedback signal is in app_tests.
 redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.cpp
   input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
-  input/rebind_test.cpp input/feedback/feedback_model_test.cpp
+  input/rebind_test.cpp input/control_mapper_test.cpp input/feedback/feedback_model_test.cpp
   input/feedback/haptic3_device_test.cpp)
 # The player's settings file: round trip, corrupt-file recovery, bad values.
 redline_test(settings_tests app/settings/settings_file_test.cpp)
+# The SDL controller layer with no device connected (headless).
+redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp)
+target_link_libraries(input_sdl_tests PRIVATE redline_input_sdl)

@@ -7,6 +7,7 @@ add_library(redline_input STATIC
   input_combiner.cpp
   binding.cpp
   rebind.cpp
+  control_mapper.cpp
   feedback/feedback_model.cpp
   feedback/haptic3_device.cpp
 )
@@ -16,6 +17,7 @@ redline_warnings(redline_input)
 # The SDL2 backends: haptic wheels and pad rumble (libsdl2-dev). No window: the game client
 # initialises SDL_INIT_GAMECONTROLLER | SDL_INIT_HAPTIC and hands the opened devices in. Not
 # linked by the headless CLI, which needs no devices.
-add_library(redline_input_sdl STATIC sdl/sdl_haptic_output.cpp sdl/sdl_rumble_output.cpp)
+add_library(redline_input_sdl STATIC sdl/sdl_haptic_output.cpp sdl/sdl_rumble_output.cpp
+  sdl/sdl_controllers.cpp)
 target_link_libraries(redline_input_sdl PUBLIC redline_input SDL2::SDL2)
 redline_warnings(redline_input_sdl)
