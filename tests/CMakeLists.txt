@@ -73,3 +73,6 @@ redline_test(settings_tests app/settings/settings_file_test.cpp)
 # The SDL controller layer with no device connected (headless).
 redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp)
 target_link_libraries(input_sdl_tests PRIVATE redline_input_sdl)
+# The car's sound: the synth's spectrum, and the SDL output on SDL's dummy audio driver.
+redline_test(audio_tests audio/sound_synth_test.cpp audio/sdl_audio_output_test.cpp)
+target_link_libraries(audio_tests PRIVATE redline_audio_sdl)

@@ -2,7 +2,7 @@
 add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cpp
   bench_command.cpp play_command.cpp drive_command.cpp track_command.cpp race_json.cpp
   lap_recorder.cpp records_path.cpp ffb_log.cpp settings/settings_file.cpp replay_command.cpp leaderboard_command.cpp)
-target_link_libraries(redline_app PUBLIC redline_assets redline_input nlohmann_json::nlohmann_json
+target_link_libraries(redline_app PUBLIC redline_assets redline_input redline_audio nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 redline_warnings(redline_app)
 

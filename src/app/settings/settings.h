@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "input/axis_curve.h"
-#include "input/binding.h"
+#include "audio/sound_synth.h"
+#include "input/control_mapper.h"
 #include "input/feedback/feedback_settings.h"
-#include "input/keyboard_ramp.h"
 
 namespace redline {
 
@@ -20,21 +19,9 @@ struct DisplaySettings {
   int frame_cap_hz = 0;  ///< 0: no cap beyond vsync.
 };
 
-struct ControlSettings {
-  AxisSettings steer_axis{0.02, 1.0, 1.0, false};
-  AxisSettings throttle_axis{0.03, 0.98, 1.0, false};
-  AxisSettings brake_axis{0.03, 0.98, 1.0, false};
-  AxisSettings clutch_axis{0.05, 0.95, 1.0, false};
-  KeyboardRampSettings keyboard;
-  std::vector<ControlBindings> bindings = defaultBindings();
-};
+/// Bindings, axis shaping and keyboard ramps: exactly what the control mapper runs on.
+using ControlSettings = ControlMapperSettings;
 
-struct AudioSettings {  ///< Volumes, 0 silent .. 1 full.
-  double master = 0.8;
-  double engine = 1.0;
-  double tires = 0.8;
-  double wind = 0.5;
-};
 
 enum class SpeedUnits { Kmh, Mph };
 
@@ -42,7 +29,7 @@ struct Settings {
   DisplaySettings display;
   ControlSettings controls;
   FeedbackSettings feedback;  ///< The gain and strengths are the player's; the rest are the model's.
-  AudioSettings audio;
+  SoundSettings audio;        ///< The volumes are the player's; the rest are the synth's.
   SpeedUnits units = SpeedUnits::Kmh;
   std::string driver_name = "Player";
 };

@@ -311,7 +311,7 @@ std::string settingsToml(const Settings& s) {
   o << "\n[feedback]\ngain = " << f.gain << "\nlateral = " << f.lateral_strength << "\naligning = "
     << f.aligning_strength << "\nthrottle = " << f.throttle_strength << "\ncollision = " << f.collision_strength
     << "\nrumble = " << f.rumble_strength << '\n';
-  const AudioSettings& a = s.audio;
+  const SoundSettings& a = s.audio;
   o << "\n[audio]\nmaster = " << a.master << "\nengine = " << a.engine << "\ntires = " << a.tires
     << "\nwind = " << a.wind << '\n';
   return o.str();
