@@ -8,6 +8,7 @@ namespace {
 
 constexpr Sint16 kMaxLevel = 32767;
 constexpr Uint16 kRumbleHalfPeriodMs = 15;  ///< ~33 Hz, in the band wheels render.
+constexpr double kSpringCoefficient = 0.1;  ///< Of the device's maximum: felt, never fighting.
 
 // SDL's constant effect in a cartesian direction along X: positive level pushes +X (right).
 SDL_HapticEffect constantEffect(double level) {
@@ -17,6 +18,17 @@ SDL_HapticEffect constantEffect(double level) {
   e.constant.direction.dir[0] = 1;
   e.constant.length = SDL_HAPTIC_INFINITY;
   e.constant.level = static_cast<Sint16>(std::lround(std::clamp(level, -1.0, 1.0) * kMaxLevel));
+  return e;
+}
+
+// A centring spring on the wheel's axis: force ∝ offset from the centre, both ways.
+SDL_HapticEffect springEffect() {
+  SDL_HapticEffect e{};
+  e.type = SDL_HAPTIC_SPRING;
+  e.condition.length = SDL_HAPTIC_INFINITY;
+  const auto coeff = static_cast<Sint16>(std::lround(kSpringCoefficient * kMaxLevel));
+  e.condition.right_sat[0] = e.condition.left_sat[0] = 0xFFFF;
+  e.condition.right_coeff[0] = e.condition.left_coeff[0] = coeff;
   return e;
 }
 
@@ -40,6 +52,10 @@ SdlHapticOutput::SdlHapticOutput(SDL_Haptic* haptic) : haptic_(haptic) {
     SDL_HapticEffect e = constantEffect(0);
     constant_ = SDL_HapticNewEffect(haptic_, &e);
   }
+  if ((features & SDL_HAPTIC_SPRING) != 0) {
+    SDL_HapticEffect e = springEffect();
+    spring_ = SDL_HapticNewEffect(haptic_, &e);
+  }
   if ((features & SDL_HAPTIC_SINE) != 0) {
     SDL_HapticEffect e = periodicEffect(0);
     periodic_ = SDL_HapticNewEffect(haptic_, &e);
@@ -50,6 +66,7 @@ SdlHapticOutput::~SdlHapticOutput() {
   stop();
   if (haptic_ == nullptr) return;
   if (constant_ >= 0) SDL_HapticDestroyEffect(haptic_, constant_);
+  if (spring_ >= 0) SDL_HapticDestroyEffect(haptic_, spring_);
   if (periodic_ >= 0) SDL_HapticDestroyEffect(haptic_, periodic_);
 }
 
@@ -58,6 +75,7 @@ void SdlHapticOutput::apply(const FeedbackForces& forces) {
   if (!running_) {
     if ((SDL_HapticQuery(haptic_) & SDL_HAPTIC_AUTOCENTER) != 0) SDL_HapticSetAutocenter(haptic_, 0);
     if (constant_ >= 0) SDL_HapticRunEffect(haptic_, constant_, SDL_HAPTIC_INFINITY);
+    if (spring_ >= 0) SDL_HapticRunEffect(haptic_, spring_, SDL_HAPTIC_INFINITY);
     if (periodic_ >= 0) SDL_HapticRunEffect(haptic_, periodic_, SDL_HAPTIC_INFINITY);
     running_ = true;
   }

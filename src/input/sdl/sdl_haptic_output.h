@@ -1,7 +1,7 @@
 #pragma once
 // Force feedback on an SDL haptic device (a wheel): a constant effect carries the steering
-// force, a spring effect a light centring while the car stands, a periodic (sine) effect the
-// rumble. The device's own autocentre is switched off while driving, as it would fight the
+// force, a light spring keeps the wheel from flopping where the model's force is near zero (the
+// car standing, the fronts in the air), a periodic (sine) effect the rumble. The device's own autocentre is switched off while driving, as it would fight the
 // model's aligning torque, and put back by stop().
 
 #include <SDL.h>
@@ -25,7 +25,7 @@ class SdlHapticOutput final : public FeedbackOutput {
 
  private:
   SDL_Haptic* haptic_;
-  int constant_ = -1, periodic_ = -1;
+  int constant_ = -1, spring_ = -1, periodic_ = -1;
   bool running_ = false;
 };
 
