@@ -42,7 +42,7 @@ redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progr
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp)
-redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp)
+redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)
 add_dependencies(app_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
 # the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
@@ -61,3 +61,18 @@ if(VALGRIND AND NOT REDLINE_SANITIZE)
     set_tests_properties(valgrind.BrakeTestReadsNoUninitialisedMemory.${model} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# Controls and force feedback: mapping, rebinding, the feedback model and the 3-axis device
+# through a double (tests/input). The race-run check of the feedback signal is in app_tests.
+redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.cpp
+  input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
+  input/rebind_test.cpp input/control_mapper_test.cpp input/feedback/feedback_model_test.cpp
+  input/feedback/haptic3_device_test.cpp)
+# The player's settings file: round trip, corrupt-file recovery, bad values.
+redline_test(settings_tests app/settings/settings_file_test.cpp)
+# The SDL controller layer with no device connected (headless).
+redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp)
+target_link_libraries(input_sdl_tests PRIVATE redline_input_sdl)
+# The car's sound: the synth's spectrum, and the SDL output on SDL's dummy audio driver.
+redline_test(audio_tests audio/sound_synth_test.cpp audio/sdl_audio_output_test.cpp)
+target_link_libraries(audio_tests PRIVATE redline_audio_sdl)

@@ -1,0 +1,37 @@
+#pragma once
+// The player's settings (settings.toml, settings_file.h): display, controls, force feedback,
+// audio, units and the driver's name. Settings only: what the player chose, never game state.
+
+#include <string>
+#include <vector>
+
+#include "audio/sound_synth.h"
+#include "input/control_mapper.h"
+#include "input/feedback/feedback_settings.h"
+
+namespace redline {
+
+struct DisplaySettings {
+  int width_px = 1280;
+  int height_px = 720;
+  bool fullscreen = false;
+  bool vsync = true;
+  int frame_cap_hz = 0;  ///< 0: no cap beyond vsync.
+};
+
+/// Bindings, axis shaping and keyboard ramps: exactly what the control mapper runs on.
+using ControlSettings = ControlMapperSettings;
+
+
+enum class SpeedUnits { Kmh, Mph };
+
+struct Settings {
+  DisplaySettings display;
+  ControlSettings controls;
+  FeedbackSettings feedback;  ///< The gain and strengths are the player's; the rest are the model's.
+  SoundSettings audio;        ///< The volumes are the player's; the rest are the synth's.
+  SpeedUnits units = SpeedUnits::Kmh;
+  std::string driver_name = "Player";
+};
+
+}  // namespace redline

@@ -1,0 +1,23 @@
+# input: controls mapping, rebinding and force feedback. Depends on core and sim only; pure
+# logic here, tested headless. (SDL device backends live in redline_input_sdl below.)
+add_library(redline_input STATIC
+  axis_curve.cpp
+  pedal_calibration.cpp
+  keyboard_ramp.cpp
+  input_combiner.cpp
+  binding.cpp
+  rebind.cpp
+  control_mapper.cpp
+  feedback/feedback_model.cpp
+  feedback/haptic3_device.cpp
+)
+target_link_libraries(redline_input PUBLIC redline_sim)
+redline_warnings(redline_input)
+
+# The SDL2 backends: haptic wheels and pad rumble (libsdl2-dev). No window: the game client
+# initialises SDL_INIT_GAMECONTROLLER | SDL_INIT_HAPTIC and hands the opened devices in. Not
+# linked by the headless CLI, which needs no devices.
+add_library(redline_input_sdl STATIC sdl/sdl_haptic_output.cpp sdl/sdl_rumble_output.cpp
+  sdl/sdl_controllers.cpp)
+target_link_libraries(redline_input_sdl PUBLIC redline_input SDL2::SDL2)
+redline_warnings(redline_input_sdl)
