@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(redline VERSION 0.1.0 LANGUAGES CXX)
 
 # Redline: a racing game and driving simulator on Bullet Physics.
-# Layers, one way only (see docs/DESIGN.md): core <- sim <- assets <- app.
+# Layers, one way only (see docs/DESIGN.md): core <- sim <- assets <- render <- ui <- app.
 # Each layer is its own library linked PRIVATE where it can be, so an include
 # that crosses the wrong way does not compile.
 
@@ -35,6 +35,8 @@ set(REDLINE_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding ca
 add_subdirectory(src/core)
 add_subdirectory(src/sim)
 add_subdirectory(src/assets)
+add_subdirectory(src/render)
+add_subdirectory(src/ui)
 add_subdirectory(src/app)
 
 if(REDLINE_TESTS)

@@ -8,3 +8,15 @@ find_package(CLI11 REQUIRED)             # libcli11-dev
 find_package(nlohmann_json REQUIRED)     # nlohmann-json3-dev
 find_package(assimp REQUIRED)           # libassimp-dev: Collada, OBJ, 3DS, glTF meshes
 find_package(SQLite3 REQUIRED)           # libsqlite3-dev: lap records (CMake's own FindSQLite3)
+
+# The game client (render, ui, app's window). All Debian 12 packages.
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)      # libsdl2-dev: window, GL context, events
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)    # libepoxy-dev: OpenGL 3.3 core entry points
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)    # libimgui-dev 1.86: static libimgui.a
+find_package(meshoptimizer REQUIRED)                       # libmeshoptimizer-dev: LOD (meshopt_simplify)
+# libstb-dev: stb_image_write for PNG screenshots; header only as far as we use it.
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+# Debian ships ImGui's platform and renderer backends as sources under the package's examples;
+# we compile the two we use (SDL2 + OpenGL3) into their own library.
+find_path(IMGUI_BACKENDS_DIR imgui_impl_sdl.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/imgui/backends REQUIRED NO_DEFAULT_PATH)

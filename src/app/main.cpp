@@ -9,6 +9,7 @@
 #include "app/drive_command.h"
 #include "app/leaderboard_command.h"
 #include "app/play_command.h"
+#include "app/render_command.h"
 #include "app/replay_command.h"
 #include "app/test_command.h"
 #include "app/track_command.h"
@@ -73,6 +74,21 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--fps-cap", play.fps_cap, "30|60|0 (uncapped)")
       ->check(CLI::IsMember({0, 30, 60}));
 
+  RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Draw frames offscreen; write a PNG and frame times");
+  render_cmd->add_option("--out", render.out, "PNG file to write the last frame to")->required();
+  render_cmd->add_option("--frames", render.frames, "Frames to draw and time")->check(CLI::Range(1, 100000));
+  render_cmd->add_option("--width", render.width, "Width (pixels)")->check(CLI::Range(16, 7680));
+  render_cmd->add_option("--height", render.height, "Height (pixels)")->check(CLI::Range(16, 4320));
+  render_cmd->add_option("--camera", render.camera, "chase|inside|bumper")
+      ->check(CLI::IsMember({"chase", "inside", "bumper"}));
+  render_cmd->add_flag("--naive", render.naive, "Draw everything at full detail, no culling");
+  bool no_hud = false;
+  render_cmd->add_flag("--no-hud", no_hud, "Draw the scene without the HUD");
+  bool no_shadows = false, no_msaa = false;
+  render_cmd->add_flag("--no-shadows", no_shadows, "Without the sun's shadow map");
+  render_cmd->add_flag("--no-msaa", no_msaa, "Without multisampling");
+
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");
   test_cmd->add_option("scenario", test_name, "accel|brake|skidpad|topspeed|drift|all")
@@ -133,6 +149,12 @@ int main(int argc, char** argv) {
     if (test_cmd->parsed()) return runTestCommand(test_name, common);
     if (bench_cmd->parsed()) return runBenchCommand(bench, common);
     if (drive_cmd->parsed()) return runDriveCommand(drive, common);
+    if (render_cmd->parsed()) {
+      render.hud = !no_hud;
+      render.shadows = !no_shadows;
+      render.msaa = !no_msaa;
+      return runRenderCommand(render, common);
+    }
     if (replay_cmd->parsed()) {
       // A replay races what it was recorded with; a --car here would silently be ignored.
       for (const char* flag : {"--car", "--track", "--model"}) {

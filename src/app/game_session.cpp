@@ -1,0 +1,74 @@
+#include "app/game_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/ai/speed_profile.h"
+
+namespace redline {
+
+namespace {
+constexpr double kRollingStartMaxMps = 30;  // As the headless races roll off the grid.
+}
+
+GameSession::GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling)
+    : track_(&track), settings_(car) {
+  addTrackToWorld(sim_.world(), track);
+  const AiSettings ai;
+  line_ = computeRacingLine(track.centerline, ai.edge_margin_m);
+  fillSpeedProfile(line_, carLimits(car, model, ai.grip_margin));
+  const Pose pose = track.gridPose(0);
+  sim_.addVehicle(model, car, pose);
+  if (rolling) {
+    const int at = track.centerline.nearest(pose.ground);
+    sim_.vehicle(0).setForwardSpeed(std::min(kRollingStartMaxMps, 0.8 * line_.speed_mps[static_cast<std::size_t>(at)]));
+  }
+  ProgressSettings ps;
+  ps.sectors = track.sectors;
+  ps.flying_start = rolling;
+  progress_ = std::make_unique<TrackProgress>(track.centerline, ps, current().position, 0.0);
+  ai_ = std::make_unique<AiDriver>(track.centerline, line_, car, ai);
+  previous_ = current();
+}
+
+void GameSession::tick(const DriverInput* player) {
+  previous_ = current();
+  const double dt = sim_.clock().dt();
+  const DriverInput input =
+      player != nullptr ? *player : ai_->drive(current(), progress_->index(), progress_->lapDistanceM(), {}, dt);
+  sim_.step(input);
+  const VehicleState& s = current();
+  progress_->update(s.position, s.velocity, sim_.clock().seconds(), dt);
+}
+
+void GameSession::applySettings(const CarSettings& settings) {
+  settings_ = settings;
+  sim_.queueSettings(0, settings);
+}
+
+void GameSession::resetCar() {
+  const CenterlinePoint& p = track_->centerline[progress_->index()];
+  sim_.vehicle(0).resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
+  ai_->rejoin();
+  previous_ = current();
+}
+
+HudData GameSession::hud(double fps) const {
+  const VehicleState& s = current();
+  HudData h;
+  h.distance_m = progress_->distanceTravelledM();
+  h.lap_distance_m = progress_->lapDistanceM();
+  h.lap_length_m = track_->centerline.length();
+  h.lap = progress_->lapsCompleted() + 1;
+  h.speed_kmh = std::abs(s.forward_speed_mps) * 3.6;
+  h.best_lap_s = progress_->bestLapS();
+  h.lap_time_s = progress_->currentLapTimeS(sim_.clock().seconds());
+  h.rpm = s.engine_rpm;
+  h.redline_rpm = settings_.engine.limiter_rpm;
+  h.gear = s.gear;
+  h.fps = fps;
+  h.wrong_way = progress_->wrongWay();
+  return h;
+}
+
+}  // namespace redline

@@ -1,0 +1,24 @@
+#pragma once
+// `redline render`: frames of the default scene (the car at speed on the track, AI driving)
+// drawn offscreen, the last one written as a PNG, with the frame-time figures of shared/CLI.md.
+
+#include <string>
+
+#include "app/common_options.h"
+
+namespace redline {
+
+struct RenderOptions {
+  std::string out;            ///< --out F.png
+  int frames = 120;           ///< --frames N
+  int width = 1280, height = 720;
+  std::string camera = "chase";
+  bool naive = false;         ///< --naive: no culling, no level of detail.
+  bool hud = true;            ///< --no-hud draws the scene alone.
+  bool shadows = true;        ///< --no-shadows
+  bool msaa = true;           ///< --no-msaa
+};
+
+int runRenderCommand(const RenderOptions& render, const CommonOptions& options);
+
+}  // namespace redline

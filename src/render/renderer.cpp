@@ -1,0 +1,411 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/gl_program.h"
+
+namespace redline {
+
+namespace {
+
+// Cheap on a software rasteriser: one shadow tap (hardware 2×2 compare), flat shading from the
+// screen-space derivatives of the world position, sky-coloured exponential fog.
+constexpr const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_colour;
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+uniform mat4 u_light;
+out vec3 v_world;
+out vec3 v_colour;
+out vec3 v_light;
+void main() {
+  vec4 w = u_model * vec4(a_position, 1.0);
+  v_world = w.xyz;
+  v_colour = a_colour.rgb;
+  v_light = (u_light * w).xyz;
+  gl_Position = u_view_projection * w;
+}
+)";
+
+constexpr const char* kFragment = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_colour;
+in vec3 v_light;
+uniform vec3 u_eye;
+uniform vec3 u_sun;
+uniform vec3 u_sky;
+uniform sampler2DShadow u_shadow;
+uniform float u_shadows;
+uniform float u_fog_density;
+uniform float u_alpha;
+out vec4 o_colour;
+void main() {
+  vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
+  vec3 to_eye = u_eye - v_world;
+  if (dot(n, to_eye) < 0.0) n = -n;
+  float lit = 1.0;
+  if (u_shadows > 0.5 && all(greaterThan(v_light, vec3(0.0))) && all(lessThan(v_light, vec3(1.0))))
+    lit = texture(u_shadow, v_light);
+  float sun = max(dot(n, u_sun), 0.0) * lit;
+  vec3 c = v_colour * (0.36 + 0.14 * n.z + 0.8 * sun);
+  if (u_alpha < 1.0) {
+    // Glass: the sky reflected more at grazing angles (Schlick's (1 − cos θ)^5, softened).
+    float f = pow(1.0 - abs(dot(n, normalize(to_eye))), 3.0);
+    c = mix(c, u_sky, 0.25 + 0.5 * f);
+  }
+  float fog = 1.0 - exp(-u_fog_density * length(to_eye));
+  o_colour = vec4(mix(c, u_sky, fog), u_alpha);
+}
+)";
+
+constexpr const char* kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+void main() { gl_Position = u_view_projection * u_model * vec4(a_position, 1.0); }
+)";
+
+constexpr const char* kShadowFragment = R"(#version 330 core
+void main() {}
+)";
+
+constexpr Vec3f kSky{0.62f, 0.75f, 0.90f};
+// Towards the sun: high in the south-west sky, so shadows fall short and to one side.
+const Vec3f kSun = normalize(Vec3f{0.35f, -0.45f, 0.82f});
+constexpr float kFogDensity = 0.0011f;  // 1/m: half the colour gone at ln 2 / 0.0011 ≈ 630 m.
+
+std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+void setAttributes() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(SceneVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SceneVertex),
+                        reinterpret_cast<const void*>(offsetof(SceneVertex, r)));
+}
+
+Vec3f toF(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
+
+float distanceToBox(Vec3f p, const Aabb& b) {
+  const float dx = std::max({b.low.x - p.x, 0.0f, p.x - b.high.x});
+  const float dy = std::max({b.low.y - p.y, 0.0f, p.y - b.high.y});
+  const float dz = std::max({b.low.z - p.z, 0.0f, p.z - b.high.z});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+}  // namespace
+
+Renderer::Renderer(const Track& track, const CarSettings& car) {
+  scene_ = buildChunkedMesh(track.visual, ChunkSettings{});
+  glGenVertexArrays(1, &scene_vao_);
+  glBindVertexArray(scene_vao_);
+  glGenBuffers(1, &scene_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(SceneVertex)),
+               scene_.vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &scene_ibo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, scene_ibo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.indices.size() * sizeof(std::uint32_t)),
+               scene_.indices.data(), GL_STATIC_DRAW);
+  setAttributes();
+  glBindVertexArray(0);
+
+  program_ = linkProgram(kVertex, kFragment);
+  shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
+  setCar(car);
+}
+
+Renderer::~Renderer() {
+  release(body_);
+  release(dash_);
+  release(wheel_);
+  release(glass_);
+  glDeleteVertexArrays(1, &scene_vao_);
+  glDeleteBuffers(1, &scene_vbo_);
+  glDeleteBuffers(1, &scene_ibo_);
+  glDeleteProgram(program_);
+  glDeleteProgram(shadow_program_);
+  glDeleteFramebuffers(1, &shadow_fbo_);
+  glDeleteTextures(1, &shadow_tex_);
+  glDeleteFramebuffers(1, &msaa_fbo_);
+  glDeleteRenderbuffers(1, &msaa_colour_);
+  glDeleteRenderbuffers(1, &msaa_depth_);
+}
+
+void Renderer::setCar(const CarSettings& car) {
+  car_ = car;
+  car_meshes_ = buildCarMeshes(car);
+  release(body_);
+  release(dash_);
+  release(wheel_);
+  release(glass_);
+  body_ = upload(car_meshes_.body);
+  dash_ = upload(car_meshes_.dash);
+  wheel_ = upload(car_meshes_.wheel);
+  glass_ = upload(car_meshes_.glass);
+}
+
+Renderer::Mesh Renderer::upload(const TriangleMesh& mesh) {
+  std::vector<SceneVertex> vertices;
+  vertices.reserve(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& c = mesh.colours[i];
+    const Vec3f p = toF(mesh.vertices[i]);
+    vertices.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255});
+  }
+  std::vector<std::uint32_t> indices;
+  for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  Mesh m;
+  glGenVertexArrays(1, &m.vao);
+  glBindVertexArray(m.vao);
+  glGenBuffers(1, &m.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(SceneVertex)),
+               vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &m.ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
+  // Dynamic: the glass's order is rewritten every frame, back to front.
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+               indices.data(), GL_DYNAMIC_DRAW);
+  setAttributes();
+  glBindVertexArray(0);
+  m.count = static_cast<GLsizei>(indices.size());
+  return m;
+}
+
+void Renderer::release(Mesh& m) {
+  if (m.vao == 0) return;
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteBuffers(1, &m.ibo);
+  m = Mesh{};
+}
+
+std::size_t Renderer::sceneTriangles() const {
+  return scene_.triangles + car_meshes_.body.triangleCount() + car_meshes_.glass.triangleCount() +
+         4 * car_meshes_.wheel.triangleCount();
+}
+
+void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
+  if (shadow_px_ != s.shadow_map_px) {
+    if (shadow_fbo_ == 0) glGenFramebuffers(1, &shadow_fbo_);
+    if (shadow_tex_ == 0) glGenTextures(1, &shadow_tex_);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, s.shadow_map_px, s.shadow_map_px, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    // Linear filtering on a compare texture gives a 2×2 percentage-closer filter in one tap.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    shadow_px_ = s.shadow_map_px;
+  }
+  const int samples = s.msaa ? s.msaa_samples : 0;
+  if (samples > 0 && (target_w_ != width || target_h_ != height || target_samples_ != samples)) {
+    if (msaa_fbo_ == 0) glGenFramebuffers(1, &msaa_fbo_);
+    if (msaa_colour_ == 0) glGenRenderbuffers(1, &msaa_colour_);
+    if (msaa_depth_ == 0) glGenRenderbuffers(1, &msaa_depth_);
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    const int n = std::min(samples, static_cast<int>(max_samples));
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    target_w_ = width, target_h_ = height, target_samples_ = samples;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, bool lod,
+                               GLint model_location) {
+  // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
+  // matters as much as the triangles.
+  static thread_local std::vector<GLsizei> counts;
+  static thread_local std::vector<const void*> offsets;
+  counts.clear();
+  offsets.clear();
+  FrameStats stats;
+  const ChunkSettings defaults;
+  for (const Chunk& c : scene_.chunks) {
+    if (cull != nullptr && !cull->intersects(c.box)) continue;
+    const bool coarse = lod && distanceToBox(eye, c.box) > static_cast<float>(defaults.lod_distance_m);
+    const std::uint32_t first = coarse ? c.lod_first_index : c.first_index;
+    const std::uint32_t count = coarse ? c.lod_index_count : c.index_count;
+    if (count == 0) continue;
+    counts.push_back(static_cast<GLsizei>(count));
+    offsets.push_back(reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)));
+    stats.triangles_drawn += count / 3;
+  }
+  (void)view_projection;
+  const Mat4 identity;
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, identity.m.data());
+  glBindVertexArray(scene_vao_);
+  if (!counts.empty()) {
+    glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                        static_cast<GLsizei>(counts.size()));
+    stats.draw_calls = 1;
+  }
+  return stats;
+}
+
+void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats) {
+  if (mode == CameraMode::Bumper) return;  // The bumper camera sits in front of the car.
+  const Mat4 body = rigid(car.orientation, toF(car.position));
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
+  glBindVertexArray(body_.vao);
+  glDrawElements(GL_TRIANGLES, body_.count, GL_UNSIGNED_INT, nullptr);
+  stats.triangles_drawn += static_cast<std::size_t>(body_.count / 3);
+  ++stats.draw_calls;
+  if (mode == CameraMode::Inside) {
+    glBindVertexArray(dash_.vao);
+    glDrawElements(GL_TRIANGLES, dash_.count, GL_UNSIGNED_INT, nullptr);
+    stats.triangles_drawn += static_cast<std::size_t>(dash_.count / 3);
+    ++stats.draw_calls;
+    return;  // From the driver's seat the wheels are out of sight.
+  }
+  glBindVertexArray(wheel_.vao);
+  for (std::size_t w = 0; w < 4; ++w) {
+    const WheelState& ws = car.wheels[w];
+    const bool left = w % 2 == 0;  // FL, FR, RL, RR: the rim face looks outwards.
+    const double front_width = car_.front_wheel.tire_width_m, rear_width = car_.rear_wheel.tire_width_m;
+    const auto width = static_cast<float>(w < 2 ? front_width : rear_width);
+    const auto r = static_cast<float>(ws.visual_radius_m);
+    // Steer positive to the right is a turn clockwise seen from above (−z); the wheel rolls
+    // forward (+y) with its top moving forward: a negative turn about the car's x axis.
+    const Mat4 model = rigid(car.orientation, toF(ws.visual_centre)) *
+                       rotationZ(static_cast<float>(-ws.steer_rad)) *
+                       rotationX(static_cast<float>(-ws.spin_rad)) *
+                       scaling({left ? -width : width, r, r});
+    glUniformMatrix4fv(model_location, 1, GL_FALSE, model.m.data());
+    glDrawElements(GL_TRIANGLES, wheel_.count, GL_UNSIGNED_INT, nullptr);
+    stats.triangles_drawn += static_cast<std::size_t>(wheel_.count / 3);
+    ++stats.draw_calls;
+  }
+}
+
+void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats) {
+  // Back to front by each triangle's centroid distance from the eye, so that overlapping panes
+  // (windshield over the far side window) blend in the right order.
+  const Mat4 body = rigid(car.orientation, toF(car.position));
+  const TriangleMesh& g = car_meshes_.glass;
+  std::vector<std::pair<float, std::size_t>> order;
+  order.reserve(g.triangles.size());
+  for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+    Vec3f c{};
+    for (std::uint32_t v : g.triangles[t]) c = c + toF(g.vertices[v]);
+    const Vec3f d = transformPoint(body, c * (1.0f / 3.0f)) - eye;
+    order.emplace_back(dot(d, d), t);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  glass_order_.clear();
+  for (const auto& [d, t] : order) glass_order_.insert(glass_order_.end(), g.triangles[t].begin(), g.triangles[t].end());
+  glBindVertexArray(glass_.vao);
+  glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(glass_order_.size() * sizeof(std::uint32_t)),
+                  glass_order_.data());
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
+  glDrawElements(GL_TRIANGLES, glass_.count, GL_UNSIGNED_INT, nullptr);
+  stats.triangles_drawn += static_cast<std::size_t>(glass_.count / 3);
+  ++stats.draw_calls;
+}
+
+FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int width,
+                          int height) {
+  ensureTargets(width, height, s);
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+  const CameraView cam = cameraView(mode, car, car_, aspect);
+  const Mat4 view_projection = cam.projection * cam.view;
+  const Frustum frustum(view_projection);
+  FrameStats stats;
+
+  // Shadow map: a square of the ground ahead of the car seen from the sun. The centre is snapped
+  // to whole texels in the sun's view so that the shadows' edges do not crawl as the car moves.
+  const Mat4 sun_view = lookAt(kSun * 400.0f, {0, 0, 0}, {0, 1, 0});
+  const double h = headingRad(car);
+  const Vec3f ahead{static_cast<float>(std::sin(h)), static_cast<float>(std::cos(h)), 0};
+  Vec3f centre = transformPoint(sun_view, toF(car.position) + ahead * (0.6f * s.shadow_half_size_m));
+  const float texel = 2.0f * s.shadow_half_size_m / static_cast<float>(s.shadow_map_px);
+  centre.x = std::round(centre.x / texel) * texel;
+  centre.y = std::round(centre.y / texel) * texel;
+  const float hs = s.shadow_half_size_m;
+  const Mat4 sun_projection =
+      orthographic(centre.x - hs, centre.x + hs, centre.y - hs, centre.y + hs, -centre.z - 300.0f, -centre.z + 300.0f);
+  const Mat4 sun_vp = sun_projection * sun_view;
+  if (s.shadows) {
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glViewport(0, 0, s.shadow_map_px, s.shadow_map_px);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    glUseProgram(shadow_program_);
+    const GLint model = glGetUniformLocation(shadow_program_, "u_model");
+    glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, sun_vp.m.data());
+    const Frustum sun_box(sun_vp);
+    const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye, !s.naive, model);
+    stats.triangles_drawn += sh.triangles_drawn;
+    stats.draw_calls += sh.draw_calls;
+    drawCar(car, mode == CameraMode::Bumper ? CameraMode::Chase : mode, model, stats);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa ? msaa_fbo_ : 0);
+  glViewport(0, 0, width, height);
+  glClearColor(kSky.x, kSky.y, kSky.z, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(program_);
+  const GLint model = glGetUniformLocation(program_, "u_model");
+  glUniformMatrix4fv(glGetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE, view_projection.m.data());
+  // World to shadow-map texture space: the sun's clip space, −1..1 mapped to 0..1.
+  const Mat4 light = translation({0.5f, 0.5f, 0.5f}) * scaling({0.5f, 0.5f, 0.5f}) * sun_vp;
+  glUniformMatrix4fv(glGetUniformLocation(program_, "u_light"), 1, GL_FALSE, light.m.data());
+  glUniform3f(glGetUniformLocation(program_, "u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
+  glUniform3f(glGetUniformLocation(program_, "u_sun"), kSun.x, kSun.y, kSun.z);
+  glUniform3f(glGetUniformLocation(program_, "u_sky"), kSky.x, kSky.y, kSky.z);
+  glUniform1f(glGetUniformLocation(program_, "u_shadows"), s.shadows ? 1.0f : 0.0f);
+  glUniform1f(glGetUniformLocation(program_, "u_fog_density"), s.fog ? kFogDensity : 0.0f);
+  glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
+  glUniform1i(glGetUniformLocation(program_, "u_shadow"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+
+  const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye, !s.naive, model);
+  stats.triangles_drawn += sc.triangles_drawn;
+  stats.draw_calls += sc.draw_calls;
+  drawCar(car, mode, model, stats);
+
+  if (mode != CameraMode::Bumper) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1f(glGetUniformLocation(program_, "u_alpha"), mode == CameraMode::Inside ? 0.18f : 0.55f);
+    drawGlass(car, cam.eye, model, stats);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  if (s.msaa) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return stats;
+}
+
+}  // namespace redline

@@ -1,0 +1,67 @@
+#pragma once
+// Draws one frame of the world from a read-only car snapshot; never steps the sim. Passes:
+//   1. shadow: depth from the sun into a square map centred ahead of the car (casters culled
+//      against the sun's box);
+//   2. opaque: the static chunks in the view frustum (far ones at the coarse level), the car
+//      body, the dash (inside camera) and the four wheels, into a 4× MSAA target;
+//   3. glass: the car's glass triangles sorted back to front, blended, depth writes off;
+//   4. resolve: the MSAA target blitted to the window's framebuffer, where the HUD draws next.
+// Needs a current OpenGL 3.3 core context for its whole life.
+
+#include <epoxy/gl.h>
+
+#include <vector>
+
+#include "assets/car_mesh.h"
+#include "render/camera.h"
+#include "render/chunked_mesh.h"
+#include "render/render_settings.h"
+#include "sim/track/track.h"
+
+namespace redline {
+
+class Renderer {
+ public:
+  Renderer(const Track& track, const CarSettings& car);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Replaces the car's meshes (the tuning panel's car dropdown).
+  void setCar(const CarSettings& car);
+
+  /// Draws into the default framebuffer, `width`×`height` pixels.
+  FrameStats draw(const VehicleState& car, CameraMode mode, const RenderSettings& settings,
+                  int width, int height);
+
+  /// Triangles in the whole scene at full detail: static geometry plus one car.
+  [[nodiscard]] std::size_t sceneTriangles() const;
+
+ private:
+  struct Mesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei count = 0;
+  };
+  Mesh upload(const TriangleMesh& mesh);
+  void release(Mesh& mesh);
+  void ensureTargets(int width, int height, const RenderSettings& settings);
+  FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, bool lod,
+                       GLint model_location);
+  void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
+  void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
+
+  CarSettings car_;
+  CarMeshes car_meshes_;
+  ChunkedMesh scene_;
+  GLuint scene_vao_ = 0, scene_vbo_ = 0, scene_ibo_ = 0;
+  Mesh body_, dash_, wheel_, glass_;
+  std::vector<std::uint32_t> glass_order_;
+  GLuint program_ = 0, shadow_program_ = 0;
+  GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
+  int shadow_px_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
+  int target_w_ = 0, target_h_ = 0, target_samples_ = 0;
+  bool naive_ = false;
+};
+
+}  // namespace redline
