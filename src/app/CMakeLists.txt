@@ -2,7 +2,8 @@
 add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cpp
   bench_command.cpp play_command.cpp drive_command.cpp track_command.cpp race_json.cpp
   lap_recorder.cpp records_path.cpp replay_command.cpp leaderboard_command.cpp
-  gl_window.cpp game_session.cpp screenshot.cpp render_command.cpp)
+  gl_window.cpp game_session.cpp screenshot.cpp render_command.cpp keyboard_driver.cpp
+  game_window.cpp)
 target_link_libraries(redline_app PUBLIC redline_ui nlohmann_json::nlohmann_json)
 target_include_directories(redline_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 redline_warnings(redline_app)

@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   play_cmd->add_flag("--fullscreen", play.fullscreen, "Start fullscreen");
   play_cmd->add_option("--fps-cap", play.fps_cap, "30|60|0 (uncapped)")
       ->check(CLI::IsMember({0, 30, 60}));
+  play_cmd->add_option("--frames", play.max_frames, "Quit after N frames (start-up timing)")
+      ->check(CLI::Range(1, 100000000));
 
   RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "Draw frames offscreen; write a PNG and frame times");
@@ -85,9 +87,9 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--naive", render.naive, "Draw everything at full detail, no culling");
   bool no_hud = false;
   render_cmd->add_flag("--no-hud", no_hud, "Draw the scene without the HUD");
-  bool no_shadows = false, no_msaa = false;
+  bool no_shadows = false, no_aa = false;
   render_cmd->add_flag("--no-shadows", no_shadows, "Without the sun's shadow map");
-  render_cmd->add_flag("--no-msaa", no_msaa, "Without multisampling");
+  render_cmd->add_flag("--no-aa", no_aa, "Without edge antialiasing");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");
@@ -152,7 +154,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) {
       render.hud = !no_hud;
       render.shadows = !no_shadows;
-      render.msaa = !no_msaa;
+      render.antialias = !no_aa;
       return runRenderCommand(render, common);
     }
     if (replay_cmd->parsed()) {

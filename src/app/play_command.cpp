@@ -3,14 +3,22 @@
 #include <iostream>
 
 #include "app/drive_command.h"
+#include "app/game_window.h"
 
 namespace redline {
 
-int runPlayCommand(const PlayOptions& /*play*/, const CommonOptions& options) {
+int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
+  GameWindowOptions game;
+  game.camera = play.camera;
+  game.fullscreen = play.fullscreen;
+  game.fps_cap = play.fps_cap;
+  game.max_frames = play.max_frames;
+  std::string why;
+  if (const std::optional<int> code = runGameWindow(game, options, why)) return *code;
   // shared/CLI.md: with no display, say so in one line, run a one-lap headless race with the AI
-  // driver, print its result, exit 1. This build has no game window yet, so that is always so.
-  std::cerr << "redline: no game window in this build (it arrives with the game client); "
-               "racing one headless lap with the AI driver instead\n";
+  // driver, print its result, exit 1.
+  std::cerr << "redline: cannot open the game window (" << why
+            << "); racing one headless lap with the AI driver instead\n";
   DriveOptions one_lap;
   one_lap.laps = 1;
   const int code = runDriveCommand(one_lap, options);

@@ -1,6 +1,6 @@
 #pragma once
-// `redline` / `redline play`: the game window. Until the game client exists this build has no
-// window to open, so it takes the headless fallback of shared/CLI.md: one AI lap.
+// `redline` / `redline play`: the game window; where none can be opened, the headless fallback
+// of shared/CLI.md (one AI lap, exit 1).
 
 #include "app/common_options.h"
 
@@ -10,6 +10,7 @@ struct PlayOptions {
   std::string camera = "chase";
   bool fullscreen = false;
   int fps_cap = 60;
+  int max_frames = 0;  ///< --frames N: quit after N frames (start-up timing, tests).
 };
 
 int runPlayCommand(const PlayOptions& play, const CommonOptions& options);

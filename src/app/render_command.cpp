@@ -77,7 +77,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   RenderSettings settings;
   settings.naive = r.naive;
   settings.shadows = r.shadows;
-  settings.msaa = r.msaa;
+  settings.antialias = r.antialias;
   std::vector<double> frame_ms;
   std::vector<double> triangles;
   std::vector<std::uint8_t> pixels;

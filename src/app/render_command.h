@@ -16,7 +16,7 @@ struct RenderOptions {
   bool naive = false;         ///< --naive: no culling, no level of detail.
   bool hud = true;            ///< --no-hud draws the scene alone.
   bool shadows = true;        ///< --no-shadows
-  bool msaa = true;           ///< --no-msaa
+  bool antialias = true;      ///< --no-aa
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

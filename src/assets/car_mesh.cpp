@@ -86,8 +86,12 @@ CarMeshes buildCarMeshes(const CarSettings& car) {
     const double u = length * i / stations;
     const double y = nose - u;
     const double h = ground + profile(top, u);
-    const double z0 = std::max(arch(y, front_axle, car.front_wheel.rolling_radius_m / 0.98),
-                               arch(y, rear_axle, car.rear_wheel.rolling_radius_m / 0.98));
+    // The bumpers' undersides rise towards the ends (splitter in front, diffuser behind), so the
+    // tires show below them as on the real car.
+    const double ends = std::max(0.0, 1.0 - std::min(u, length - u) / (0.45 * su));
+    const double z0 = std::max({arch(y, front_axle, car.front_wheel.rolling_radius_m / 0.98),
+                                arch(y, rear_axle, car.rear_wheel.rolling_radius_m / 0.98),
+                                ground + c.ground_clearance_m + ends * (u < 1 ? 0.06 : 0.2)});
     sec.push_back({y, z0, std::min(h, ground + belt), half_w * profile(width, u), h, u});
   }
 
@@ -120,7 +124,11 @@ CarMeshes buildCarMeshes(const CarSettings& car) {
     const auto r = ring(sec[end]);
     const Vec3 mid{0, sec[end].y, 0.5 * (sec[end].z0 + sec[end].zt)};
     for (std::size_t k = 0; k < 8; ++k) {
-      quad(out.body, mid, r[k], r[(k + 1) % 8], mid, end == 0 ? kSill : Colour{0.15f, 0.15f, 0.16f});
+      // Floor edges dark (grille, diffuser), upper corners lights, the rest paint.
+      Colour col = kPaint;
+      if (k == 0 || k == 1 || k == 7) col = kSill;
+      if (k == 3 || k == 5) col = end == 0 ? kHeadlight : kTaillight;
+      quad(out.body, mid, r[k], r[(k + 1) % 8], mid, col);
     }
   }
 

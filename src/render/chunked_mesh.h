@@ -12,12 +12,19 @@
 
 namespace redline {
 
-/// One vertex as the GPU reads it: position (m) and RGB colour. No normal: the shader takes the
-/// face normal from the screen-space derivatives of the position (flat shading for free).
+/// One vertex as the GPU reads it: position (m), RGB colour and the face's unit normal in signed
+/// bytes. Every triangle has its own three vertices (flat shading), so that the lighting can be
+/// done per vertex: a software rasteriser's cost is in the fragments, which then only look up
+/// the shadow map.
 struct SceneVertex {
   float x, y, z;
   std::uint8_t r, g, b, a;
+  std::int8_t nx, ny, nz, pad;
 };
+
+/// The triangles of `indices` (into `positions`) as flat-shaded vertices appended to `out`.
+void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::uint32_t>& indices,
+                std::vector<SceneVertex>& out);
 
 struct ChunkSettings {
   double cell_m = 160;          ///< Grid pitch (m); a triangle goes to its centroid's cell.
@@ -30,15 +37,14 @@ struct ChunkSettings {
 
 struct Chunk {
   Aabb box;
-  std::uint32_t first_index = 0;  ///< Full detail: into ChunkedMesh::indices.
-  std::uint32_t index_count = 0;
-  std::uint32_t lod_first_index = 0;  ///< Coarse level.
-  std::uint32_t lod_index_count = 0;
+  std::uint32_t first = 0;  ///< Full detail: first vertex in ChunkedMesh::vertices.
+  std::uint32_t count = 0;
+  std::uint32_t lod_first = 0;  ///< Coarse level.
+  std::uint32_t lod_count = 0;
 };
 
 struct ChunkedMesh {
-  std::vector<SceneVertex> vertices;
-  std::vector<std::uint32_t> indices;
+  std::vector<SceneVertex> vertices;  ///< Three per triangle; each chunk's two levels back to back.
   std::vector<Chunk> chunks;
   std::size_t triangles = 0;  ///< Full detail, all chunks.
 };

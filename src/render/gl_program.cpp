@@ -32,6 +32,7 @@ GLuint linkProgram(const char* vertex_source, const char* fragment_source) {
   glAttachShader(program, fs);
   glBindAttribLocation(program, 0, "a_position");
   glBindAttribLocation(program, 1, "a_colour");
+  glBindAttribLocation(program, 2, "a_normal");
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);

@@ -7,13 +7,15 @@ namespace redline {
 
 struct RenderSettings {
   bool shadows = true;          ///< Sun shadow map near the car.
-  bool msaa = true;             ///< 4× multisampled scene, resolved to the window.
+  /// Edge antialiasing by a post pass (FXAA) over the scene drawn to a texture. Multisampling
+  /// was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from 23 ms to
+  /// 105 ms at 1280×720; the post pass costs a few milliseconds.
+  bool antialias = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
   /// Everything at full detail with no culling (the comparison of `redline render --naive`).
   bool naive = false;
   int shadow_map_px = 1024;     ///< Shadow map side (texels).
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
-  int msaa_samples = 4;
 };
 
 struct FrameStats {

@@ -9,54 +9,54 @@ namespace redline {
 
 namespace {
 
-// Cheap on a software rasteriser: one shadow tap (hardware 2×2 compare), flat shading from the
-// screen-space derivatives of the world position, sky-coloured exponential fog.
+// Cheap on a software rasteriser: the lighting (sun, sky, fog, the glass's reflection) per
+// vertex on flat-shaded triangles; per fragment only one shadow tap (a compare texture with
+// linear filtering: a 2×2 percentage-closer filter in hardware) and a multiply-add.
 constexpr const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
+layout(location = 2) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat4 u_view_projection;
 uniform mat4 u_light;
-out vec3 v_world;
-out vec3 v_colour;
+uniform vec3 u_eye;
+uniform vec3 u_sun;
+uniform vec3 u_sky;
+uniform float u_fog_density;
+uniform float u_alpha;
+out vec3 v_base;
+out vec3 v_sun;
 out vec3 v_light;
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
-  v_world = w.xyz;
-  v_colour = a_colour.rgb;
+  vec3 n = normalize(mat3(u_model) * a_normal);
+  vec3 to_eye = u_eye - w.xyz;
+  if (dot(n, to_eye) < 0.0) n = -n;  // Two-sided: walls and panes are seen from both sides.
+  vec3 ambient = a_colour.rgb * (0.36 + 0.14 * n.z);
+  vec3 sun = a_colour.rgb * (0.8 * max(dot(n, u_sun), 0.0));
+  if (u_alpha < 1.0) {
+    // Glass: the sky reflected more at grazing angles ((1 − cos θ)³, a softened Schlick).
+    float f = pow(1.0 - abs(dot(n, normalize(to_eye))), 3.0);
+    ambient = mix(ambient, u_sky, 0.25 + 0.5 * f);
+  }
+  // Exponential fog: the share of the colour left after d metres is exp(−density·d).
+  float keep = exp(-u_fog_density * length(to_eye));
+  v_base = mix(u_sky, ambient, keep);
+  v_sun = sun * keep;
   v_light = (u_light * w).xyz;
   gl_Position = u_view_projection * w;
 }
 )";
 
 constexpr const char* kFragment = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_colour;
+in vec3 v_base;
+in vec3 v_sun;
 in vec3 v_light;
-uniform vec3 u_eye;
-uniform vec3 u_sun;
-uniform vec3 u_sky;
 uniform sampler2DShadow u_shadow;
-uniform float u_shadows;
-uniform float u_fog_density;
 uniform float u_alpha;
 out vec4 o_colour;
 void main() {
-  vec3 n = normalize(cross(dFdx(v_world), dFdy(v_world)));
-  vec3 to_eye = u_eye - v_world;
-  if (dot(n, to_eye) < 0.0) n = -n;
-  float lit = 1.0;
-  if (u_shadows > 0.5 && all(greaterThan(v_light, vec3(0.0))) && all(lessThan(v_light, vec3(1.0))))
-    lit = texture(u_shadow, v_light);
-  float sun = max(dot(n, u_sun), 0.0) * lit;
-  vec3 c = v_colour * (0.36 + 0.14 * n.z + 0.8 * sun);
-  if (u_alpha < 1.0) {
-    // Glass: the sky reflected more at grazing angles (Schlick's (1 − cos θ)^5, softened).
-    float f = pow(1.0 - abs(dot(n, normalize(to_eye))), 3.0);
-    c = mix(c, u_sky, 0.25 + 0.5 * f);
-  }
-  float fog = 1.0 - exp(-u_fog_density * length(to_eye));
-  o_colour = vec4(mix(c, u_sky, fog), u_alpha);
+  o_colour = vec4(v_base + v_sun * texture(u_shadow, v_light), u_alpha);
 }
 )";
 
@@ -71,10 +71,50 @@ constexpr const char* kShadowFragment = R"(#version 330 core
 void main() {}
 )";
 
+// FXAA after Lottes (2009), the reduced version: where the 2×2 neighbourhood's luma spread is
+// small the pixel is kept; otherwise it is blended along the edge, found from the luma gradient,
+// with two or four taps, keeping the wider blend only when it stays inside the local luma range.
+constexpr const char* kFxaaVertex = R"(#version 330 core
+out vec2 v_uv;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  v_uv = p;
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kFxaaFragment = R"(#version 330 core
+in vec2 v_uv;
+uniform sampler2D u_colour;
+uniform vec2 u_texel;
+out vec4 o_colour;
+const vec3 kLuma = vec3(0.299, 0.587, 0.114);
+void main() {
+  vec3 m = texture(u_colour, v_uv).rgb;
+  float nw = dot(textureOffset(u_colour, v_uv, ivec2(-1, 1)).rgb, kLuma);
+  float ne = dot(textureOffset(u_colour, v_uv, ivec2(1, 1)).rgb, kLuma);
+  float sw = dot(textureOffset(u_colour, v_uv, ivec2(-1, -1)).rgb, kLuma);
+  float se = dot(textureOffset(u_colour, v_uv, ivec2(1, -1)).rgb, kLuma);
+  float lm = dot(m, kLuma);
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
+  if (hi - lo < max(0.04, hi * 0.125)) { o_colour = vec4(m, 1.0); return; }
+  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
+  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -8.0, 8.0) * u_texel;
+  vec3 a = 0.5 * (texture(u_colour, v_uv - dir / 6.0).rgb + texture(u_colour, v_uv + dir / 6.0).rgb);
+  vec3 b = 0.5 * a + 0.25 * (texture(u_colour, v_uv - dir * 0.5).rgb + texture(u_colour, v_uv + dir * 0.5).rgb);
+  float lb = dot(b, kLuma);
+  o_colour = vec4((lb < lo || lb > hi) ? a : b, 1.0);
+}
+)";
+
 constexpr Vec3f kSky{0.62f, 0.75f, 0.90f};
 // Towards the sun: high in the south-west sky, so shadows fall short and to one side.
 const Vec3f kSun = normalize(Vec3f{0.35f, -0.45f, 0.82f});
-constexpr float kFogDensity = 0.0011f;  // 1/m: half the colour gone at ln 2 / 0.0011 ≈ 630 m.
+// 1/m: half the colour gone at ln 2 / 0.0005 ≈ 1.4 km. Per vertex, so kept light: the ground's
+// big triangles would otherwise take the far vertices' haze into the near pixels.
+constexpr float kFogDensity = 0.0005f;
 
 std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
@@ -84,6 +124,9 @@ void setAttributes() {
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SceneVertex),
                         reinterpret_cast<const void*>(offsetof(SceneVertex, r)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_BYTE, GL_TRUE, sizeof(SceneVertex),
+                        reinterpret_cast<const void*>(offsetof(SceneVertex, nx)));
 }
 
 Vec3f toF(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
@@ -105,15 +148,13 @@ Renderer::Renderer(const Track& track, const CarSettings& car) {
   glBindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(SceneVertex)),
                scene_.vertices.data(), GL_STATIC_DRAW);
-  glGenBuffers(1, &scene_ibo_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, scene_ibo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.indices.size() * sizeof(std::uint32_t)),
-               scene_.indices.data(), GL_STATIC_DRAW);
   setAttributes();
   glBindVertexArray(0);
 
   program_ = linkProgram(kVertex, kFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
+  fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
+  glGenVertexArrays(1, &empty_vao_);
   setCar(car);
 }
 
@@ -124,14 +165,15 @@ Renderer::~Renderer() {
   release(glass_);
   glDeleteVertexArrays(1, &scene_vao_);
   glDeleteBuffers(1, &scene_vbo_);
-  glDeleteBuffers(1, &scene_ibo_);
   glDeleteProgram(program_);
   glDeleteProgram(shadow_program_);
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
-  glDeleteFramebuffers(1, &msaa_fbo_);
-  glDeleteRenderbuffers(1, &msaa_colour_);
-  glDeleteRenderbuffers(1, &msaa_depth_);
+  glDeleteProgram(fxaa_program_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteFramebuffers(1, &scene_fbo_);
+  glDeleteTextures(1, &scene_colour_);
+  glDeleteRenderbuffers(1, &scene_depth_);
 }
 
 void Renderer::setCar(const CarSettings& car) {
@@ -148,15 +190,20 @@ void Renderer::setCar(const CarSettings& car) {
 }
 
 Renderer::Mesh Renderer::upload(const TriangleMesh& mesh) {
-  std::vector<SceneVertex> vertices;
-  vertices.reserve(mesh.vertices.size());
+  std::vector<SceneVertex> indexed;
+  indexed.reserve(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& c = mesh.colours[i];
     const Vec3f p = toF(mesh.vertices[i]);
-    vertices.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255});
+    indexed.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0});
   }
-  std::vector<std::uint32_t> indices;
-  for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  std::vector<std::uint32_t> flat_indices;
+  for (const auto& t : mesh.triangles) flat_indices.insert(flat_indices.end(), t.begin(), t.end());
+  std::vector<SceneVertex> vertices;
+  appendFlat(indexed, flat_indices, vertices);
+  // Triangle t is vertices 3t..3t+2; the index list is there to be reordered (the glass).
+  std::vector<std::uint32_t> indices(vertices.size());
+  for (std::uint32_t i = 0; i < indices.size(); ++i) indices[i] = i;
   Mesh m;
   glGenVertexArrays(1, &m.vao);
   glBindVertexArray(m.vao);
@@ -198,8 +245,11 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
     // Linear filtering on a compare texture gives a 2×2 percentage-closer filter in one tap.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Outside the map is lit: the border is the far plane, which every compare passes.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
@@ -208,22 +258,22 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
     glReadBuffer(GL_NONE);
     shadow_px_ = s.shadow_map_px;
   }
-  const int samples = s.msaa ? s.msaa_samples : 0;
-  if (samples > 0 && (target_w_ != width || target_h_ != height || target_samples_ != samples)) {
-    if (msaa_fbo_ == 0) glGenFramebuffers(1, &msaa_fbo_);
-    if (msaa_colour_ == 0) glGenRenderbuffers(1, &msaa_colour_);
-    if (msaa_depth_ == 0) glGenRenderbuffers(1, &msaa_depth_);
-    GLint max_samples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const int n = std::min(samples, static_cast<int>(max_samples));
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-    target_w_ = width, target_h_ = height, target_samples_ = samples;
+  if (s.antialias && (target_w_ != width || target_h_ != height)) {
+    if (scene_fbo_ == 0) glGenFramebuffers(1, &scene_fbo_);
+    if (scene_colour_ == 0) glGenTextures(1, &scene_colour_);
+    if (scene_depth_ == 0) glGenRenderbuffers(1, &scene_depth_);
+    glBindTexture(GL_TEXTURE_2D, scene_colour_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_colour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+    target_w_ = width, target_h_ = height;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -233,19 +283,19 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
   // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
   // matters as much as the triangles.
   static thread_local std::vector<GLsizei> counts;
-  static thread_local std::vector<const void*> offsets;
+  static thread_local std::vector<GLint> firsts;
   counts.clear();
-  offsets.clear();
+  firsts.clear();
   FrameStats stats;
   const ChunkSettings defaults;
   for (const Chunk& c : scene_.chunks) {
     if (cull != nullptr && !cull->intersects(c.box)) continue;
     const bool coarse = lod && distanceToBox(eye, c.box) > static_cast<float>(defaults.lod_distance_m);
-    const std::uint32_t first = coarse ? c.lod_first_index : c.first_index;
-    const std::uint32_t count = coarse ? c.lod_index_count : c.index_count;
+    const std::uint32_t first = coarse ? c.lod_first : c.first;
+    const std::uint32_t count = coarse ? c.lod_count : c.count;
     if (count == 0) continue;
     counts.push_back(static_cast<GLsizei>(count));
-    offsets.push_back(reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)));
+    firsts.push_back(static_cast<GLint>(first));
     stats.triangles_drawn += count / 3;
   }
   (void)view_projection;
@@ -253,8 +303,7 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
   glUniformMatrix4fv(model_location, 1, GL_FALSE, identity.m.data());
   glBindVertexArray(scene_vao_);
   if (!counts.empty()) {
-    glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
-                        static_cast<GLsizei>(counts.size()));
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(counts.size()));
     stats.draw_calls = 1;
   }
   return stats;
@@ -310,7 +359,9 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
   }
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   glass_order_.clear();
-  for (const auto& [d, t] : order) glass_order_.insert(glass_order_.end(), g.triangles[t].begin(), g.triangles[t].end());
+  for (const auto& [d, t] : order) {
+    for (std::uint32_t k = 0; k < 3; ++k) glass_order_.push_back(static_cast<std::uint32_t>(3 * t) + k);
+  }
   glBindVertexArray(glass_.vao);
   glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(glass_order_.size() * sizeof(std::uint32_t)),
                   glass_order_.data());
@@ -360,7 +411,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
-  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa ? msaa_fbo_ : 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
   glViewport(0, 0, width, height);
   glClearColor(kSky.x, kSky.y, kSky.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -375,12 +426,17 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glUniform3f(glGetUniformLocation(program_, "u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
   glUniform3f(glGetUniformLocation(program_, "u_sun"), kSun.x, kSun.y, kSun.z);
   glUniform3f(glGetUniformLocation(program_, "u_sky"), kSky.x, kSky.y, kSky.z);
-  glUniform1f(glGetUniformLocation(program_, "u_shadows"), s.shadows ? 1.0f : 0.0f);
   glUniform1f(glGetUniformLocation(program_, "u_fog_density"), s.fog ? kFogDensity : 0.0f);
   glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
   glUniform1i(glGetUniformLocation(program_, "u_shadow"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  if (!s.shadows) {
+    // No shadow pass: a map cleared to the far plane lights everything.
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
+  }
 
   const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye, !s.naive, model);
   stats.triangles_drawn += sc.triangles_drawn;
@@ -397,10 +453,18 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_BLEND);
   }
 
-  if (s.msaa) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (s.antialias) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(fxaa_program_);
+    glBindTexture(GL_TEXTURE_2D, scene_colour_);
+    glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
+    glUniform2f(glGetUniformLocation(fxaa_program_, "u_texel"), 1.0f / static_cast<float>(width),
+                1.0f / static_cast<float>(height));
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats.draw_calls;
+    glEnable(GL_DEPTH_TEST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);

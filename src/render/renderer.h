@@ -3,9 +3,9 @@
 //   1. shadow: depth from the sun into a square map centred ahead of the car (casters culled
 //      against the sun's box);
 //   2. opaque: the static chunks in the view frustum (far ones at the coarse level), the car
-//      body, the dash (inside camera) and the four wheels, into a 4× MSAA target;
+//      body, the dash (inside camera) and the four wheels, into a colour texture;
 //   3. glass: the car's glass triangles sorted back to front, blended, depth writes off;
-//   4. resolve: the MSAA target blitted to the window's framebuffer, where the HUD draws next.
+//   4. antialias: FXAA from that texture into the window's framebuffer, where the HUD draws next.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
@@ -53,14 +53,15 @@ class Renderer {
   CarSettings car_;
   CarMeshes car_meshes_;
   ChunkedMesh scene_;
-  GLuint scene_vao_ = 0, scene_vbo_ = 0, scene_ibo_ = 0;
+  GLuint scene_vao_ = 0, scene_vbo_ = 0;
   Mesh body_, dash_, wheel_, glass_;
   std::vector<std::uint32_t> glass_order_;
   GLuint program_ = 0, shadow_program_ = 0;
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
   int shadow_px_ = 0;
-  GLuint msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
-  int target_w_ = 0, target_h_ = 0, target_samples_ = 0;
+  GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
+  GLuint fxaa_program_ = 0, empty_vao_ = 0;
+  int target_w_ = 0, target_h_ = 0;
   bool naive_ = false;
 };
 

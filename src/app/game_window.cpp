@@ -1,0 +1,154 @@
+#include "app/game_window.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "app/car_selection.h"
+#include "app/game_session.h"
+#include "app/gl_window.h"
+#include "app/keyboard_driver.h"
+#include "render/interpolate.h"
+#include "render/renderer.h"
+#include "ui/hud.h"
+#include "ui/imgui_layer.h"
+
+namespace redline {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+// A stall (a window drag, a breakpoint) runs at most this much sim time at once, so the
+// catch-up cannot spiral (docs/DESIGN.md, "The loop").
+constexpr double kMaxFrameS = 0.25;
+
+enum class MenuChoice { None, Resume, Restart, Quit };
+
+MenuChoice pauseMenu() {
+  MenuChoice choice = MenuChoice::None;
+  const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({screen.x / 2, screen.y / 2}, ImGuiCond_Always, {0.5f, 0.5f});
+  ImGui::Begin("Paused", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+  if (ImGui::Button("Resume (Esc)", {200, 0})) choice = MenuChoice::Resume;
+  if (ImGui::Button("Restart", {200, 0})) choice = MenuChoice::Restart;
+  if (ImGui::Button("Quit", {200, 0})) choice = MenuChoice::Quit;
+  ImGui::TextUnformatted("C camera, F11 fullscreen, V vsync");
+  ImGui::End();
+  return choice;
+}
+
+}  // namespace
+
+std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
+                                 std::string& why_no_window) {
+  const auto started = Clock::now();
+  const Result<CarSettings> car = loadSelectedCar(options);
+  if (!car) {
+    std::cerr << "redline: " << car.error().message() << '\n';
+    return kExitBadInput;
+  }
+  const Result<VehicleModel> model = selectedModel(options);
+  if (!model) {
+    std::cerr << "redline: " << model.error().message() << '\n';
+    return kExitBadInput;
+  }
+  const Result<Track> track = loadSelectedTrack(options.track);
+  if (!track) {
+    std::cerr << "redline: " << track.error().message() << '\n';
+    return kExitBadInput;
+  }
+  GlWindowSettings ws;
+  ws.fullscreen = game.fullscreen;
+  bool vsync = game.fps_cap == 60;
+  ws.vsync = vsync;
+  const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
+  if (!window) return std::nullopt;
+
+  Renderer renderer(track.value(), car.value());
+  ImGuiLayer imgui(window->window(), window->context());
+  auto session = std::make_unique<GameSession>(track.value(), car.value(), model.value(), false);
+  KeyboardDriver keyboard;
+  CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
+  RenderSettings settings;
+  bool paused = false, quit = false;
+  double accumulator = 0, fps = 0;
+  auto last = Clock::now();
+  long frames = 0;
+  double first_frame_ms = 0;
+
+  while (!quit) {
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+      if (imgui.handle(e)) continue;
+      if (e.type == SDL_QUIT) quit = true;
+      if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
+      switch (e.key.keysym.scancode) {
+        case SDL_SCANCODE_ESCAPE: paused = !paused; break;
+        case SDL_SCANCODE_C: camera = nextCameraMode(camera); break;
+        case SDL_SCANCODE_F11: window->toggleFullscreen(); break;
+        case SDL_SCANCODE_V:
+          vsync = !vsync;
+          SDL_GL_SetSwapInterval(vsync ? 1 : 0);
+          break;
+        case SDL_SCANCODE_Q: case SDL_SCANCODE_Z: keyboard.requestGear(GearRequest::Down); break;
+        case SDL_SCANCODE_E: case SDL_SCANCODE_X: keyboard.requestGear(GearRequest::Up); break;
+        case SDL_SCANCODE_R: keyboard.requestGear(GearRequest::Reverse); break;
+        case SDL_SCANCODE_F: keyboard.requestGear(GearRequest::Forward); break;
+        default: break;
+      }
+    }
+
+    const auto now = Clock::now();
+    const double frame_s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (frame_s > 0) fps = fps == 0 ? 1.0 / frame_s : 0.9 * fps + 0.1 / frame_s;
+    // The game stands still while paused or while the mouse is over a panel.
+    const bool frozen = paused || imgui.mouseOverPanel();
+    if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
+    const Uint8* keys = SDL_GetKeyboardState(nullptr);
+    while (accumulator >= session->tickS()) {
+      const DriverInput input = keyboard.tick(keys, session->tickS());
+      session->tick(&input);
+      accumulator -= session->tickS();
+    }
+
+    int width = 0, height = 0;
+    window->size(width, height);
+    const VehicleState shown = interpolate(session->previous(), session->current(), accumulator / session->tickS());
+    renderer.draw(shown, camera, settings, width, height);
+    imgui.beginFrame();
+    drawHud(session->hud(fps));
+    if (paused) {
+      switch (pauseMenu()) {
+        case MenuChoice::Resume: paused = false; break;
+        case MenuChoice::Restart:
+          session = std::make_unique<GameSession>(track.value(), car.value(), model.value(), false);
+          accumulator = 0;
+          paused = false;
+          break;
+        case MenuChoice::Quit: quit = true; break;
+        case MenuChoice::None: break;
+      }
+    }
+    imgui.endFrame();
+    SDL_GL_SwapWindow(window->window());
+    if (++frames == 1) {
+      first_frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+      std::cerr << "redline: first frame " << first_frame_ms << " ms after start\n";
+    }
+    if (game.max_frames > 0 && frames >= game.max_frames) quit = true;
+    if (game.fps_cap > 0 && !vsync) {
+      // Sleep out the rest of the frame's share of a second.
+      const auto next = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / game.fps_cap));
+      std::this_thread::sleep_until(next);
+    }
+  }
+  if (options.json) std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << "}\n";
+  return kExitOk;
+}
+
+}  // namespace redline

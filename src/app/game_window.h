@@ -1,0 +1,23 @@
+#pragma once
+// The game: a window, the fixed 240 Hz tick driven by the keyboard, frames drawn between the
+// last two ticks, the HUD, and the pause menu. Returns nullopt where no window can be opened
+// (the caller then takes the headless fallback), else the exit code.
+
+#include <optional>
+#include <string>
+
+#include "app/common_options.h"
+
+namespace redline {
+
+struct GameWindowOptions {
+  std::string camera = "chase";
+  bool fullscreen = false;
+  int fps_cap = 60;      ///< 30, 60 or 0 (uncapped).
+  int max_frames = 0;    ///< Quit after this many frames (0: when the player quits).
+};
+
+std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
+                                 std::string& why_no_window);
+
+}  // namespace redline
