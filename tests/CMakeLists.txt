@@ -44,6 +44,11 @@ redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/terrain_city_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp)
 add_dependencies(app_tests redline)
+# The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
+# be made), and a tuning change reaching the sim at the next tick.
+redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp)
+target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+add_dependencies(client_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
 # the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
 # the files the store must refuse.

@@ -1,0 +1,107 @@
+// `redline render` offscreen (SDL_VIDEODRIVER=offscreen, EGL): the frame is not blank and the
+// HUD is drawn over it. Where no display or EGL can be made the render command says so and
+// exits 1; these tests then skip with its reason rather than fail.
+
+#include <gtest/gtest.h>
+#define STB_IMAGE_IMPLEMENTATION  // This test is the one user of stb_image's reader.
+#include <stb_image.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace redline {
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  [[nodiscard]] const unsigned char* at(int x, int y) const {
+    return &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3];
+  }
+};
+
+/// Runs `redline render` into `png`; empty with `why` set when it could not render.
+std::optional<Image> render(const std::string& png, const std::string& flags, std::string& why) {
+  const std::string log = png + ".log";
+  const std::string cmd = "SDL_VIDEODRIVER=offscreen " + std::string(REDLINE_BINARY) + " render --out " + png +
+                          " --frames 3 --width 480 --height 270 " + flags + " > /dev/null 2> " + log;
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::FILE* f = std::fopen(log.c_str(), "r");
+    char line[512] = {};
+    if (f != nullptr) {
+      if (std::fgets(line, sizeof line, f) == nullptr) line[0] = 0;
+      std::fclose(f);
+    }
+    why = line;
+    return std::nullopt;
+  }
+  Image img;
+  int channels = 0;
+  unsigned char* data = stbi_load(png.c_str(), &img.width, &img.height, &channels, 3);
+  if (data == nullptr) {
+    why = "unreadable PNG";
+    return std::nullopt;
+  }
+  img.rgb.assign(data, data + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+std::string tempPng(const char* name) {
+  return (std::filesystem::temp_directory_path() / (std::string("redline_render_test_") + name + ".png")).string();
+}
+
+/// Mean absolute difference of two images over a rectangle (0..255).
+double meanDiff(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  double sum = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      for (int c = 0; c < 3; ++c) sum += std::abs(a.at(x, y)[c] - b.at(x, y)[c]);
+    }
+  }
+  return sum / (3.0 * (x1 - x0) * (y1 - y0));
+}
+
+TEST(RenderOffscreen, FrameIsNotBlankAndHudIsDrawn) {
+  std::string why;
+  const std::optional<Image> with = render(tempPng("hud"), "", why);
+  if (!with && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(with) << why;
+  const std::optional<Image> without = render(tempPng("nohud"), "--no-hud", why);
+  ASSERT_TRUE(without) << why;
+  ASSERT_EQ(with->width, 480);
+  ASSERT_EQ(with->height, 270);
+
+  // Not blank: many distinct colours (sky, road, grass, buildings, car), not one clear colour.
+  std::vector<bool> seen(1 << 12, false);
+  int distinct = 0;
+  for (std::size_t i = 0; i + 2 < without->rgb.size(); i += 3) {
+    const int key = (without->rgb[i] >> 4) << 8 | (without->rgb[i + 1] >> 4) << 4 | (without->rgb[i + 2] >> 4);
+    if (!seen[static_cast<std::size_t>(key)]) seen[static_cast<std::size_t>(key)] = true, ++distinct;
+  }
+  EXPECT_GT(distinct, 30) << "the frame is (nearly) one colour";
+
+  // The HUD: its lap box top left and its tachometer bottom right differ from the bare scene;
+  // the sim is deterministic, so the middle of the scene is the same in both.
+  EXPECT_GT(meanDiff(*with, *without, 4, 4, 80, 40), 10.0) << "no lap panel top left";
+  EXPECT_GT(meanDiff(*with, *without, 360, 150, 476, 266), 10.0) << "no tachometer bottom right";
+  EXPECT_LT(meanDiff(*with, *without, 200, 150, 340, 265), 2.0) << "the scene itself changed";
+}
+
+TEST(RenderOffscreen, BadCameraIsBadInput) {
+  const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --camera sideways > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+}  // namespace
+}  // namespace redline
