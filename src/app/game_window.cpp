@@ -16,6 +16,7 @@
 #include "render/renderer.h"
 #include "ui/hud.h"
 #include "ui/imgui_layer.h"
+#include "ui/tuning_panel.h"
 
 namespace redline {
 
@@ -36,7 +37,7 @@ MenuChoice pauseMenu() {
   if (ImGui::Button("Resume (Esc)", {200, 0})) choice = MenuChoice::Resume;
   if (ImGui::Button("Restart", {200, 0})) choice = MenuChoice::Restart;
   if (ImGui::Button("Quit", {200, 0})) choice = MenuChoice::Quit;
-  ImGui::TextUnformatted("C camera, F11 fullscreen, V vsync");
+  ImGui::TextUnformatted("C camera, Tab tuning, F11 fullscreen, V vsync");
   ImGui::End();
   return choice;
 }
@@ -74,7 +75,8 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   KeyboardDriver keyboard;
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
-  bool paused = false, quit = false;
+  CarSettings tuned = car.value();
+  bool paused = false, quit = false, panel = false;
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
   long frames = 0;
@@ -88,6 +90,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
       switch (e.key.keysym.scancode) {
         case SDL_SCANCODE_ESCAPE: paused = !paused; break;
+        case SDL_SCANCODE_TAB: panel = !panel; break;
         case SDL_SCANCODE_C: camera = nextCameraMode(camera); break;
         case SDL_SCANCODE_F11: window->toggleFullscreen(); break;
         case SDL_SCANCODE_V:
@@ -122,11 +125,16 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     renderer.draw(shown, camera, settings, width, height);
     imgui.beginFrame();
     drawHud(session->hud(fps));
+    if (panel) {
+      const TuningPanelResult tuning = drawTuningPanel(tuned, settings, camera);
+      if (tuning.settings_changed) session->applySettings(tuned);  // Reaches the car next tick.
+      if (tuning.reset_car) session->resetCar();
+    }
     if (paused) {
       switch (pauseMenu()) {
         case MenuChoice::Resume: paused = false; break;
         case MenuChoice::Restart:
-          session = std::make_unique<GameSession>(track.value(), car.value(), model.value(), false);
+          session = std::make_unique<GameSession>(track.value(), tuned, model.value(), false);
           accumulator = 0;
           paused = false;
           break;

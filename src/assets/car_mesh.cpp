@@ -154,7 +154,7 @@ CarMeshes buildCarMeshes(const CarSettings& car) {
   // Dashboard: a dark slab under the screen's base, across the cabin.
   {
     const double y0 = nose - 1.75 * su, y1 = nose - 1.35 * su;
-    const double z0 = ground + belt - 0.16, z1 = ground + belt + 0.03;
+    const double z0 = ground + belt - 0.14, z1 = ground + belt - 0.03;
     const double w = 0.8 * half_w;
     quad(out.dash, {-w, y0, z1}, {w, y0, z1}, {w, y1, z1}, {-w, y1, z1}, kDash);
     quad(out.dash, {-w, y0, z0}, {w, y0, z0}, {w, y0, z1}, {-w, y0, z1}, kDash);

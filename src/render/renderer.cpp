@@ -447,7 +447,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    glUniform1f(glGetUniformLocation(program_, "u_alpha"), mode == CameraMode::Inside ? 0.18f : 0.55f);
+    glUniform1f(glGetUniformLocation(program_, "u_alpha"), mode == CameraMode::Inside ? 0.3f : 0.55f);
     drawGlass(car, cam.eye, model, stats);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);

@@ -7,6 +7,6 @@ target_include_directories(redline_imgui_backends SYSTEM PUBLIC /usr/include/img
 target_link_libraries(redline_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::SDL2 ${CMAKE_DL_LIBS})
 set_target_properties(redline_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(redline_ui STATIC hud.cpp imgui_layer.cpp)
+add_library(redline_ui STATIC hud.cpp imgui_layer.cpp tuning_panel.cpp)
 target_link_libraries(redline_ui PUBLIC redline_render redline_imgui_backends)
 redline_warnings(redline_ui)
