@@ -107,8 +107,12 @@ CarMeshes buildCarMeshes(const CarSettings& car) {
     const auto a = ring(sec[static_cast<std::size_t>(i)]);
     const auto b = ring(sec[static_cast<std::size_t>(i + 1)]);
     const double u = 0.5 * (sec[static_cast<std::size_t>(i)].u + sec[static_cast<std::size_t>(i + 1)].u);
+    // Under the greenhouse the top is open: the cabin, seen through the glass and from the seat.
+    const bool cabin = sec[static_cast<std::size_t>(i)].h > sec[static_cast<std::size_t>(i)].zt + 1e-3 &&
+                       sec[static_cast<std::size_t>(i + 1)].h > sec[static_cast<std::size_t>(i + 1)].zt + 1e-3;
     for (std::size_t k = 0; k < 8; ++k) {
       const std::size_t n = (k + 1) % 8;
+      if (cabin && k == 4) continue;
       Colour col = kPaint;
       if (k == 0 || k == 1 || k == 7) col = kSill;  // Floor and the sill below the side's crease.
       const bool side = k == 2 || k == 6;
