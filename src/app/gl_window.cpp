@@ -3,8 +3,24 @@
 namespace redline {
 
 std::unique_ptr<GlWindow> GlWindow::open(const GlWindowSettings& s, std::string& error) {
+  // Without X11 or Wayland there is nothing to show a window on; asking SDL anyway makes
+  // libwayland print its own complaint. A console (KMS) game needs SDL_VIDEODRIVER=kmsdrm.
+  if (!s.hidden && SDL_getenv("SDL_VIDEODRIVER") == nullptr && SDL_getenv("DISPLAY") == nullptr &&
+      SDL_getenv("WAYLAND_DISPLAY") == nullptr) {
+    error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set";
+    return nullptr;
+  }
   if (SDL_WasInit(SDL_INIT_VIDEO) == 0 && SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
     error = std::string("no display: ") + SDL_GetError();
+    return nullptr;
+  }
+  // With no display SDL falls back to its offscreen driver by itself. That is no display for a
+  // game window; only when asked for by name (SDL_VIDEODRIVER=offscreen) is it what is wanted.
+  const char* driver = SDL_GetCurrentVideoDriver();
+  const char* asked = SDL_getenv("SDL_VIDEODRIVER");
+  const bool headless_driver = driver != nullptr && (SDL_strcmp(driver, "offscreen") == 0 || SDL_strcmp(driver, "dummy") == 0);
+  if (!s.hidden && headless_driver && (asked == nullptr || SDL_strcmp(asked, driver) != 0)) {
+    error = std::string("no display: SDL found only its '") + driver + "' video driver";
     return nullptr;
   }
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
