@@ -90,11 +90,13 @@ uniform vec2 u_texel;
 out vec4 o_colour;
 const vec3 kLuma = vec3(0.299, 0.587, 0.114);
 void main() {
-  vec3 m = texture(u_colour, v_uv).rgb;
-  float nw = dot(textureOffset(u_colour, v_uv, ivec2(-1, 1)).rgb, kLuma);
-  float ne = dot(textureOffset(u_colour, v_uv, ivec2(1, 1)).rgb, kLuma);
-  float sw = dot(textureOffset(u_colour, v_uv, ivec2(-1, -1)).rgb, kLuma);
-  float se = dot(textureOffset(u_colour, v_uv, ivec2(1, -1)).rgb, kLuma);
+  // The neighbourhood by texelFetch: no filtering, which a software sampler pays for per tap.
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 m = texelFetch(u_colour, p, 0).rgb;
+  float nw = dot(texelFetch(u_colour, p + ivec2(-1, 1), 0).rgb, kLuma);
+  float ne = dot(texelFetch(u_colour, p + ivec2(1, 1), 0).rgb, kLuma);
+  float sw = dot(texelFetch(u_colour, p + ivec2(-1, -1), 0).rgb, kLuma);
+  float se = dot(texelFetch(u_colour, p + ivec2(1, -1), 0).rgb, kLuma);
   float lm = dot(m, kLuma);
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
