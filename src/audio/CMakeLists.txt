@@ -5,5 +5,5 @@ redline_warnings(redline_audio)
 
 # SDL2's audio device (no window needed; SDL_AUDIODRIVER=dummy runs it without a sound card).
 add_library(redline_audio_sdl STATIC sdl_audio_output.cpp)
-target_link_libraries(redline_audio_sdl PUBLIC redline_audio SDL2::SDL2)
+target_link_libraries(redline_audio_sdl PUBLIC redline_audio PkgConfig::SDL2)
 redline_warnings(redline_audio_sdl)

@@ -19,5 +19,5 @@ redline_warnings(redline_input)
 # linked by the headless CLI, which needs no devices.
 add_library(redline_input_sdl STATIC sdl/sdl_haptic_output.cpp sdl/sdl_rumble_output.cpp
   sdl/sdl_controllers.cpp)
-target_link_libraries(redline_input_sdl PUBLIC redline_input SDL2::SDL2)
+target_link_libraries(redline_input_sdl PUBLIC redline_input PkgConfig::SDL2)
 redline_warnings(redline_input_sdl)

@@ -1,0 +1,54 @@
+#pragma once
+// The track's static geometry (road, walls, ground, city) cut into a grid of square chunks so
+// that a frame draws only the chunks in view, each in one draw call, and far chunks at a coarse
+// level of detail. Built once on the CPU; the GPU buffers hold every chunk's vertices and both
+// index lists back to back.
+
+#include <cstdint>
+#include <vector>
+
+#include "render/frustum.h"
+#include "sim/world/triangle_mesh.h"
+
+namespace redline {
+
+/// One vertex as the GPU reads it: position (m), RGB colour and the face's unit normal in signed
+/// bytes. Every triangle has its own three vertices (flat shading), so that the lighting can be
+/// done per vertex: a software rasteriser's cost is in the fragments, which then only look up
+/// the shadow map.
+struct SceneVertex {
+  float x, y, z;
+  std::uint8_t r, g, b, a;
+  std::int8_t nx, ny, nz, pad;
+};
+
+/// The triangles of `indices` (into `positions`) as flat-shaded vertices appended to `out`.
+void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::uint32_t>& indices,
+                std::vector<SceneVertex>& out);
+
+struct ChunkSettings {
+  double cell_m = 160;          ///< Grid pitch (m); a triangle goes to its centroid's cell.
+  double lod_distance_m = 320;  ///< Beyond this from the eye to the chunk's box: the coarse level.
+  /// meshopt_simplify target: this share of the triangles, within this error (share of the
+  /// chunk's size). Buildings' boxes cannot lose triangles; terrain and long walls can.
+  float lod_triangle_share = 0.25f;
+  float lod_error = 0.02f;
+};
+
+struct Chunk {
+  Aabb box;
+  std::uint32_t first = 0;  ///< Full detail: first vertex in ChunkedMesh::vertices.
+  std::uint32_t count = 0;
+  std::uint32_t lod_first = 0;  ///< Coarse level.
+  std::uint32_t lod_count = 0;
+};
+
+struct ChunkedMesh {
+  std::vector<SceneVertex> vertices;  ///< Three per triangle; each chunk's two levels back to back.
+  std::vector<Chunk> chunks;
+  std::size_t triangles = 0;  ///< Full detail, all chunks.
+};
+
+ChunkedMesh buildChunkedMesh(const TriangleMesh& mesh, const ChunkSettings& settings);
+
+}  // namespace redline

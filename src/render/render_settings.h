@@ -1,0 +1,26 @@
+#pragma once
+// What the player (tuning panel's effect checkboxes) or `redline render --naive` switches.
+
+#include <cstddef>
+
+namespace redline {
+
+struct RenderSettings {
+  bool shadows = true;          ///< Sun shadow map near the car.
+  /// Edge antialiasing by a post pass (FXAA) over the scene drawn to a texture. Multisampling
+  /// was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from 23 ms to
+  /// 105 ms at 1280×720; the post pass costs about 11 ms there (84 fps without, 43 with).
+  bool antialias = true;
+  bool fog = true;              ///< Distance haze towards the sky colour.
+  /// Everything at full detail with no culling (the comparison of `redline render --naive`).
+  bool naive = false;
+  int shadow_map_px = 1024;     ///< Shadow map side (texels).
+  float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
+};
+
+struct FrameStats {
+  std::size_t triangles_drawn = 0;  ///< Scene pass and shadow pass together.
+  int draw_calls = 0;
+};
+
+}  // namespace redline

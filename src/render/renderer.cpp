@@ -1,0 +1,477 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/gl_program.h"
+
+namespace redline {
+
+namespace {
+
+// Cheap on a software rasteriser: the lighting (sun, sky, fog, the glass's reflection) per
+// vertex on flat-shaded triangles; per fragment only one shadow tap (a compare texture with
+// linear filtering: a 2×2 percentage-closer filter in hardware) and a multiply-add.
+constexpr const char* kVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_colour;
+layout(location = 2) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+uniform mat4 u_light;
+uniform vec3 u_eye;
+uniform vec3 u_sun;
+uniform vec3 u_sky;
+uniform float u_fog_density;
+uniform float u_alpha;
+out vec3 v_base;
+out vec3 v_sun;
+out vec3 v_light;
+void main() {
+  vec4 w = u_model * vec4(a_position, 1.0);
+  vec3 n = normalize(mat3(u_model) * a_normal);
+  vec3 to_eye = u_eye - w.xyz;
+  if (dot(n, to_eye) < 0.0) n = -n;  // Two-sided: walls and panes are seen from both sides.
+  vec3 ambient = a_colour.rgb * (0.36 + 0.14 * n.z);
+  vec3 sun = a_colour.rgb * (0.8 * max(dot(n, u_sun), 0.0));
+  if (u_alpha < 1.0) {
+    // Glass: the sky reflected more at grazing angles ((1 − cos θ)³, a softened Schlick).
+    float f = pow(1.0 - abs(dot(n, normalize(to_eye))), 3.0);
+    ambient = mix(ambient, u_sky, 0.25 + 0.5 * f);
+  }
+  // Exponential fog: the share of the colour left after d metres is exp(−density·d).
+  float keep = exp(-u_fog_density * length(to_eye));
+  v_base = mix(u_sky, ambient, keep);
+  v_sun = sun * keep;
+  v_light = (u_light * w).xyz;
+  gl_Position = u_view_projection * w;
+}
+)";
+
+constexpr const char* kFragment = R"(#version 330 core
+in vec3 v_base;
+in vec3 v_sun;
+in vec3 v_light;
+uniform sampler2DShadow u_shadow;
+uniform float u_alpha;
+out vec4 o_colour;
+void main() {
+  o_colour = vec4(v_base + v_sun * texture(u_shadow, v_light), u_alpha);
+}
+)";
+
+constexpr const char* kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model;
+uniform mat4 u_view_projection;
+void main() { gl_Position = u_view_projection * u_model * vec4(a_position, 1.0); }
+)";
+
+constexpr const char* kShadowFragment = R"(#version 330 core
+void main() {}
+)";
+
+// FXAA after Lottes (2009), the reduced version: where the 2×2 neighbourhood's luma spread is
+// small the pixel is kept; otherwise it is blended along the edge, found from the luma gradient,
+// with two or four taps, keeping the wider blend only when it stays inside the local luma range.
+constexpr const char* kFxaaVertex = R"(#version 330 core
+out vec2 v_uv;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  v_uv = p;
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kFxaaFragment = R"(#version 330 core
+in vec2 v_uv;
+uniform sampler2D u_colour;
+uniform vec2 u_texel;
+out vec4 o_colour;
+const vec3 kLuma = vec3(0.299, 0.587, 0.114);
+void main() {
+  // The neighbourhood by texelFetch: no filtering, which a software sampler pays for per tap.
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 m = texelFetch(u_colour, p, 0).rgb;
+  float nw = dot(texelFetch(u_colour, p + ivec2(-1, 1), 0).rgb, kLuma);
+  float ne = dot(texelFetch(u_colour, p + ivec2(1, 1), 0).rgb, kLuma);
+  float sw = dot(texelFetch(u_colour, p + ivec2(-1, -1), 0).rgb, kLuma);
+  float se = dot(texelFetch(u_colour, p + ivec2(1, -1), 0).rgb, kLuma);
+  float lm = dot(m, kLuma);
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
+  if (hi - lo < max(0.04, hi * 0.125)) { o_colour = vec4(m, 1.0); return; }
+  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
+  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -8.0, 8.0) * u_texel;
+  vec3 a = 0.5 * (texture(u_colour, v_uv - dir / 6.0).rgb + texture(u_colour, v_uv + dir / 6.0).rgb);
+  vec3 b = 0.5 * a + 0.25 * (texture(u_colour, v_uv - dir * 0.5).rgb + texture(u_colour, v_uv + dir * 0.5).rgb);
+  float lb = dot(b, kLuma);
+  o_colour = vec4((lb < lo || lb > hi) ? a : b, 1.0);
+}
+)";
+
+constexpr Vec3f kSky{0.62f, 0.75f, 0.90f};
+// Towards the sun: high in the south-west sky, so shadows fall short and to one side.
+const Vec3f kSun = normalize(Vec3f{0.35f, -0.45f, 0.82f});
+// 1/m: half the colour gone at ln 2 / 0.0005 ≈ 1.4 km. Per vertex, so kept light: the ground's
+// big triangles would otherwise take the far vertices' haze into the near pixels.
+constexpr float kFogDensity = 0.0005f;
+
+std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+void setAttributes() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(SceneVertex), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SceneVertex),
+                        reinterpret_cast<const void*>(offsetof(SceneVertex, r)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_BYTE, GL_TRUE, sizeof(SceneVertex),
+                        reinterpret_cast<const void*>(offsetof(SceneVertex, nx)));
+}
+
+Vec3f toF(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
+
+float distanceToBox(Vec3f p, const Aabb& b) {
+  const float dx = std::max({b.low.x - p.x, 0.0f, p.x - b.high.x});
+  const float dy = std::max({b.low.y - p.y, 0.0f, p.y - b.high.y});
+  const float dz = std::max({b.low.z - p.z, 0.0f, p.z - b.high.z});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+}  // namespace
+
+Renderer::Renderer(const Track& track, const CarSettings& car) {
+  scene_ = buildChunkedMesh(track.visual, ChunkSettings{});
+  glGenVertexArrays(1, &scene_vao_);
+  glBindVertexArray(scene_vao_);
+  glGenBuffers(1, &scene_vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(SceneVertex)),
+               scene_.vertices.data(), GL_STATIC_DRAW);
+  setAttributes();
+  glBindVertexArray(0);
+
+  program_ = linkProgram(kVertex, kFragment);
+  shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
+  fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
+  glGenVertexArrays(1, &empty_vao_);
+  setCar(car);
+}
+
+Renderer::~Renderer() {
+  release(body_);
+  release(dash_);
+  release(wheel_);
+  release(glass_);
+  glDeleteVertexArrays(1, &scene_vao_);
+  glDeleteBuffers(1, &scene_vbo_);
+  glDeleteProgram(program_);
+  glDeleteProgram(shadow_program_);
+  glDeleteFramebuffers(1, &shadow_fbo_);
+  glDeleteTextures(1, &shadow_tex_);
+  glDeleteProgram(fxaa_program_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteFramebuffers(1, &scene_fbo_);
+  glDeleteTextures(1, &scene_colour_);
+  glDeleteRenderbuffers(1, &scene_depth_);
+}
+
+void Renderer::setCar(const CarSettings& car) {
+  car_ = car;
+  car_meshes_ = buildCarMeshes(car);
+  release(body_);
+  release(dash_);
+  release(wheel_);
+  release(glass_);
+  body_ = upload(car_meshes_.body);
+  dash_ = upload(car_meshes_.dash);
+  wheel_ = upload(car_meshes_.wheel);
+  glass_ = upload(car_meshes_.glass);
+}
+
+Renderer::Mesh Renderer::upload(const TriangleMesh& mesh) {
+  std::vector<SceneVertex> indexed;
+  indexed.reserve(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& c = mesh.colours[i];
+    const Vec3f p = toF(mesh.vertices[i]);
+    indexed.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0});
+  }
+  std::vector<std::uint32_t> flat_indices;
+  for (const auto& t : mesh.triangles) flat_indices.insert(flat_indices.end(), t.begin(), t.end());
+  std::vector<SceneVertex> vertices;
+  appendFlat(indexed, flat_indices, vertices);
+  // Triangle t is vertices 3t..3t+2; the index list is there to be reordered (the glass).
+  std::vector<std::uint32_t> indices(vertices.size());
+  for (std::uint32_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  Mesh m;
+  glGenVertexArrays(1, &m.vao);
+  glBindVertexArray(m.vao);
+  glGenBuffers(1, &m.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(SceneVertex)),
+               vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &m.ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ibo);
+  // Dynamic: the glass's order is rewritten every frame, back to front.
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+               indices.data(), GL_DYNAMIC_DRAW);
+  setAttributes();
+  glBindVertexArray(0);
+  m.count = static_cast<GLsizei>(indices.size());
+  return m;
+}
+
+void Renderer::release(Mesh& m) {
+  if (m.vao == 0) return;
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteBuffers(1, &m.ibo);
+  m = Mesh{};
+}
+
+std::size_t Renderer::sceneTriangles() const {
+  return scene_.triangles + car_meshes_.body.triangleCount() + car_meshes_.glass.triangleCount() +
+         4 * car_meshes_.wheel.triangleCount();
+}
+
+void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
+  if (shadow_px_ != s.shadow_map_px) {
+    if (shadow_fbo_ == 0) glGenFramebuffers(1, &shadow_fbo_);
+    if (shadow_tex_ == 0) glGenTextures(1, &shadow_tex_);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, s.shadow_map_px, s.shadow_map_px, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    // Linear filtering on a compare texture gives a 2×2 percentage-closer filter in one tap.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    // Outside the map is lit: the border is the far plane, which every compare passes.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    shadow_px_ = s.shadow_map_px;
+  }
+  if (s.antialias && (target_w_ != width || target_h_ != height)) {
+    if (scene_fbo_ == 0) glGenFramebuffers(1, &scene_fbo_);
+    if (scene_colour_ == 0) glGenTextures(1, &scene_colour_);
+    if (scene_depth_ == 0) glGenRenderbuffers(1, &scene_depth_);
+    glBindTexture(GL_TEXTURE_2D, scene_colour_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindRenderbuffer(GL_RENDERBUFFER, scene_depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_colour_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, scene_depth_);
+    target_w_ = width, target_h_ = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, bool lod,
+                               GLint model_location) {
+  // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
+  // matters as much as the triangles.
+  static thread_local std::vector<GLsizei> counts;
+  static thread_local std::vector<GLint> firsts;
+  counts.clear();
+  firsts.clear();
+  FrameStats stats;
+  const ChunkSettings defaults;
+  for (const Chunk& c : scene_.chunks) {
+    if (cull != nullptr && !cull->intersects(c.box)) continue;
+    const bool coarse = lod && distanceToBox(eye, c.box) > static_cast<float>(defaults.lod_distance_m);
+    const std::uint32_t first = coarse ? c.lod_first : c.first;
+    const std::uint32_t count = coarse ? c.lod_count : c.count;
+    if (count == 0) continue;
+    counts.push_back(static_cast<GLsizei>(count));
+    firsts.push_back(static_cast<GLint>(first));
+    stats.triangles_drawn += count / 3;
+  }
+  (void)view_projection;
+  const Mat4 identity;
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, identity.m.data());
+  glBindVertexArray(scene_vao_);
+  if (!counts.empty()) {
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(counts.size()));
+    stats.draw_calls = 1;
+  }
+  return stats;
+}
+
+void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats) {
+  if (mode == CameraMode::Bumper) return;  // The bumper camera sits in front of the car.
+  const Mat4 body = rigid(car.orientation, toF(car.position));
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
+  glBindVertexArray(body_.vao);
+  glDrawElements(GL_TRIANGLES, body_.count, GL_UNSIGNED_INT, nullptr);
+  stats.triangles_drawn += static_cast<std::size_t>(body_.count / 3);
+  ++stats.draw_calls;
+  if (mode == CameraMode::Inside) {
+    glBindVertexArray(dash_.vao);
+    glDrawElements(GL_TRIANGLES, dash_.count, GL_UNSIGNED_INT, nullptr);
+    stats.triangles_drawn += static_cast<std::size_t>(dash_.count / 3);
+    ++stats.draw_calls;
+    return;  // From the driver's seat the wheels are out of sight.
+  }
+  glBindVertexArray(wheel_.vao);
+  for (std::size_t w = 0; w < 4; ++w) {
+    const WheelState& ws = car.wheels[w];
+    const bool left = w % 2 == 0;  // FL, FR, RL, RR: the rim face looks outwards.
+    const double front_width = car_.front_wheel.tire_width_m, rear_width = car_.rear_wheel.tire_width_m;
+    const auto width = static_cast<float>(w < 2 ? front_width : rear_width);
+    const auto r = static_cast<float>(ws.visual_radius_m);
+    // Steer positive to the right is a turn clockwise seen from above (−z); the wheel rolls
+    // forward (+y) with its top moving forward: a negative turn about the car's x axis.
+    const Mat4 model = rigid(car.orientation, toF(ws.visual_centre)) *
+                       rotationZ(static_cast<float>(-ws.steer_rad)) *
+                       rotationX(static_cast<float>(-ws.spin_rad)) *
+                       scaling({left ? -width : width, r, r});
+    glUniformMatrix4fv(model_location, 1, GL_FALSE, model.m.data());
+    glDrawElements(GL_TRIANGLES, wheel_.count, GL_UNSIGNED_INT, nullptr);
+    stats.triangles_drawn += static_cast<std::size_t>(wheel_.count / 3);
+    ++stats.draw_calls;
+  }
+}
+
+void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats) {
+  // Back to front by each triangle's centroid distance from the eye, so that overlapping panes
+  // (windshield over the far side window) blend in the right order.
+  const Mat4 body = rigid(car.orientation, toF(car.position));
+  const TriangleMesh& g = car_meshes_.glass;
+  std::vector<std::pair<float, std::size_t>> order;
+  order.reserve(g.triangles.size());
+  for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+    Vec3f c{};
+    for (std::uint32_t v : g.triangles[t]) c = c + toF(g.vertices[v]);
+    const Vec3f d = transformPoint(body, c * (1.0f / 3.0f)) - eye;
+    order.emplace_back(dot(d, d), t);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  glass_order_.clear();
+  for (const auto& [d, t] : order) {
+    for (std::uint32_t k = 0; k < 3; ++k) glass_order_.push_back(static_cast<std::uint32_t>(3 * t) + k);
+  }
+  glBindVertexArray(glass_.vao);
+  glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(glass_order_.size() * sizeof(std::uint32_t)),
+                  glass_order_.data());
+  glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
+  glDrawElements(GL_TRIANGLES, glass_.count, GL_UNSIGNED_INT, nullptr);
+  stats.triangles_drawn += static_cast<std::size_t>(glass_.count / 3);
+  ++stats.draw_calls;
+}
+
+FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int width,
+                          int height) {
+  ensureTargets(width, height, s);
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+  const CameraView cam = cameraView(mode, car, car_, aspect);
+  const Mat4 view_projection = cam.projection * cam.view;
+  const Frustum frustum(view_projection);
+  FrameStats stats;
+
+  // Shadow map: a square of the ground ahead of the car seen from the sun. The centre is snapped
+  // to whole texels in the sun's view so that the shadows' edges do not crawl as the car moves.
+  const Mat4 sun_view = lookAt(kSun * 400.0f, {0, 0, 0}, {0, 1, 0});
+  const double h = headingRad(car);
+  const Vec3f ahead{static_cast<float>(std::sin(h)), static_cast<float>(std::cos(h)), 0};
+  Vec3f centre = transformPoint(sun_view, toF(car.position) + ahead * (0.6f * s.shadow_half_size_m));
+  const float texel = 2.0f * s.shadow_half_size_m / static_cast<float>(s.shadow_map_px);
+  centre.x = std::round(centre.x / texel) * texel;
+  centre.y = std::round(centre.y / texel) * texel;
+  const float hs = s.shadow_half_size_m;
+  const Mat4 sun_projection =
+      orthographic(centre.x - hs, centre.x + hs, centre.y - hs, centre.y + hs, -centre.z - 300.0f, -centre.z + 300.0f);
+  const Mat4 sun_vp = sun_projection * sun_view;
+  if (s.shadows) {
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glViewport(0, 0, s.shadow_map_px, s.shadow_map_px);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    glUseProgram(shadow_program_);
+    const GLint model = glGetUniformLocation(shadow_program_, "u_model");
+    glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, sun_vp.m.data());
+    const Frustum sun_box(sun_vp);
+    const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye, !s.naive, model);
+    stats.triangles_drawn += sh.triangles_drawn;
+    stats.draw_calls += sh.draw_calls;
+    drawCar(car, mode == CameraMode::Bumper ? CameraMode::Chase : mode, model, stats);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
+  glViewport(0, 0, width, height);
+  glClearColor(kSky.x, kSky.y, kSky.z, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(program_);
+  const GLint model = glGetUniformLocation(program_, "u_model");
+  glUniformMatrix4fv(glGetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE, view_projection.m.data());
+  // World to shadow-map texture space: the sun's clip space, −1..1 mapped to 0..1.
+  const Mat4 light = translation({0.5f, 0.5f, 0.5f}) * scaling({0.5f, 0.5f, 0.5f}) * sun_vp;
+  glUniformMatrix4fv(glGetUniformLocation(program_, "u_light"), 1, GL_FALSE, light.m.data());
+  glUniform3f(glGetUniformLocation(program_, "u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
+  glUniform3f(glGetUniformLocation(program_, "u_sun"), kSun.x, kSun.y, kSun.z);
+  glUniform3f(glGetUniformLocation(program_, "u_sky"), kSky.x, kSky.y, kSky.z);
+  glUniform1f(glGetUniformLocation(program_, "u_fog_density"), s.fog ? kFogDensity : 0.0f);
+  glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
+  glUniform1i(glGetUniformLocation(program_, "u_shadow"), 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  if (!s.shadows) {
+    // No shadow pass: a map cleared to the far plane lights everything.
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
+  }
+
+  const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye, !s.naive, model);
+  stats.triangles_drawn += sc.triangles_drawn;
+  stats.draw_calls += sc.draw_calls;
+  drawCar(car, mode, model, stats);
+
+  if (mode != CameraMode::Bumper) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glUniform1f(glGetUniformLocation(program_, "u_alpha"), mode == CameraMode::Inside ? 0.3f : 0.55f);
+    drawGlass(car, cam.eye, model, stats);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  if (s.antialias) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(fxaa_program_);
+    glBindTexture(GL_TEXTURE_2D, scene_colour_);
+    glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
+    glUniform2f(glGetUniformLocation(fxaa_program_, "u_texel"), 1.0f / static_cast<float>(width),
+                1.0f / static_cast<float>(height));
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats.draw_calls;
+    glEnable(GL_DEPTH_TEST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return stats;
+}
+
+}  // namespace redline
