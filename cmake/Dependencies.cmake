@@ -19,4 +19,5 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 # Debian ships ImGui's platform and renderer backends as sources under the package's examples;
 # we compile the two we use (SDL2 + OpenGL3) into their own library.
 find_path(IMGUI_BACKENDS_DIR imgui_impl_sdl.cpp
-  PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/imgui/backends REQUIRED NO_DEFAULT_PATH)
+  PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/local/share/redline/imgui-backends
+        /usr/share/imgui/backends REQUIRED NO_DEFAULT_PATH)
