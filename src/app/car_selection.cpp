@@ -72,4 +72,14 @@ Result<VehicleModel> selectedModel(const CommonOptions& options) {
   return Error{"", 0, "--model", "one of: " + vehicleModelChoices(), "'" + options.model + "'"};
 }
 
+Result<SessionSelection> loadSessionSelection(const CommonOptions& options) {
+  Result<CarSettings> car = loadSelectedCar(options);
+  if (!car) return car.error();
+  const Result<VehicleModel> model = selectedModel(options);
+  if (!model) return model.error();
+  Result<Track> track = loadSelectedTrack(options.track);
+  if (!track) return track.error();
+  return SessionSelection{std::move(car.value()), model.value(), std::move(track.value())};
+}
+
 }  // namespace redline

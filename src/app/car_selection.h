@@ -37,4 +37,14 @@ Result<Track> loadSelectedTrack(const std::string& name_or_path);
 /// The model that --model names.
 Result<VehicleModel> selectedModel(const CommonOptions& options);
 
+/// What a session at the wheel needs from the common flags: the car, the model and the track.
+struct SessionSelection {
+  CarSettings car;
+  VehicleModel model = VehicleModel::Sim;
+  Track track;
+};
+
+/// Loads --car, --model and --track; the error is the first bad one's.
+Result<SessionSelection> loadSessionSelection(const CommonOptions& options);
+
 }  // namespace redline

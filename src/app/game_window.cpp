@@ -47,21 +47,14 @@ MenuChoice pauseMenu() {
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
                                  std::string& why_no_window) {
   const auto started = Clock::now();
-  const Result<CarSettings> car = loadSelectedCar(options);
-  if (!car) {
-    std::cerr << "redline: " << car.error().message() << '\n';
+  const Result<SessionSelection> selection = loadSessionSelection(options);
+  if (!selection) {
+    std::cerr << "redline: " << selection.error().message() << '\n';
     return kExitBadInput;
   }
-  const Result<VehicleModel> model = selectedModel(options);
-  if (!model) {
-    std::cerr << "redline: " << model.error().message() << '\n';
-    return kExitBadInput;
-  }
-  const Result<Track> track = loadSelectedTrack(options.track);
-  if (!track) {
-    std::cerr << "redline: " << track.error().message() << '\n';
-    return kExitBadInput;
-  }
+  const CarSettings& car = selection.value().car;
+  const VehicleModel model = selection.value().model;
+  const Track& track = selection.value().track;
   GlWindowSettings ws;
   ws.fullscreen = game.fullscreen;
   bool vsync = game.fps_cap == 60;
@@ -69,13 +62,13 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
   if (!window) return std::nullopt;
 
-  Renderer renderer(track.value(), car.value());
+  Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
-  auto session = std::make_unique<GameSession>(track.value(), car.value(), model.value(), false);
+  auto session = std::make_unique<GameSession>(track, car, model, false);
   KeyboardDriver keyboard;
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
-  CarSettings tuned = car.value();
+  CarSettings tuned = car;
   bool paused = false, quit = false, panel = false;
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
@@ -134,7 +127,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       switch (pauseMenu()) {
         case MenuChoice::Resume: paused = false; break;
         case MenuChoice::Restart:
-          session = std::make_unique<GameSession>(track.value(), tuned, model.value(), false);
+          session = std::make_unique<GameSession>(track, tuned, model, false);
           accumulator = 0;
           paused = false;
           break;

@@ -39,21 +39,14 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     std::cerr << "redline: key '--camera': expected chase, inside or bumper, got '" << r.camera << "'\n";
     return kExitBadInput;
   }
-  const Result<CarSettings> car = loadSelectedCar(options);
-  if (!car) {
-    std::cerr << "redline: " << car.error().message() << '\n';
+  const Result<SessionSelection> selection = loadSessionSelection(options);
+  if (!selection) {
+    std::cerr << "redline: " << selection.error().message() << '\n';
     return kExitBadInput;
   }
-  const Result<VehicleModel> model = selectedModel(options);
-  if (!model) {
-    std::cerr << "redline: " << model.error().message() << '\n';
-    return kExitBadInput;
-  }
-  const Result<Track> track = loadSelectedTrack(options.track);
-  if (!track) {
-    std::cerr << "redline: " << track.error().message() << '\n';
-    return kExitBadInput;
-  }
+  const CarSettings& car = selection.value().car;
+  const VehicleModel model = selection.value().model;
+  const Track& track = selection.value().track;
 
   std::string why;
   GlWindowSettings ws;
@@ -69,9 +62,9 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   int width = r.width, height = r.height;
   window->size(width, height);
 
-  Renderer renderer(track.value(), car.value());
+  Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
-  GameSession session(track.value(), car.value(), model.value(), true);
+  GameSession session(track, car, model, true);
   for (double t = 0; t < kWarmUpS; t += session.tickS()) session.tick(nullptr);
 
   RenderSettings settings;
