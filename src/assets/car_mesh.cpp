@@ -10,7 +10,7 @@ namespace redline {
 
 namespace {
 
-using Colour = std::array<float, 3>;
+using Colour = VertexColour;
 constexpr Colour kPaint{0.72f, 0.05f, 0.04f};      // Brilliant red.
 constexpr Colour kSill{0.10f, 0.10f, 0.11f};
 constexpr Colour kBlade{0.62f, 0.63f, 0.66f};      // The R8's silver side blade.

@@ -19,7 +19,7 @@ constexpr double kKerbWidthM = 1.0;
 constexpr double kKerbLengthM = 4.0;   // Red and white blocks.
 constexpr double kGroundMarginM = 200; // Ground beyond the track's bounding box (m).
 
-using Colour = std::array<float, 3>;
+using Colour = VertexColour;
 constexpr Colour kAsphalt{0.23f, 0.23f, 0.25f};
 constexpr Colour kKerbRed{0.75f, 0.1f, 0.1f};
 constexpr Colour kKerbWhite{0.92f, 0.92f, 0.92f};

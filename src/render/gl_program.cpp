@@ -7,6 +7,15 @@ namespace redline {
 
 namespace {
 
+// The info log of a shader or program whose compile or link failed: `get_log` is
+// glGetShaderInfoLog or glGetProgramInfoLog.
+template <typename GetLog>
+std::string infoLog(GLuint id, GetLog get_log) {
+  char log[2048] = {};
+  get_log(id, sizeof log, nullptr, log);
+  return log;
+}
+
 GLuint compile(GLenum type, const char* source) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
@@ -14,10 +23,9 @@ GLuint compile(GLenum type, const char* source) {
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    const std::string log = infoLog(shader, glGetShaderInfoLog);
     glDeleteShader(shader);
-    throw std::runtime_error(std::string("shader does not compile (fix its source in src/render): ") + log);
+    throw std::runtime_error("shader does not compile (fix its source in src/render): " + log);
   }
   return shader;
 }
@@ -39,10 +47,9 @@ GLuint linkProgram(const char* vertex_source, const char* fragment_source) {
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) {
-    char log[2048] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    const std::string log = infoLog(program, glGetProgramInfoLog);
     glDeleteProgram(program);
-    throw std::runtime_error(std::string("shader program does not link: ") + log);
+    throw std::runtime_error("shader program does not link: " + log);
   }
   return program;
 }

@@ -40,18 +40,19 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   const double speed = std::max(0.0, s.forward_speed_mps);
   const double spacing = c.length() / c.size();
 
-  // Traffic. A car ahead in this lane: keep a time gap behind it, and pull out to the side with
-  // more road to pass, if that road is free. A car alongside: keep a car's width away from it.
+  // Traffic: the rules of ai_driver.h.
   double speed_cap = 1e9;
   double wanted_shift = 0;
   const double my_lateral = c.lateralOffset(index, s.position);
+  const std::size_t here = static_cast<std::size_t>(c.wrap(index));
   if (!joined_) {
     // Off the grid: start from where the car is and ease onto the line at kJoinRateMps,
     // rather than swerve across the road at once (the classic model's rigid tires would take
     // that swerve straight into the wall).
-    join_m_ = my_lateral - r.offset_m[static_cast<std::size_t>(c.wrap(index))];
+    join_m_ = my_lateral - r.offset_m[here];
     joined_ = true;
   }
+  const double line_now = r.offset_m[here] + join_m_;  // Where the line alone puts me (m).
   const double half = c[index].half_width_m - kPassEdgeRoomM;
   bool beside = false;           // Whether a car is alongside.
   bool held_up_now = false;      // Whether a car ahead holds me up this tick.
@@ -94,13 +95,12 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
         }
         // Kept off my line by it, and not ahead of it: drop back and tuck in behind, as a driver
         // yields into a corner they cannot take side by side.
-        const double my_line = r.offset_m[static_cast<std::size_t>(c.wrap(index))] + join_m_;
-        const bool kept_off = across > 0 ? my_line > t.lateral_m - kCarWidthM - kSideRoomM
-                                         : my_line < t.lateral_m + kCarWidthM + kSideRoomM;
+        const bool kept_off = across > 0 ? line_now > t.lateral_m - kCarWidthM - kSideRoomM
+                                         : line_now < t.lateral_m + kCarWidthM + kSideRoomM;
         // Level with it, the one of the two farther from the line yields (on a tie, the one on
         // the right), so that two cars never both wait for the other.
         const bool level = std::fabs(gap) < kYieldAheadM;
-        const double mine = std::fabs(my_lateral - my_line), its = std::fabs(t.lateral_m - my_line);
+        const double mine = std::fabs(my_lateral - line_now), its = std::fabs(t.lateral_m - line_now);
         const bool yield = kept_off && (level ? (mine > its || (mine == its && across > 0)) : gap > 0);
         if (yield) speed_cap = std::min(speed_cap, t.speed_mps - kYieldMps);
         continue;
@@ -152,7 +152,7 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   {
     // Keep the line I follow out of the road beside the cars alongside: the shift takes up
     // what the line, the pass or the join would move into it. Squeezed, hold where I am.
-    const double line_here = r.offset_m[static_cast<std::size_t>(c.wrap(index))] + join_m_;
+    const double line_here = r.offset_m[here] + join_m_;  // After this tick's join.
     const double wanted = line_here + shift_m_;
     const double allowed = lo > hi ? my_lateral : std::clamp(wanted, lo, hi);
     if (allowed != wanted) shift_m_ = allowed - line_here;

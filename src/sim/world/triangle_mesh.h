@@ -10,10 +10,13 @@
 
 namespace redline {
 
+/// A vertex colour: RGB, each 0..1.
+using VertexColour = std::array<float, 3>;
+
 struct TriangleMesh {
   std::vector<Vec3> vertices;                        ///< (m)
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< Counter-clockwise seen from outside.
-  std::vector<std::array<float, 3>> colours;         ///< Per vertex, RGB 0..1; empty if none.
+  std::vector<VertexColour> colours;         ///< Per vertex, RGB 0..1; empty if none.
 
   [[nodiscard]] std::size_t triangleCount() const { return triangles.size(); }
   /// Appends `other`, offsetting its indices.
