@@ -53,7 +53,7 @@ std::filesystem::path selectedTrackPath(const std::string& requested) {
   return resolveTrackPath(name);
 }
 
-Result<Track> loadSelectedTrack(const std::string& requested) {
+Result<Track> loadSelectedTrack(const std::string& requested, const TrackBuildOptions& build) {
   const std::string name = requested.empty() || requested == "default" ? kDefaultTrack : requested;
   const std::filesystem::path path = selectedTrackPath(requested);
   if (path.string() != name && !std::filesystem::exists(path)) {
@@ -64,7 +64,7 @@ Result<Track> loadSelectedTrack(const std::string& requested) {
   }
   const Result<TrackSpec> spec = loadTrackSpec(path);
   if (!spec) return spec.error();
-  return buildTrack(spec.value());
+  return buildTrack(spec.value(), build);
 }
 
 Result<VehicleModel> selectedModel(const CommonOptions& options) {
@@ -77,7 +77,8 @@ Result<SessionSelection> loadSessionSelection(const CommonOptions& options) {
   if (!car) return car.error();
   const Result<VehicleModel> model = selectedModel(options);
   if (!model) return model.error();
-  Result<Track> track = loadSelectedTrack(options.track);
+  // At the wheel the track is drawn: with its facade detail.
+  Result<Track> track = loadSelectedTrack(options.track, TrackBuildOptions{true});
   if (!track) return track.error();
   return SessionSelection{std::move(car.value()), model.value(), std::move(track.value())};
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/common_options.h"
+#include "assets/track_builder.h"
 #include "core/error.h"
 #include "sim/track/track.h"
 #include "sim/vehicle/car_settings.h"
@@ -32,7 +33,7 @@ Result<SelectedCar> loadSelectedCarWithSource(const CommonOptions& options);
 std::filesystem::path selectedTrackPath(const std::string& name_or_path);
 
 /// Loads and builds the track that --track names ("default" or empty: the default track).
-Result<Track> loadSelectedTrack(const std::string& name_or_path);
+Result<Track> loadSelectedTrack(const std::string& name_or_path, const TrackBuildOptions& build = {});
 
 /// The model that --model names.
 Result<VehicleModel> selectedModel(const CommonOptions& options);

@@ -3,26 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/split_mix.h"
+
 namespace redline {
 namespace {
-
-// SplitMix64: a tiny, fully specified generator, so a seed gives the same city on every
-// platform (the standard library's distributions are not portable).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  double uniform(double lo, double hi) {
-    state_ += 0x9e3779b97f4a7c15ULL;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) / static_cast<double>(1ULL << 53);
-  }
-
- private:
-  std::uint64_t state_;
-};
 
 double distanceToRoadCentre(const Centerline& line, double x, double y) {
   double best = 1e18;
@@ -33,32 +17,17 @@ double distanceToRoadCentre(const Centerline& line, double x, double y) {
   return std::sqrt(best);
 }
 
-void addBox(TriangleMesh& mesh, double cx, double cy, double z0, double w, double d, double h,
-            double angle, std::array<float, 3> wall, std::array<float, 3> roof) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  auto corner = [&](double u, double v, double z) {
-    return Vec3{cx + u * c - v * s, cy + u * s + v * c, z};
-  };
-  const double hw = 0.5 * w, hd = 0.5 * d;
-  const Vec3 base[4] = {corner(-hw, -hd, z0), corner(hw, -hd, z0), corner(hw, hd, z0), corner(-hw, hd, z0)};
-  const Vec3 top[4] = {corner(-hw, -hd, z0 + h), corner(hw, -hd, z0 + h), corner(hw, hd, z0 + h),
-                       corner(-hw, hd, z0 + h)};
-  for (int k = 0; k < 4; ++k) {  // Walls, a quad each.
-    const auto b = static_cast<std::uint32_t>(mesh.vertices.size());
-    for (const Vec3& v : {base[k], base[(k + 1) % 4], top[(k + 1) % 4], top[k]}) {
-      mesh.vertices.push_back(v);
-      mesh.colours.push_back(wall);
-    }
-    mesh.triangles.push_back({b, b + 1, b + 2});
-    mesh.triangles.push_back({b, b + 2, b + 3});
+VertexColour scaled(VertexColour c, float k) { return {c[0] * k, c[1] * k, c[2] * k}; }
+
+// The walls' colour: weathered concrete, sandstone, brick, or the dark mullions of a glass tower.
+VertexColour wallColour(Facade facade, float shade) {
+  switch (facade) {
+    case Facade::Concrete: return {shade, shade * 0.98f, shade * 0.94f};
+    case Facade::Sandstone: return scaled({0.80f, 0.71f, 0.56f}, 0.75f + 0.3f * shade);
+    case Facade::Brick: return scaled({0.58f, 0.32f, 0.25f}, 0.8f + 0.3f * shade);
+    case Facade::CurtainGlass: return scaled({0.30f, 0.35f, 0.40f}, 0.8f + 0.3f * shade);
   }
-  const auto b = static_cast<std::uint32_t>(mesh.vertices.size());
-  for (const Vec3& v : top) {
-    mesh.vertices.push_back(v);
-    mesh.colours.push_back(roof);
-  }
-  mesh.triangles.push_back({b, b + 1, b + 2});
-  mesh.triangles.push_back({b, b + 2, b + 3});
+  return {shade, shade, shade};
 }
 
 }  // namespace
@@ -73,21 +42,25 @@ bool insideLap(const Centerline& line, double x, double y) {
   return inside;
 }
 
-TriangleMesh generateCity(const Centerline& line, const CitySettings& cfg, int* buildings) {
+std::vector<Building> planCity(const Centerline& line, const CitySettings& cfg) {
   const Extent extent = line.extent();
-  const double min_x = extent.low.x, max_x = extent.high.x, min_y = extent.low.y,
-               max_y = extent.high.y, ground = extent.low.z;
-  Random random(cfg.seed);
-  TriangleMesh mesh;
-  int count = 0;
-  for (double y = min_y + 0.5 * cfg.block_m; y < max_y; y += cfg.block_m) {
-    for (double x = min_x + 0.5 * cfg.block_m; x < max_x; x += cfg.block_m) {
+  const double ground = extent.low.z;
+  SplitMix random(cfg.seed);
+  std::vector<Building> city;
+  for (double y = extent.low.y + 0.5 * cfg.block_m; y < extent.high.y; y += cfg.block_m) {
+    for (double x = extent.low.x + 0.5 * cfg.block_m; x < extent.high.x; x += cfg.block_m) {
       // Draw every block's numbers, built or not, so one block's fate never shifts another's.
       const double w = random.uniform(cfg.min_footprint_m, cfg.max_footprint_m);
       const double d = random.uniform(cfg.min_footprint_m, cfg.max_footprint_m);
       const double h = random.uniform(0, 1);
       const double angle = random.uniform(-0.12, 0.12);
-      const float shade = static_cast<float>(random.uniform(0.45, 0.8));
+      const auto shade = static_cast<float>(random.uniform(0.45, 0.8));
+      const double facade_pick = random.uniform(0, 1);
+      const double podium_share = random.uniform(0.22, 0.4);
+      const double tower_scale = random.uniform(0.55, 0.8);
+      const double offset_u = random.uniform(-1, 1), offset_v = random.uniform(-1, 1);
+      const double crown_pick = random.uniform(0, 1), crown_at = random.uniform(0.78, 0.88);
+      const std::uint64_t detail_seed = random.next();
       // Off the grid by whatever room the block leaves, so the streets do not run dead straight.
       const double room = std::max(0.0, 0.5 * (cfg.block_m - std::max(w, d)));
       const double bx = x + random.uniform(-room, room);
@@ -95,15 +68,56 @@ TriangleMesh generateCity(const Centerline& line, const CitySettings& cfg, int* 
       if (!insideLap(line, bx, by)) continue;
       const double reach = 0.5 * std::hypot(w, d);
       if (distanceToRoadCentre(line, bx, by) - reach < line[0].half_width_m + cfg.clearance_m) continue;
+
+      Building b;
+      b.frame = {bx, by, angle};
       // Taller towards the middle of the infield, as a city centre is.
       const double height = cfg.min_height_m + (cfg.max_height_m - cfg.min_height_m) * h * h;
-      addBox(mesh, bx, by, ground, w, d, height, angle, {shade, shade * 0.97f, shade * 0.92f},
-             {0.35f, 0.35f, 0.37f});
-      ++count;
+      if (height > 45 && facade_pick < 0.55) {
+        b.facade = Facade::CurtainGlass;
+      } else {
+        const double pick = std::fmod(facade_pick * 7.0, 1.0);  // Independent of the glass choice.
+        b.facade = pick < 0.35 ? Facade::Concrete : pick < 0.65 ? Facade::Sandstone : Facade::Brick;
+      }
+      b.wall = wallColour(b.facade, shade);
+      b.detail_seed = detail_seed;
+      if (height <= cfg.podium_above_m) {
+        b.tiers.push_back({0, 0, 0.5 * w, 0.5 * d, ground, ground + height});
+      } else {
+        // A podium at street level, the tower set back on it, off centre by up to 60% of the room.
+        const double top_of_podium = ground + podium_share * height;
+        const double tu = 0.5 * w * tower_scale, tv = 0.5 * d * tower_scale;
+        const FrameBox tower{0.6 * offset_u * (0.5 * w - tu), 0.6 * offset_v * (0.5 * d - tv), tu, tv,
+                             top_of_podium, ground + height};
+        b.tiers.push_back({0, 0, 0.5 * w, 0.5 * d, ground, top_of_podium});
+        if (height > 50 && crown_pick < 0.5) {
+          // The tallest step back once more near the top.
+          const double split = ground + crown_at * height;
+          b.tiers.push_back({tower.u, tower.v, tu, tv, top_of_podium, split});
+          b.tiers.push_back({tower.u, tower.v, 0.75 * tu, 0.75 * tv, split, ground + height});
+        } else {
+          b.tiers.push_back(tower);
+        }
+      }
+      city.push_back(std::move(b));
     }
   }
-  if (buildings) *buildings = count;
+  return city;
+}
+
+TriangleMesh cityShells(const std::vector<Building>& buildings) {
+  TriangleMesh mesh;
+  const VertexColour roof{0.35f, 0.35f, 0.37f};
+  for (const Building& b : buildings) {
+    for (const FrameBox& tier : b.tiers) addBox(mesh, b.frame, tier, b.wall, roof);
+  }
   return mesh;
+}
+
+TriangleMesh generateCity(const Centerline& line, const CitySettings& settings, int* buildings) {
+  const std::vector<Building> plan = planCity(line, settings);
+  if (buildings) *buildings = static_cast<int>(plan.size());
+  return cityShells(plan);
 }
 
 }  // namespace redline

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "assets/centerline_csv.h"
+#include "assets/city_detail.h"
 #include "assets/city_generator.h"
 #include "assets/heightmap.h"
 #include "assets/mesh_import.h"
@@ -18,6 +19,7 @@ constexpr int kSamplesPerSegment = 64;
 constexpr double kKerbWidthM = 1.0;
 constexpr double kKerbLengthM = 4.0;   // Red and white blocks.
 constexpr double kGroundMarginM = 200; // Ground beyond the track's bounding box (m).
+constexpr double kGroundCellM = 80;  // The ground's squares (m): the renderer's chunk size.
 
 using Colour = VertexColour;
 constexpr Colour kAsphalt{0.23f, 0.23f, 0.25f};
@@ -105,19 +107,30 @@ TriangleMesh visualMesh(const Centerline& line, double half_width, bool ground =
   addStrip(mesh, line, -half_width, -half_width, kVisualWallHeightM, 0, true,
            [](int) { return kConcrete; });
   if (!ground) return mesh;
-  // Ground: one quad under everything, a few centimetres down so it never shows through the road.
+  // Ground: a plane under everything, a few centimetres down so it never shows through the road,
+  // in squares of kGroundCellM so that a renderer can cull it and draw it after what stands on it
+  // (one quad would cover every pixel below the horizon before the road and the city do).
   const Extent extent = line.extent();
-  const double min_x = extent.low.x, max_x = extent.high.x, min_y = extent.low.y,
-               max_y = extent.high.y, min_z = extent.low.z;
+  const double m = kGroundMarginM, z = extent.low.z - 0.05;
+  // On whole multiples of the cell, as the renderer's grid is, so that no square spans two chunks.
+  const double x0 = std::floor((extent.low.x - m) / kGroundCellM) * kGroundCellM;
+  const double y0 = std::floor((extent.low.y - m) / kGroundCellM) * kGroundCellM;
+  const int nx = static_cast<int>(std::ceil((extent.high.x + m - x0) / kGroundCellM));
+  const int ny = static_cast<int>(std::ceil((extent.high.y + m - y0) / kGroundCellM));
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  const double z = min_z - 0.05, m = kGroundMarginM;
-  for (const Vec3& v : {Vec3{min_x - m, min_y - m, z}, Vec3{max_x + m, min_y - m, z},
-                        Vec3{max_x + m, max_y + m, z}, Vec3{min_x - m, max_y + m, z}}) {
-    mesh.vertices.push_back(v);
-    mesh.colours.push_back(kGrass);
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      mesh.vertices.push_back({x0 + i * kGroundCellM, y0 + j * kGroundCellM, z});
+      mesh.colours.push_back(kGrass);
+    }
   }
-  mesh.triangles.push_back({base, base + 1, base + 2});
-  mesh.triangles.push_back({base, base + 2, base + 3});
+  const auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
   return mesh;
 }
 
@@ -187,7 +200,7 @@ std::vector<Vec3> layOnTerrain(std::vector<Vec3> points, const Heightfield& terr
   return points;
 }
 
-Result<Track> buildTrack(const TrackSpec& spec) {
+Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options) {
   if (spec.imported()) return buildImportedTrack(spec);
   const std::vector<Vec3> dense = sampleClosedSpline(spec.points, kSamplesPerSegment);
   std::vector<Vec3> even = resampleClosed(dense, kCenterlinePoints);
@@ -242,7 +255,11 @@ Result<Track> buildTrack(const TrackSpec& spec) {
   track.collision = collisionMesh(line, half, spec.wall_height_m);
   track.visual = visualMesh(line, half, terrain.empty());
   if (!terrain.empty()) track.visual.append(terrain.mesh());
-  if (spec.city) track.visual.append(generateCity(line, spec.city_settings));
+  if (spec.city) {
+    const std::vector<Building> city = planCity(line, spec.city_settings);
+    track.visual.append(cityShells(city));
+    if (options.visual_detail) track.visual_detail = cityDetail(city);
+  }
   track.terrain = std::move(terrain);
   return track;
 }

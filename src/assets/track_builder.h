@@ -10,9 +10,15 @@
 
 namespace redline {
 
+struct TrackBuildOptions {
+  /// Also build Track::visual_detail (the city's windows, ledges and roofs): a million triangles
+  /// that only a renderer wants, so the headless commands leave it out.
+  bool visual_detail = false;
+};
+
 /// The spec's road, validated: a bend tighter than half the road width, or two parts of the road
 /// overlapping (the spline crossing itself), is an Error naming the spec's points.
-Result<Track> buildTrack(const TrackSpec& spec);
+Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options = {});
 
 /// Height of the visual walls (m): lower than the collision walls, as the report did.
 inline constexpr double kVisualWallHeightM = 1.1;

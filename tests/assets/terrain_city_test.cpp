@@ -73,7 +73,10 @@ TEST(City, FillsTheInfieldClearOfTheRoadTheSameForTheSameSeed) {
   int buildings = 0;
   const TriangleMesh city = generateCity(track.centerline, settings, &buildings);
   EXPECT_GT(buildings, 100);
-  EXPECT_EQ(city.triangleCount(), static_cast<std::size_t>(buildings) * 10);
+  std::size_t tiers = 0;
+  for (const Building& b : planCity(track.centerline, settings)) tiers += b.tiers.size();
+  EXPECT_GT(tiers, static_cast<std::size_t>(buildings));  // Some towers stand on podiums.
+  EXPECT_EQ(city.triangleCount(), tiers * 10);
   for (const Vec3& v : city.vertices) {
     EXPECT_TRUE(insideLap(track.centerline, v.x, v.y));
     const int i = track.centerline.nearest(v);

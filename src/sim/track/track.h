@@ -21,6 +21,9 @@ struct Track {
   Centerline centerline;
   TriangleMesh collision;
   TriangleMesh visual;
+  /// Drawn only near the eye, over `visual` (the city's facades); built only for a renderer
+  /// (TrackBuildOptions), since nothing else looks at it.
+  TriangleMesh visual_detail;
   Heightfield terrain;   ///< Ground under and around the road; empty for a flat track.
   int sectors = 3;
   double wall_height_m = 5;

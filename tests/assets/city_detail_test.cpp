@@ -1,0 +1,93 @@
+#include "assets/city_detail.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assets/track_builder.h"
+#include "assets/track_spec.h"
+
+namespace redline {
+namespace {
+
+Track greebleCity(bool detail) {
+  return buildTrack(loadTrackSpec(std::string(REDLINE_DATA_DIR) + "/tracks/greeble_city.toml").value(),
+                    TrackBuildOptions{detail})
+      .value();
+}
+
+Building lowBlock(Facade facade) {
+  Building b;
+  b.frame = {100, 50, 0.3};
+  b.facade = facade;
+  b.tiers.push_back({0, 0, 10, 6, 0, 14});  // 20 m × 12 m, four storeys of 3.5 m.
+  b.detail_seed = 42;
+  return b;
+}
+
+TEST(CityPlan, TowersStepBackOnTheTierBelow) {
+  const Track track = greebleCity(false);
+  const std::vector<Building> city = planCity(track.centerline, CitySettings{});
+  int towers = 0;
+  for (const Building& b : city) {
+    ASSERT_FALSE(b.tiers.empty());
+    for (std::size_t t = 1; t < b.tiers.size(); ++t) {
+      const FrameBox& below = b.tiers[t - 1];
+      const FrameBox& tier = b.tiers[t];
+      EXPECT_DOUBLE_EQ(tier.z0, below.z1);  // Stands on the roof below, no gap, no overlap.
+      EXPECT_LE(std::fabs(tier.u - below.u) + tier.half_u, below.half_u + 1e-9);
+      EXPECT_LE(std::fabs(tier.v - below.v) + tier.half_v, below.half_v + 1e-9);
+    }
+    if (b.tiers.size() > 1) ++towers;
+    if (b.tiers.back().z1 - b.tiers.front().z0 <= CitySettings{}.podium_above_m) {
+      EXPECT_EQ(b.tiers.size(), 1u);
+    }
+  }
+  EXPECT_GT(towers, 10);
+}
+
+TEST(CityDetail, AFourStoreyBlockHasAFramedWindowInEveryBayOfEveryFloor) {
+  const TriangleMesh mesh = cityDetail({lowBlock(Facade::Concrete)});
+  // Bays of 3.2 m: 6 along each 20 m face, 3 along each 12 m face; 18 a floor, 72 in all, ten
+  // triangles each. Ledges at the three upper floors (12 each), the parapet (24), and one to three
+  // roof boxes (10 each).
+  const std::size_t fixed = 72 * 10 + 3 * 12 + 24;
+  EXPECT_GE(mesh.triangleCount(), fixed + 10);
+  EXPECT_LE(mesh.triangleCount(), fixed + 30);
+  EXPECT_EQ(mesh.colours.size(), mesh.vertices.size());
+}
+
+TEST(CityDetail, CurtainGlassHasUnframedPanesAndNoLedges) {
+  const TriangleMesh mesh = cityDetail({lowBlock(Facade::CurtainGlass)});
+  // Bays of 1.8 m: 11 and 6 a face, 34 a floor, 136 panes of two triangles; the parapet; the roof.
+  const std::size_t fixed = 136 * 2 + 24;
+  EXPECT_GE(mesh.triangleCount(), fixed + 10);
+  EXPECT_LE(mesh.triangleCount(), fixed + 30);
+}
+
+TEST(CityDetail, StaysOnItsBuildingAndIsTheSameForTheSameSeed) {
+  const Building b = lowBlock(Facade::Brick);
+  const TriangleMesh mesh = cityDetail({b});
+  const double c = std::cos(-b.frame.angle_rad), s = std::sin(-b.frame.angle_rad);
+  for (const Vec3& v : mesh.vertices) {
+    // Back in the building's frame: within its footprint, grown by the ledges' overhang.
+    const double dx = v.x - b.frame.x, dy = v.y - b.frame.y;
+    const double u = dx * c - dy * s, w = dx * s + dy * c;
+    EXPECT_LE(std::fabs(u), 10 + 0.2);
+    EXPECT_LE(std::fabs(w), 6 + 0.2);
+    EXPECT_GE(v.z, 0.0);
+    EXPECT_LE(v.z, 14 + 4.0 + 1e-9);  // The roof plant is at most 4 m tall.
+  }
+  const TriangleMesh again = cityDetail({b});
+  ASSERT_EQ(again.vertices.size(), mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) EXPECT_EQ(again.vertices[i].x, mesh.vertices[i].x);
+}
+
+TEST(CityDetail, BuiltOnlyWhenATrackIsBuiltToBeDrawn) {
+  EXPECT_EQ(greebleCity(false).visual_detail.triangleCount(), 0u);
+  const Track drawn = greebleCity(true);
+  EXPECT_GT(drawn.visual_detail.triangleCount(), 20 * drawn.visual.triangleCount());
+}
+
+}  // namespace
+}  // namespace redline
