@@ -13,77 +13,132 @@ namespace {
 
 std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
+// Triangle a, b, c with its face's unit normal in signed bytes on all three corners.
+void appendFlatTriangle(const SceneVertex& a, const SceneVertex& b, const SceneVertex& c,
+                        std::vector<SceneVertex>& out) {
+  const Vec3f n = normalize(cross(Vec3f{b.x - a.x, b.y - a.y, b.z - a.z}, Vec3f{c.x - a.x, c.y - a.y, c.z - a.z}));
+  const auto q = [](float v) { return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f)); };
+  for (const SceneVertex* v : {&a, &b, &c}) {
+    SceneVertex f = *v;
+    f.nx = q(n.x), f.ny = q(n.y), f.nz = q(n.z), f.pad = 0;
+    out.push_back(f);
+  }
+}
+
 }  // namespace
 
 void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::uint32_t>& indices,
                 std::vector<SceneVertex>& out) {
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const SceneVertex& a = indexed[indices[t]];
-    const SceneVertex& b = indexed[indices[t + 1]];
-    const SceneVertex& c = indexed[indices[t + 2]];
-    const Vec3f n = normalize(cross(Vec3f{b.x - a.x, b.y - a.y, b.z - a.z}, Vec3f{c.x - a.x, c.y - a.y, c.z - a.z}));
-    const auto q = [](float v) { return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f)); };
-    for (const SceneVertex* v : {&a, &b, &c}) {
-      SceneVertex f = *v;
-      f.nx = q(n.x), f.ny = q(n.y), f.nz = q(n.z), f.pad = 0;
-      out.push_back(f);
-    }
+    appendFlatTriangle(indexed[indices[t]], indexed[indices[t + 1]], indexed[indices[t + 2]], out);
   }
 }
 
-ChunkedMesh buildChunkedMesh(const TriangleMesh& mesh, const ChunkSettings& settings) {
-  // Triangles by cell; std::map so that the chunk order (and so the buffers) is the same run to run.
-  std::map<std::pair<long, long>, std::vector<std::uint32_t>> cells;
+namespace {
+
+using CellKey = std::pair<long, long>;
+
+// Triangles by the cell their centroid falls in; std::map so that the chunk order (and so the
+// buffers) is the same run to run.
+std::map<CellKey, std::vector<std::uint32_t>> byCell(const TriangleMesh& mesh, double cell_m) {
+  std::map<CellKey, std::vector<std::uint32_t>> cells;
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
     double cx = 0, cy = 0;
-    for (std::uint32_t v : tri) cx += mesh.vertices[v].x, cy += mesh.vertices[v].y;
-    const auto key = std::make_pair(static_cast<long>(std::floor(cx / 3.0 / settings.cell_m)),
-                                    static_cast<long>(std::floor(cy / 3.0 / settings.cell_m)));
-    cells[key].push_back(t);
+    for (std::uint32_t v : mesh.triangles[t]) cx += mesh.vertices[v].x, cy += mesh.vertices[v].y;
+    cells[{static_cast<long>(std::floor(cx / 3.0 / cell_m)), static_cast<long>(std::floor(cy / 3.0 / cell_m))}]
+        .push_back(t);
   }
+  return cells;
+}
+
+// The triangles `tris` of `mesh` with their own copy of the vertices they use (so that a chunk
+// can be simplified alone), growing `box` round them.
+struct LocalMesh {
+  std::vector<SceneVertex> vertices;
+  std::vector<std::uint32_t> indices;
+};
+
+LocalMesh localMesh(const TriangleMesh& mesh, const std::vector<std::uint32_t>& tris, Aabb& box,
+                    std::vector<std::uint32_t>& remap) {
+  LocalMesh out;
+  out.indices.reserve(tris.size() * 3);
+  std::vector<std::uint32_t> used;
+  for (std::uint32_t t : tris) {
+    for (std::uint32_t v : mesh.triangles[t]) {
+      if (remap[v] == UINT32_MAX) {
+        remap[v] = static_cast<std::uint32_t>(out.vertices.size());
+        used.push_back(v);
+        const Vec3& p = mesh.vertices[v];
+        const VertexColour c = mesh.colours.empty() ? VertexColour{0.6f, 0.6f, 0.6f} : mesh.colours[v];
+        const Vec3f f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+        out.vertices.push_back({f.x, f.y, f.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0});
+        box.add(f);
+      }
+      out.indices.push_back(remap[v]);
+    }
+  }
+  for (std::uint32_t v : used) remap[v] = UINT32_MAX;
+  return out;
+}
+
+// The triangles `tris` of `mesh` as flat-shaded vertices appended to `out`, straight from the
+// mesh (the detail is never simplified, so it needs no local copy), growing `box` round them.
+void appendFlatFrom(const TriangleMesh& mesh, const std::vector<std::uint32_t>& tris, Aabb& box,
+                    std::vector<SceneVertex>& out) {
+  SceneVertex corners[3];
+  for (std::uint32_t t : tris) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t v = mesh.triangles[t][k];
+      const Vec3& p = mesh.vertices[v];
+      const VertexColour c = mesh.colours.empty() ? VertexColour{0.6f, 0.6f, 0.6f} : mesh.colours[v];
+      const Vec3f f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+      corners[k] = {f.x, f.y, f.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0};
+      box.add(f);
+    }
+    appendFlatTriangle(corners[0], corners[1], corners[2], out);
+  }
+}
+
+}  // namespace
+
+ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings) {
+  const auto base_cells = byCell(base, settings.cell_m);
+  const auto detail_cells = byCell(detail, settings.cell_m);
+  std::vector<CellKey> keys;
+  for (const auto& [key, tris] : base_cells) keys.push_back(key);
+  for (const auto& [key, tris] : detail_cells) {
+    if (base_cells.count(key) == 0) keys.push_back(key);
+  }
+  std::sort(keys.begin(), keys.end());
 
   ChunkedMesh out;
-  out.triangles = mesh.triangles.size();
-  std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
-  for (const auto& [key, tris] : cells) {
-    // Each chunk gets its own copy of the vertices it uses, so that it can be simplified alone.
-    std::vector<SceneVertex> verts;
-    std::vector<std::uint32_t> local;
-    local.reserve(tris.size() * 3);
-    std::vector<std::uint32_t> used;
+  out.triangles = base.triangles.size() + detail.triangles.size();
+  std::vector<std::uint32_t> base_remap(base.vertices.size(), UINT32_MAX);
+  const std::vector<std::uint32_t> none;
+  // Three vertices a triangle at full detail, and the coarse level at most as many again as the base.
+  out.vertices.reserve(3 * (2 * base.triangles.size() + detail.triangles.size()));
+  for (const CellKey& key : keys) {
     Chunk chunk;
-    for (std::uint32_t t : tris) {
-      for (std::uint32_t v : mesh.triangles[t]) {
-        if (remap[v] == UINT32_MAX) {
-          remap[v] = static_cast<std::uint32_t>(verts.size());
-          used.push_back(v);
-          const Vec3& p = mesh.vertices[v];
-          const std::array<float, 3> c =
-              mesh.colours.empty() ? std::array<float, 3>{0.6f, 0.6f, 0.6f} : mesh.colours[v];
-          verts.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
-                           toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0});
-          chunk.box.add(Vec3f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-        }
-        local.push_back(remap[v]);
-      }
-    }
-    for (std::uint32_t v : used) remap[v] = UINT32_MAX;
+    const auto b = base_cells.find(key);
+    const auto d = detail_cells.find(key);
+    const LocalMesh near = localMesh(base, b == base_cells.end() ? none : b->second, chunk.box, base_remap);
 
-    const float* positions = &verts[0].x;
-    const std::size_t vertex_count = verts.size();
-    const auto target = static_cast<std::size_t>(static_cast<float>(local.size()) * settings.lod_triangle_share) / 3 * 3;
-    std::vector<std::uint32_t> coarse(local.size());
-    const std::size_t coarse_count =
-        meshopt_simplify(coarse.data(), local.data(), local.size(), positions, vertex_count,
-                         sizeof(SceneVertex), std::max<std::size_t>(target, 3), settings.lod_error);
-    coarse.resize(coarse_count);
+    std::vector<std::uint32_t> coarse(near.indices.size());
+    if (!near.indices.empty()) {
+      const auto target =
+          static_cast<std::size_t>(static_cast<float>(near.indices.size()) * settings.lod_triangle_share) / 3 * 3;
+      coarse.resize(meshopt_simplify(coarse.data(), near.indices.data(), near.indices.size(), &near.vertices[0].x,
+                                     near.vertices.size(), sizeof(SceneVertex), std::max<std::size_t>(target, 3),
+                                     settings.lod_error));
+    }
 
     chunk.first = static_cast<std::uint32_t>(out.vertices.size());
-    appendFlat(verts, local, out.vertices);
+    appendFlat(near.vertices, near.indices, out.vertices);
+    chunk.base_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.first;
+    appendFlatFrom(detail, d == detail_cells.end() ? none : d->second, chunk.box, out.vertices);
     chunk.count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.first;
     chunk.lod_first = static_cast<std::uint32_t>(out.vertices.size());
-    appendFlat(verts, coarse, out.vertices);
+    appendFlat(near.vertices, coarse, out.vertices);
     chunk.lod_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.lod_first;
     out.chunks.push_back(chunk);
   }

@@ -1,8 +1,9 @@
 #pragma once
 // The track's static geometry (road, walls, ground, city) cut into a grid of square chunks so
-// that a frame draws only the chunks in view, each in one draw call, and far chunks at a coarse
-// level of detail. Built once on the CPU; the GPU buffers hold every chunk's vertices and both
-// index lists back to back.
+// that a frame draws only the chunks in view, and far chunks at a coarse level of detail: the
+// base mesh simplified by meshoptimizer, without the detail mesh (the city's facades), which
+// only near chunks draw. Built once on the CPU; the GPU buffer holds every chunk's two levels
+// back to back.
 
 #include <cstdint>
 #include <vector>
@@ -27,7 +28,8 @@ void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::
                 std::vector<SceneVertex>& out);
 
 struct ChunkSettings {
-  double cell_m = 160;          ///< Grid pitch (m); a triangle goes to its centroid's cell.
+  double cell_m = 80;           ///< Grid pitch (m); a triangle goes to its centroid's cell.
+  double detail_distance_m = 130;  ///< Within this from the eye to the chunk's box: the detail mesh too.
   double lod_distance_m = 320;  ///< Beyond this from the eye to the chunk's box: the coarse level.
   /// meshopt_simplify target: this share of the triangles, within this error (share of the
   /// chunk's size). Buildings' boxes cannot lose triangles; terrain and long walls can.
@@ -38,7 +40,8 @@ struct ChunkSettings {
 struct Chunk {
   Aabb box;
   std::uint32_t first = 0;  ///< Full detail: first vertex in ChunkedMesh::vertices.
-  std::uint32_t count = 0;
+  std::uint32_t count = 0;  ///< The base and then the detail.
+  std::uint32_t base_count = 0;  ///< The base alone: the first `base_count` of `count`.
   std::uint32_t lod_first = 0;  ///< Coarse level.
   std::uint32_t lod_count = 0;
 };
@@ -46,9 +49,10 @@ struct Chunk {
 struct ChunkedMesh {
   std::vector<SceneVertex> vertices;  ///< Three per triangle; each chunk's two levels back to back.
   std::vector<Chunk> chunks;
-  std::size_t triangles = 0;  ///< Full detail, all chunks.
+  std::size_t triangles = 0;  ///< Full detail (base and detail), all chunks.
 };
 
-ChunkedMesh buildChunkedMesh(const TriangleMesh& mesh, const ChunkSettings& settings);
+/// `base` at both levels (simplified at the coarse one), `detail` at full detail only.
+ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings);
 
 }  // namespace redline

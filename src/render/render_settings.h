@@ -7,9 +7,9 @@ namespace redline {
 
 struct RenderSettings {
   bool shadows = true;          ///< Sun shadow map near the car.
-  /// Edge antialiasing by a post pass (FXAA) over the scene drawn to a texture. Multisampling
-  /// was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from 23 ms to
-  /// 105 ms at 1280×720; the post pass costs about 11 ms there (84 fps without, 43 with).
+  /// Edge smoothing by a post pass (FXAA-like, renderer.cpp) over the scene drawn to a texture.
+  /// Multisampling was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from
+  /// 23 ms to 105 ms at 1280×720; the post pass costs about 7 ms there.
   bool antialias = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
   /// Everything at full detail with no culling (the comparison of `redline render --naive`).

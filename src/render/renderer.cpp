@@ -10,8 +10,8 @@ namespace redline {
 namespace {
 
 // Cheap on a software rasteriser: the lighting (sun, sky, fog, the glass's reflection) per
-// vertex on flat-shaded triangles; per fragment only one shadow tap (a compare texture with
-// linear filtering: a 2×2 percentage-closer filter in hardware) and a multiply-add.
+// vertex on flat-shaded triangles; per fragment only one shadow tap (one texel of a compare
+// texture) and a multiply-add.
 constexpr const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
@@ -71,43 +71,43 @@ constexpr const char* kShadowFragment = R"(#version 330 core
 void main() {}
 )";
 
-// FXAA after Lottes (2009), the reduced version: where the 2×2 neighbourhood's luma spread is
-// small the pixel is kept; otherwise it is blended along the edge, found from the luma gradient,
-// with two or four taps, keeping the wider blend only when it stays inside the local luma range.
+// Edge smoothing from the pixel and its four neighbours, after FXAA 3.11's (Lottes 2011) edge
+// test and sub-pixel term: where the neighbourhood's luma range is small the pixel is kept;
+// otherwise it is blended with the neighbour across the edge (the one with the larger luma step,
+// on the axis where the second difference is larger) by a quarter, or up to three quarters as the
+// pixel stands out from its neighbours' mean (a lone stair-step pixel). FXAA's search along the
+// edge and its two to four filtered taps at computed offsets are left out: on llvmpipe each such
+// tap is a gather per pixel, and they tripled the pass's cost (13 ms a frame at 1280×720).
 constexpr const char* kFxaaVertex = R"(#version 330 core
-out vec2 v_uv;
 void main() {
   vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  v_uv = p;
   gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
 }
 )";
 
 constexpr const char* kFxaaFragment = R"(#version 330 core
-in vec2 v_uv;
 uniform sampler2D u_colour;
-uniform vec2 u_texel;
 out vec4 o_colour;
 const vec3 kLuma = vec3(0.299, 0.587, 0.114);
 void main() {
-  // The neighbourhood by texelFetch: no filtering, which a software sampler pays for per tap.
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec3 m = texelFetch(u_colour, p, 0).rgb;
-  float nw = dot(texelFetch(u_colour, p + ivec2(-1, 1), 0).rgb, kLuma);
-  float ne = dot(texelFetch(u_colour, p + ivec2(1, 1), 0).rgb, kLuma);
-  float sw = dot(texelFetch(u_colour, p + ivec2(-1, -1), 0).rgb, kLuma);
-  float se = dot(texelFetch(u_colour, p + ivec2(1, -1), 0).rgb, kLuma);
-  float lm = dot(m, kLuma);
-  float lo = min(lm, min(min(nw, ne), min(sw, se)));
-  float hi = max(lm, max(max(nw, ne), max(sw, se)));
-  if (hi - lo < max(0.04, hi * 0.125)) { o_colour = vec4(m, 1.0); return; }
-  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
-  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
-  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), -8.0, 8.0) * u_texel;
-  vec3 a = 0.5 * (texture(u_colour, v_uv - dir / 6.0).rgb + texture(u_colour, v_uv + dir / 6.0).rgb);
-  vec3 b = 0.5 * a + 0.25 * (texture(u_colour, v_uv - dir * 0.5).rgb + texture(u_colour, v_uv + dir * 0.5).rgb);
-  float lb = dot(b, kLuma);
-  o_colour = vec4((lb < lo || lb > hi) ? a : b, 1.0);
+  vec3 n = texelFetch(u_colour, p + ivec2(0, 1), 0).rgb;
+  vec3 s = texelFetch(u_colour, p + ivec2(0, -1), 0).rgb;
+  vec3 e = texelFetch(u_colour, p + ivec2(1, 0), 0).rgb;
+  vec3 w = texelFetch(u_colour, p + ivec2(-1, 0), 0).rgb;
+  float lm = dot(m, kLuma), ln = dot(n, kLuma), ls = dot(s, kLuma), le = dot(e, kLuma), lw = dot(w, kLuma);
+  float lo = min(lm, min(min(ln, ls), min(le, lw)));
+  float hi = max(lm, max(max(ln, ls), max(le, lw)));
+  float range = hi - lo;
+  float sub = clamp(abs(0.25 * (ln + ls + le + lw) - lm) / max(range, 1e-4), 0.0, 1.0);
+  sub = sub * sub * (3.0 - 2.0 * sub);
+  float amount = range < max(0.0312, hi * 0.125) ? 0.0 : max(0.75 * sub * sub, 0.25);
+  bool horizontal = abs(ln + ls - 2.0 * lm) >= abs(le + lw - 2.0 * lm);
+  vec3 a = horizontal ? n : e, b = horizontal ? s : w;
+  float la = horizontal ? ln : le, lb = horizontal ? ls : lw;
+  vec3 across = abs(la - lm) >= abs(lb - lm) ? a : b;
+  o_colour = vec4(mix(m, across, amount), 1.0);
 }
 )";
 
@@ -143,7 +143,7 @@ float distanceToBox(Vec3f p, const Aabb& b) {
 }  // namespace
 
 Renderer::Renderer(const Track& track, const CarSettings& car) {
-  scene_ = buildChunkedMesh(track.visual, ChunkSettings{});
+  scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{});
   glGenVertexArrays(1, &scene_vao_);
   glBindVertexArray(scene_vao_);
   glGenBuffers(1, &scene_vbo_);
@@ -244,9 +244,11 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
     glBindTexture(GL_TEXTURE_2D, shadow_tex_);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, s.shadow_map_px, s.shadow_map_px, 0,
                  GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-    // Linear filtering on a compare texture gives a 2×2 percentage-closer filter in one tap.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    // One texel per tap. Linear filtering on a compare texture would give a 2×2 percentage-closer
+    // filter in the same tap, but llvmpipe then fetches four texels a pixel: 10 ms more CPU time a
+    // frame at 1280×720. The smoothing pass softens the shadows' edges instead.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     // Outside the map is lit: the border is the far plane, which every compare passes.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
@@ -280,21 +282,32 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, bool lod,
+FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
                                GLint model_location) {
+  const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
-  // matters as much as the triangles.
+  // matters as much as the triangles. Nearest first, so that what stands behind fails the depth
+  // test before it is shaded (llvmpipe tests depth ahead of the fragment shader).
   static thread_local std::vector<GLsizei> counts;
   static thread_local std::vector<GLint> firsts;
+  static thread_local std::vector<std::pair<float, const Chunk*>> visible;
   counts.clear();
   firsts.clear();
-  FrameStats stats;
-  const ChunkSettings defaults;
+  visible.clear();
   for (const Chunk& c : scene_.chunks) {
     if (cull != nullptr && !cull->intersects(c.box)) continue;
-    const bool coarse = lod && distanceToBox(eye, c.box) > static_cast<float>(defaults.lod_distance_m);
+    visible.emplace_back(distanceToBox(eye, c.box), &c);
+  }
+  if (lod) std::sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  FrameStats stats;
+  const ChunkSettings defaults;
+  for (const auto& [box_distance, chunk] : visible) {
+    const Chunk& c = *chunk;
+    const float distance = lod ? box_distance : 0.0f;
+    const bool coarse = distance > static_cast<float>(defaults.lod_distance_m);
+    const bool detail = level != SceneLevel::ShadowCasters && distance <= static_cast<float>(defaults.detail_distance_m);
     const std::uint32_t first = coarse ? c.lod_first : c.first;
-    const std::uint32_t count = coarse ? c.lod_count : c.count;
+    const std::uint32_t count = coarse ? c.lod_count : detail ? c.count : c.base_count;
     if (count == 0) continue;
     counts.push_back(static_cast<GLsizei>(count));
     firsts.push_back(static_cast<GLint>(first));
@@ -406,7 +419,10 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     const GLint model = glGetUniformLocation(shadow_program_, "u_model");
     glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, sun_vp.m.data());
     const Frustum sun_box(sun_vp);
-    const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye, !s.naive, model);
+    // Casters without the facade detail: a window frame 15 cm proud of its wall casts no shadow
+    // worth its triangles.
+    const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye,
+                                    s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
     stats.triangles_drawn += sh.triangles_drawn;
     stats.draw_calls += sh.draw_calls;
     drawCar(car, mode == CameraMode::Bumper ? CameraMode::Chase : mode, model, stats);
@@ -440,11 +456,12 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
   }
 
-  const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye, !s.naive, model);
+  // The car first: in the chase and inside views it is the nearest thing and hides the most.
+  drawCar(car, mode, model, stats);
+  const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye,
+                                  s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
-  drawCar(car, mode, model, stats);
-
   if (mode != CameraMode::Bumper) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -461,8 +478,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glUseProgram(fxaa_program_);
     glBindTexture(GL_TEXTURE_2D, scene_colour_);
     glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
-    glUniform2f(glGetUniformLocation(fxaa_program_, "u_texel"), 1.0f / static_cast<float>(width),
-                1.0f / static_cast<float>(height));
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++stats.draw_calls;

@@ -45,7 +45,10 @@ class Renderer {
   Mesh upload(const TriangleMesh& mesh);
   void release(Mesh& mesh);
   void ensureTargets(int width, int height, const RenderSettings& settings);
-  FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, bool lod,
+  /// Full: every chunk's full detail (`--naive`); ByDistance: detail near, coarse far; ShadowCasters:
+  /// as ByDistance without the facade detail.
+  enum class SceneLevel { Full, ByDistance, ShadowCasters };
+  FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
                        GLint model_location);
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
