@@ -8,6 +8,7 @@ add_library(redline_input STATIC
   binding.cpp
   rebind.cpp
   control_mapper.cpp
+  joystick_reading.cpp
   feedback/feedback_model.cpp
   feedback/haptic3_device.cpp
 )
@@ -18,6 +19,6 @@ redline_warnings(redline_input)
 # initialises SDL_INIT_GAMECONTROLLER | SDL_INIT_HAPTIC and hands the opened devices in. Not
 # linked by the headless CLI, which needs no devices.
 add_library(redline_input_sdl STATIC sdl/sdl_haptic_output.cpp sdl/sdl_rumble_output.cpp
-  sdl/sdl_controllers.cpp)
+  sdl/sdl_controllers.cpp sdl/sdl_joysticks.cpp)
 target_link_libraries(redline_input_sdl PUBLIC redline_input PkgConfig::SDL2)
 redline_warnings(redline_input_sdl)

@@ -1,5 +1,6 @@
 #include "input/binding.h"
 
+#include <algorithm>
 #include <array>
 
 namespace redline {
@@ -7,7 +8,7 @@ namespace {
 
 constexpr std::array<std::string_view, static_cast<std::size_t>(Control::kCount)> kNames = {
     "steer_left", "steer_right", "throttle", "brake", "clutch", "handbrake", "gear_up",
-    "gear_down", "reverse", "neutral", "camera", "reset_car", "pause"};
+    "gear_down", "reverse", "neutral", "camera", "reset_car", "pause", "forward"};
 
 Binding key(std::string code) { return {SourceKind::Key, "keyboard", std::move(code), AxisDirection::Positive}; }
 Binding button(std::string code) { return {SourceKind::Button, "", std::move(code), AxisDirection::Positive}; }
@@ -65,22 +66,40 @@ std::optional<Binding> bindingFromText(std::string_view text) {
   return b;
 }
 
+void assignBinding(std::vector<ControlBindings>& bindings, Control control, const Binding& source) {
+  bool present = false;
+  for (ControlBindings& cb : bindings) {
+    if (cb.control != control) {
+      std::erase(cb.sources, source);
+    } else if (std::find(cb.sources.begin(), cb.sources.end(), source) == cb.sources.end()) {
+      cb.sources.push_back(source);
+      present = true;
+    } else {
+      present = true;
+    }
+  }
+  if (!present) bindings.push_back({control, {source}});
+}
+
 std::vector<ControlBindings> defaultBindings() {
   using D = AxisDirection;
   // Keys by SDL key name (SDL_GetKeyName), buttons and axes by SDL GameController names, so
   // the game client resolves them with SDL_GetKeyFromName / SDL_GameControllerGet*FromString.
+  // The keys are the game window's own (README, "Playing"); Tab (tuning), F11 (fullscreen) and
+  // V (vsync) are the window's and not rebindable.
   return {
       {Control::SteerLeft, {key("Left"), key("A"), axis("leftx", D::Negative)}},
       {Control::SteerRight, {key("Right"), key("D"), axis("leftx", D::Positive)}},
       {Control::Throttle, {key("Up"), key("W"), axis("righttrigger", D::Positive)}},
       {Control::Brake, {key("Down"), key("S"), axis("lefttrigger", D::Positive)}},
-      {Control::Clutch, {key("C"), button("leftstick")}},
+      {Control::Clutch, {key("Left Shift"), button("leftstick")}},
       {Control::Handbrake, {key("Space"), button("b")}},
-      {Control::GearUp, {key("E"), button("rightshoulder")}},
-      {Control::GearDown, {key("Q"), button("leftshoulder")}},
+      {Control::GearUp, {key("E"), key("X"), button("rightshoulder")}},
+      {Control::GearDown, {key("Q"), key("Z"), button("leftshoulder")}},
       {Control::Reverse, {key("R"), button("x")}},
+      {Control::Forward, {key("F"), button("dpup")}},
       {Control::Neutral, {key("N"), button("dpdown")}},
-      {Control::Camera, {key("V"), button("y")}},
+      {Control::Camera, {key("C"), button("y")}},
       {Control::ResetCar, {key("Backspace"), button("back")}},
       {Control::Pause, {key("Escape"), button("start")}},
   };

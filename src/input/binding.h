@@ -13,7 +13,7 @@ namespace redline {
 
 enum class Control : std::uint8_t {
   SteerLeft, SteerRight, Throttle, Brake, Clutch, Handbrake, GearUp, GearDown, Reverse,
-  Neutral, Camera, ResetCar, Pause, kCount
+  Neutral, Camera, ResetCar, Pause, Forward, kCount
 };
 
 enum class SourceKind : std::uint8_t { Key, Button, Axis };
@@ -43,7 +43,11 @@ std::optional<Control> controlFromName(std::string_view name);
 std::string bindingText(const Binding& binding);
 std::optional<Binding> bindingFromText(std::string_view text);
 
-/// Keyboard and gamepad defaults for every control (README, "Controls").
+/// Adds `source` to `control`'s bindings (once) and takes it from every other control, so one
+/// key or axis never drives two controls (the rebind screen's rule).
+void assignBinding(std::vector<ControlBindings>& bindings, Control control, const Binding& source);
+
+/// Keyboard and gamepad defaults for every control (README, "Playing"): the game window's keys.
 std::vector<ControlBindings> defaultBindings();
 
 }  // namespace redline

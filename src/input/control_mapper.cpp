@@ -79,10 +79,12 @@ MappedInput ControlMapper::update(const RawInputs& raw, double dt_s) {
   const bool up = pressed(Control::GearUp, level(Control::GearUp, raw));
   const bool down = pressed(Control::GearDown, level(Control::GearDown, raw));
   const bool reverse = pressed(Control::Reverse, level(Control::Reverse, raw));
+  const bool forward = pressed(Control::Forward, level(Control::Forward, raw));
   const bool neutral = pressed(Control::Neutral, level(Control::Neutral, raw));
   out.driver.gear = up        ? GearRequest::Up
                     : down    ? GearRequest::Down
                     : reverse ? GearRequest::Reverse
+                    : forward ? GearRequest::Forward
                     : neutral ? GearRequest::Neutral
                               : GearRequest::None;
   out.camera = pressed(Control::Camera, level(Control::Camera, raw));

@@ -1,5 +1,6 @@
 #include "input/binding.h"
 
+#include <algorithm>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -40,6 +41,22 @@ TEST(Binding, DefaultsCoverEveryControlOnceWithNoKeyUsedTwice) {
     const auto c = static_cast<Control>(i);
     EXPECT_EQ(controlFromName(controlName(c)), c);
   }
+}
+
+TEST(Binding, AssigningABindingTakesItFromEveryOtherControl) {
+  std::vector<ControlBindings> b = defaultBindings();
+  const Binding c = *bindingFromText("key:C");  // The camera's by default.
+  assignBinding(b, Control::Clutch, c);
+  assignBinding(b, Control::Clutch, c);  // Twice: still once.
+  for (const ControlBindings& cb : b) {
+    const auto n = std::count(cb.sources.begin(), cb.sources.end(), c);
+    EXPECT_EQ(n, cb.control == Control::Clutch ? 1 : 0) << controlName(cb.control);
+    if (cb.control == Control::Camera) EXPECT_EQ(bindingText(cb.sources.at(0)), "button:y");
+  }
+  std::vector<ControlBindings> none;
+  assignBinding(none, Control::Throttle, *bindingFromText("axis:axis2+@wheel"));
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].control, Control::Throttle);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(ControlMapper, GearAndGameActionsFireOnThePressOnly) {
   EXPECT_EQ(m.update(r, kDt).driver.gear, GearRequest::Up);
   EXPECT_EQ(m.update(r, kDt).driver.gear, GearRequest::None);  // Still held.
   r = pad({}, {});
-  r.keys = {"Escape", "V"};
+  r.keys = {"Escape", "C"};
   MappedInput out = m.update(r, kDt);
   EXPECT_TRUE(out.pause);
   EXPECT_TRUE(out.camera);
@@ -70,6 +70,29 @@ TEST(ControlMapper, GearAndGameActionsFireOnThePressOnly) {
   out = m.update(r, kDt);
   EXPECT_EQ(out.driver.gear, GearRequest::Down);
   EXPECT_TRUE(out.driver.handbrake);
+}
+
+// The game window's keys (README, "Playing"): both gear keys of each pair, R and F, and V is not
+// the camera (it toggles vsync in the window).
+TEST(ControlMapper, DefaultKeysAreTheGameWindowsKeys) {
+  const std::pair<const char*, GearRequest> gears[] = {{"E", GearRequest::Up},      {"X", GearRequest::Up},
+                                                       {"Q", GearRequest::Down},    {"Z", GearRequest::Down},
+                                                       {"R", GearRequest::Reverse}, {"F", GearRequest::Forward},
+                                                       {"N", GearRequest::Neutral}};
+  for (const auto& [key, gear] : gears) {
+    ControlMapper m(linear());
+    RawInputs r;
+    r.keys = {key};
+    EXPECT_EQ(m.update(r, kDt).driver.gear, gear) << key;
+  }
+  ControlMapper m(linear());
+  RawInputs r;
+  r.keys = {"V"};
+  EXPECT_FALSE(m.update(r, kDt).camera);
+  r.keys = {"C"};
+  EXPECT_TRUE(m.update(r, kDt).camera);
+  r.keys = {"Backspace"};
+  EXPECT_TRUE(m.update(r, kDt).reset_car);
 }
 
 TEST(ControlMapper, ABindingForOneDeviceIgnoresAnother) {
