@@ -39,6 +39,16 @@ void SdlAudioOutput::setSettings(const SoundSettings& settings) {
   synth_.setSettings(settings);
 }
 
+void SdlAudioOutput::shift() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  synth_.shift();
+}
+
+void SdlAudioOutput::impact(double strength) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  synth_.impact(strength);
+}
+
 long long SdlAudioOutput::callbacks() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return callbacks_;

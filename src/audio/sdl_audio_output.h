@@ -25,6 +25,8 @@ class SdlAudioOutput {
   [[nodiscard]] int sampleRateHz() const { return rate_; }
   void setInputs(const SoundInputs& inputs);
   void setSettings(const SoundSettings& settings);
+  void shift();                    ///< SoundSynth::shift under the callback's mutex.
+  void impact(double strength);    ///< SoundSynth::impact likewise.
   /// Buffers SDL has asked for so far.
   [[nodiscard]] long long callbacks() const;
 

@@ -107,5 +107,80 @@ TEST(SoundSynth, OutputStaysInRangeAndVolumesScaleIt) {
   EXPECT_EQ(rms(render({3000, 1, 1, 50}, muted)), 0.0);
 }
 
+// RMS of x[from_s, to_s).
+double rmsBetween(const std::vector<float>& x, double from_s, double to_s) {
+  const auto a = static_cast<std::size_t>(from_s * kRate), b = static_cast<std::size_t>(to_s * kRate);
+  return rms(std::vector<float>(x.begin() + static_cast<std::ptrdiff_t>(a), x.begin() + static_cast<std::ptrdiff_t>(b)));
+}
+
+// `samples` after an event fired by `fire` on a settled synth.
+template <class Fire>
+std::vector<float> afterEvent(const SoundInputs& in, const SoundSettings& s, Fire fire, int samples = kRate) {
+  SoundSynth synth(kRate, s);
+  synth.setInputs(in);
+  std::vector<float> warm(kRate / 10), out(static_cast<std::size_t>(samples));
+  synth.generate(warm);
+  fire(synth);
+  synth.generate(out);
+  return out;
+}
+
+TEST(SoundSynth, ShiftEnvelopeDipsTheEngineForTheCutOnly) {
+  EXPECT_DOUBLE_EQ(SoundSynth::shiftEngineGain(0), 1.0);
+  EXPECT_NEAR(SoundSynth::shiftEngineGain(SoundSynth::kShiftS / 2), 0.35, 1e-12);
+  EXPECT_DOUBLE_EQ(SoundSynth::shiftEngineGain(SoundSynth::kShiftS), 1.0);
+  EXPECT_DOUBLE_EQ(SoundSynth::shiftEngineGain(-0.01), 1.0);
+  EXPECT_LT(SoundSynth::shiftEngineGain(0.03), SoundSynth::shiftEngineGain(0.01));
+}
+
+TEST(SoundSynth, AShiftCutsTheEngineThenItComesBack) {
+  SoundSettings s = engineOnly();
+  s.effects = 0;
+  const SoundInputs in{5000, 1.0, 0, 0};
+  const std::vector<float> steady = afterEvent(in, s, [](SoundSynth&) {});
+  const std::vector<float> shifted = afterEvent(in, s, [](SoundSynth& x) { x.shift(); });
+  EXPECT_LT(rmsBetween(shifted, 0.03, 0.06), 0.6 * rmsBetween(steady, 0.03, 0.06));
+  EXPECT_NEAR(rmsBetween(shifted, 0.2, 0.4), rmsBetween(steady, 0.2, 0.4), 1e-9);
+}
+
+TEST(SoundSynth, AShiftClunksBrieflyOnTheEffectsVolume) {
+  SoundSettings s;
+  s.engine = s.tires = s.wind = 0;
+  const SoundInputs in{5000, 1.0, 0, 0};
+  EXPECT_EQ(rms(afterEvent(in, s, [](SoundSynth&) {})), 0.0);
+  const std::vector<float> clunk = afterEvent(in, s, [](SoundSynth& x) { x.shift(); });
+  EXPECT_GT(rmsBetween(clunk, 0, 0.01), 0.02);
+  EXPECT_EQ(rmsBetween(clunk, 0.1, 0.5), 0.0);
+  s.effects = 0;
+  EXPECT_EQ(rms(afterEvent(in, s, [](SoundSynth& x) { x.shift(); })), 0.0);
+}
+
+TEST(SoundSynth, ACollisionCrunchesAtItsStrengthAndDecays) {
+  EXPECT_DOUBLE_EQ(SoundSynth::impactLevel(0.5, 0), 0.5);
+  EXPECT_NEAR(SoundSynth::impactLevel(1.0, SoundSynth::kImpactS), std::exp(-1.0), 1e-12);
+  EXPECT_DOUBLE_EQ(SoundSynth::impactLevel(3.0, 0), 1.0);  // Clamped.
+  SoundSettings s;
+  s.engine = s.tires = s.wind = 0;
+  const SoundInputs in{0, 0, 0, 0};
+  const std::vector<float> hard = afterEvent(in, s, [](SoundSynth& x) { x.impact(1.0); });
+  const std::vector<float> soft = afterEvent(in, s, [](SoundSynth& x) { x.impact(0.2); });
+  EXPECT_GT(rmsBetween(hard, 0, 0.05), 0.1);
+  EXPECT_GT(rmsBetween(hard, 0, 0.05), 3 * rmsBetween(soft, 0, 0.05));
+  EXPECT_LT(rmsBetween(hard, 0.6, 0.7), 0.02 * rmsBetween(hard, 0, 0.05));
+  EXPECT_EQ(rms(afterEvent(in, s, [](SoundSynth& x) { x.impact(0.0); })), 0.0);
+}
+
+TEST(SoundSynth, ASofterCollisionDoesNotCutAHarderOneShort) {
+  SoundSettings s;
+  s.engine = s.tires = s.wind = 0;
+  const SoundInputs in{0, 0, 0, 0};
+  const std::vector<float> one = afterEvent(in, s, [](SoundSynth& x) { x.impact(1.0); });
+  const std::vector<float> two = afterEvent(in, s, [](SoundSynth& x) {
+    x.impact(1.0);
+    x.impact(0.1);
+  });
+  EXPECT_EQ(one, two);
+}
+
 }  // namespace
 }  // namespace redline
