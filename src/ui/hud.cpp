@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/units.h"
+
 namespace redline {
 
 namespace {
@@ -30,6 +32,11 @@ void label(ImDrawList* dl, ImVec2 at, const char* text, float scale, ImU32 colou
 }
 
 }  // namespace
+
+HudSpeed hudSpeed(const HudData& h) {
+  if (h.mph) return {units::mpsToMph(h.speed_kmh * units::kKmhToMps), "mph"};
+  return {h.speed_kmh, "km/h"};
+}
 
 void drawHud(const HudData& h) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
@@ -88,12 +95,13 @@ void drawHud(const HudData& h) {
   const float a = angle(h.rpm);
   dl->AddLine(c, {c.x + std::cos(a) * radius * 0.95f, c.y + std::sin(a) * radius * 0.95f}, kRed, 3);
   dl->AddCircleFilled(c, 5, kRed);
-  std::snprintf(buf, sizeof buf, "%.0f", h.speed_kmh);
+  const HudSpeed speed = hudSpeed(h);
+  std::snprintf(buf, sizeof buf, "%.0f", speed.value);
   ImFont* font = ImGui::GetFont();
   const float big = ImGui::GetFontSize() * 2.6f;
   const ImVec2 ext = font->CalcTextSizeA(big, 1e9f, 0, buf);
   dl->AddText(font, big, {c.x - ext.x / 2, c.y + radius * 0.25f}, kText, buf);
-  dl->AddText({c.x - 14, c.y + radius * 0.25f + ext.y}, kText, "km/h");
+  dl->AddText({c.x - 14, c.y + radius * 0.25f + ext.y}, kText, speed.unit);
   if (h.gear < 0) {
     std::snprintf(buf, sizeof buf, "R");
   } else if (h.gear == 0) {

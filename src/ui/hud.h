@@ -14,6 +14,7 @@ struct HudData {
   double lap_length_m = 0;
   int lap = 1;                  ///< The lap being driven, 1-based.
   double speed_kmh = 0;
+  bool mph = false;             ///< Show the speed in mph (settings: units = "mph").
   std::optional<double> best_lap_s;
   double lap_time_s = 0;
   double rpm = 0;
@@ -22,6 +23,13 @@ struct HudData {
   double fps = 0;
   bool wrong_way = false;
 };
+
+/// The speed as the HUD shows it: in the player's units, with their label.
+struct HudSpeed {
+  double value = 0;
+  const char* unit = "km/h";
+};
+HudSpeed hudSpeed(const HudData& hud);
 
 void drawHud(const HudData& hud);
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/io/feedback_choice.h"
 #include "audio/sound_synth.h"
 #include "input/control_mapper.h"
 #include "input/feedback/feedback_settings.h"
@@ -29,6 +30,7 @@ struct Settings {
   DisplaySettings display;
   ControlSettings controls;
   FeedbackSettings feedback;  ///< The gain and strengths are the player's; the rest are the model's.
+  FeedbackDevice feedback_device = FeedbackDevice::Auto;  ///< [feedback] device.
   SoundSettings audio;        ///< The volumes are the player's; the rest are the synth's.
   SpeedUnits units = SpeedUnits::Kmh;
   std::string driver_name = "Player";

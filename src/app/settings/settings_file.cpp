@@ -200,6 +200,11 @@ Settings readSettings(const toml::table& root, const std::string& path, std::vec
     f.number("throttle", unit, "", s.feedback.throttle_strength);
     f.number("collision", unit, "", s.feedback.collision_strength);
     f.number("rumble", unit, "", s.feedback.rumble_strength);
+    f.string("device", "\"auto\", \"wheel\", \"rumble\" or \"none\"", [&](const std::string& v) {
+      const std::optional<FeedbackDevice> d = feedbackDeviceFromName(v);
+      if (d) s.feedback_device = *d;
+      return d.has_value();
+    });
   }
   {
     Reader a(top.table("audio"), "audio", path, warnings);
@@ -208,6 +213,7 @@ Settings readSettings(const toml::table& root, const std::string& path, std::vec
     a.number("engine", unit, "", s.audio.engine);
     a.number("tires", unit, "", s.audio.tires);
     a.number("wind", unit, "", s.audio.wind);
+    a.number("effects", unit, "", s.audio.effects);
   }
   top.string("units", "\"kmh\" or \"mph\"", [&](const std::string& v) {
     if (v != "kmh" && v != "mph") return false;
@@ -310,10 +316,10 @@ std::string settingsToml(const Settings& s) {
   const FeedbackSettings& f = s.feedback;
   o << "\n[feedback]\ngain = " << f.gain << "\nlateral = " << f.lateral_strength << "\naligning = "
     << f.aligning_strength << "\nthrottle = " << f.throttle_strength << "\ncollision = " << f.collision_strength
-    << "\nrumble = " << f.rumble_strength << '\n';
+    << "\nrumble = " << f.rumble_strength << "\ndevice = \"" << feedbackDeviceName(s.feedback_device) << "\"\n";
   const SoundSettings& a = s.audio;
   o << "\n[audio]\nmaster = " << a.master << "\nengine = " << a.engine << "\ntires = " << a.tires
-    << "\nwind = " << a.wind << '\n';
+    << "\nwind = " << a.wind << "\neffects = " << a.effects << '\n';
   return o.str();
 }
 

@@ -48,6 +48,8 @@ TEST(SettingsFile, EverySettingRoundTrips) {
   s.feedback.aligning_strength = 0.45;
   s.feedback.rumble_strength = 0.0;
   s.audio = {0.5, 0.25, 0.125, 1.0};
+  s.audio.effects = 0.375;
+  s.feedback_device = FeedbackDevice::Rumble;
   s.units = SpeedUnits::Mph;
   s.driver_name = "Zoë \"Z\" O'Neil";
   const fs::path path = scratch("roundtrip") / "sub" / "settings.toml";  // The folder is made.
@@ -61,6 +63,8 @@ TEST(SettingsFile, EverySettingRoundTrips) {
   EXPECT_EQ(l.settings.controls.bindings[0].sources, s.controls.bindings[0].sources);
   EXPECT_DOUBLE_EQ(l.settings.feedback.gain, 1.4);
   EXPECT_DOUBLE_EQ(l.settings.audio.tires, 0.125);
+  EXPECT_DOUBLE_EQ(l.settings.audio.effects, 0.375);
+  EXPECT_EQ(l.settings.feedback_device, FeedbackDevice::Rumble);
   EXPECT_EQ(l.settings.units, SpeedUnits::Mph);
   EXPECT_EQ(l.settings.driver_name, s.driver_name);
   // No temporary is left beside it.
@@ -144,6 +148,14 @@ TEST(SettingsFile, DefaultPathFollowsXdgThenHome) {
   ::setenv("HOME", std::getenv("HOME") ? std::getenv("HOME") : "/home/u", 1);
   EXPECT_EQ(defaultSettingsPath(), fs::path(std::getenv("HOME")) / ".config/redline/settings.toml");
   if (old_xdg) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+}
+
+TEST(SettingsFile, AnUnknownFeedbackDeviceWarnsAndKeepsAuto) {
+  const LoadedSettings l = parseSettings("[feedback]\ndevice = \"falcon\"\n", "settings.toml");
+  ASSERT_EQ(l.warnings.size(), 1u);
+  EXPECT_NE(l.warnings[0].find("settings.toml:2: key 'feedback.device'"), std::string::npos) << l.warnings[0];
+  EXPECT_EQ(l.settings.feedback_device, FeedbackDevice::Auto);
+  EXPECT_EQ(parseSettings("[feedback]\ndevice = \"none\"\n", "s.toml").settings.feedback_device, FeedbackDevice::None);
 }
 
 }  // namespace
