@@ -46,7 +46,7 @@ redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_tes
 add_dependencies(app_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
 # be made), and a tuning change reaching the sim at the next tick.
-redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp)
+redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_settings_test.cpp)
 target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 add_dependencies(client_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
@@ -72,12 +72,17 @@ endif()
 redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.cpp
   input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
   input/rebind_test.cpp input/control_mapper_test.cpp input/feedback/feedback_model_test.cpp
-  input/feedback/haptic3_device_test.cpp)
+  input/feedback/haptic3_device_test.cpp input/joystick_reading_test.cpp)
 # The player's settings file: round trip, corrupt-file recovery, bad values.
 redline_test(settings_tests app/settings/settings_file_test.cpp)
 # The SDL controller layer with no device connected (headless).
-redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp)
+redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp input/sdl/sdl_joysticks_test.cpp)
 target_link_libraries(input_sdl_tests PRIVATE redline_input_sdl)
 # The car's sound: the synth's spectrum, and the SDL output on SDL's dummy audio driver.
 redline_test(audio_tests audio/sound_synth_test.cpp audio/sdl_audio_output_test.cpp)
 target_link_libraries(audio_tests PRIVATE redline_audio_sdl)
+# The game window's devices: feedback device choice, display choice, controller mappings (with
+# SDL's controller subsystem, no device), HUD units, the car's sound events, and the Settings
+# menu drawn headless.
+redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp app/io/controller_db_test.cpp
+  app/io/settings_menu_test.cpp)

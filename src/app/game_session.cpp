@@ -13,7 +13,7 @@ constexpr double kRollingStartMaxMps = 30;  // As the headless races roll off th
 
 GameSession::GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling)
     : track_(&track), settings_(car) {
-  addTrackToWorld(sim_.world(), track);
+  walls_ = &addTrackToWorld(sim_.world(), track);
   const AiSettings ai;
   line_ = computeRacingLine(track.centerline, ai.edge_margin_m);
   fillSpeedProfile(line_, carLimits(car, model, ai.grip_margin));
@@ -37,6 +37,7 @@ void GameSession::tick(const DriverInput* player) {
   const DriverInput input =
       player != nullptr ? *player : ai_->drive(current(), progress_->index(), progress_->lapDistanceM(), {}, dt);
   sim_.step(input);
+  in_contact_ = sim_.world().touchesWall(sim_.vehicle(0).chassisBody(), *walls_);
   const VehicleState& s = current();
   progress_->update(s.position, s.velocity, sim_.clock().seconds(), dt);
 }

@@ -34,6 +34,8 @@ class GameSession {
   [[nodiscard]] double timeS() const { return sim_.clock().seconds(); }
   [[nodiscard]] double tickS() const { return sim_.clock().dt(); }
   [[nodiscard]] HudData hud(double fps) const;
+  /// The chassis touched a wall at the last tick (feedback jolts, collision sounds).
+  [[nodiscard]] bool inContact() const { return in_contact_; }
 
  private:
   const Track* track_;
@@ -43,6 +45,8 @@ class GameSession {
   std::unique_ptr<TrackProgress> progress_;
   std::unique_ptr<AiDriver> ai_;
   VehicleState previous_;
+  const btRigidBody* walls_ = nullptr;
+  bool in_contact_ = false;
 };
 
 }  // namespace redline

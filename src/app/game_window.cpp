@@ -11,7 +11,7 @@
 #include "app/car_selection.h"
 #include "app/game_session.h"
 #include "app/gl_window.h"
-#include "app/keyboard_driver.h"
+#include "app/io/game_io.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
 #include "ui/hud.h"
@@ -27,7 +27,7 @@ using Clock = std::chrono::steady_clock;
 // catch-up cannot spiral (docs/DESIGN.md, "The loop").
 constexpr double kMaxFrameS = 0.25;
 
-enum class MenuChoice { None, Resume, Restart, Quit };
+enum class MenuChoice { None, Resume, Restart, Settings, Quit };
 
 MenuChoice pauseMenu() {
   MenuChoice choice = MenuChoice::None;
@@ -36,6 +36,7 @@ MenuChoice pauseMenu() {
   ImGui::Begin("Paused", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   if (ImGui::Button("Resume (Esc)", {200, 0})) choice = MenuChoice::Resume;
   if (ImGui::Button("Restart", {200, 0})) choice = MenuChoice::Restart;
+  if (ImGui::Button("Settings", {200, 0})) choice = MenuChoice::Settings;
   if (ImGui::Button("Quit", {200, 0})) choice = MenuChoice::Quit;
   ImGui::TextUnformatted("C camera, Tab tuning, F11 fullscreen, V vsync");
   ImGui::End();
@@ -55,17 +56,15 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   const CarSettings& car = selection.value().car;
   const VehicleModel model = selection.value().model;
   const Track& track = selection.value().track;
-  GlWindowSettings ws;
-  ws.fullscreen = game.fullscreen;
-  bool vsync = game.fps_cap == 60;
-  ws.vsync = vsync;
+  GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});  // settings.toml, then the devices.
+  const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
   if (!window) return std::nullopt;
+  io.start(*window);
 
   Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
   auto session = std::make_unique<GameSession>(track, car, model, false);
-  KeyboardDriver keyboard;
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
   CarSettings tuned = car;
@@ -73,58 +72,52 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
   long frames = 0;
-  double first_frame_ms = 0;
+  double first_frame_ms = 0, frames_s = 0;
+  auto first_frame = Clock::now();
 
   while (!quit) {
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
-      if (imgui.handle(e)) continue;
+      if (io.handleEvent(e) || imgui.handle(e)) continue;
       if (e.type == SDL_QUIT) quit = true;
-      if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
-      switch (e.key.keysym.scancode) {
-        case SDL_SCANCODE_ESCAPE: paused = !paused; break;
-        case SDL_SCANCODE_TAB: panel = !panel; break;
-        case SDL_SCANCODE_C: camera = nextCameraMode(camera); break;
-        case SDL_SCANCODE_F11: window->toggleFullscreen(); break;
-        case SDL_SCANCODE_V:
-          vsync = !vsync;
-          SDL_GL_SetSwapInterval(vsync ? 1 : 0);
-          break;
-        case SDL_SCANCODE_Q: case SDL_SCANCODE_Z: keyboard.requestGear(GearRequest::Down); break;
-        case SDL_SCANCODE_E: case SDL_SCANCODE_X: keyboard.requestGear(GearRequest::Up); break;
-        case SDL_SCANCODE_R: keyboard.requestGear(GearRequest::Reverse); break;
-        case SDL_SCANCODE_F: keyboard.requestGear(GearRequest::Forward); break;
-        default: break;
-      }
+      if (e.type == SDL_KEYDOWN && !e.key.repeat && e.key.keysym.scancode == SDL_SCANCODE_TAB) panel = !panel;
     }
 
     const auto now = Clock::now();
     const double frame_s = std::chrono::duration<double>(now - last).count();
     last = now;
     if (frame_s > 0) fps = fps == 0 ? 1.0 / frame_s : 0.9 * fps + 0.1 / frame_s;
+    const MappedInput actions = io.frame(frame_s);  // Keyboard, pads and wheels (settings.toml's bindings).
+    if (actions.pause) paused = !paused;
+    if (actions.camera) camera = nextCameraMode(camera);
+    if (actions.reset_car) session->resetCar();
     // The game stands still while paused or while the mouse is over a panel.
     const bool frozen = paused || imgui.mouseOverPanel();
     if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
-    const Uint8* keys = SDL_GetKeyboardState(nullptr);
     while (accumulator >= session->tickS()) {
-      const DriverInput input = keyboard.tick(keys, session->tickS());
+      const DriverInput input = io.tickInput();
       session->tick(&input);
+      io.afterTick(session->previous(), session->current(), session->inContact(), session->tickS());
       accumulator -= session->tickS();
     }
+    io.output(session->current(), !frozen);  // Force feedback and sound; stopped while frozen.
 
     int width = 0, height = 0;
     window->size(width, height);
     const VehicleState shown = interpolate(session->previous(), session->current(), accumulator / session->tickS());
     renderer.draw(shown, camera, settings, width, height);
     imgui.beginFrame();
-    drawHud(session->hud(fps));
+    HudData hud = session->hud(fps);
+    io.decorateHud(hud);  // The player's units.
+    drawHud(hud);
     if (panel) {
       const TuningPanelResult tuning = drawTuningPanel(tuned, settings, camera);
       if (tuning.settings_changed) session->applySettings(tuned);  // Reaches the car next tick.
       if (tuning.reset_car) session->resetCar();
     }
-    if (paused) {
+    if (paused && !io.settingsOpen()) {
       switch (pauseMenu()) {
+        case MenuChoice::Settings: io.openSettings(); break;
         case MenuChoice::Resume: paused = false; break;
         case MenuChoice::Restart:
           session = std::make_unique<GameSession>(track, tuned, model, false);
@@ -135,20 +128,26 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
         case MenuChoice::None: break;
       }
     }
+    if (paused) io.drawSettings();
     imgui.endFrame();
     SDL_GL_SwapWindow(window->window());
     if (++frames == 1) {
       first_frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
       std::cerr << "redline: first frame " << first_frame_ms << " ms after start\n";
+      first_frame = Clock::now();
     }
+    frames_s = std::chrono::duration<double>(Clock::now() - first_frame).count();  // First frame to this one.
     if (game.max_frames > 0 && frames >= game.max_frames) quit = true;
-    if (game.fps_cap > 0 && !vsync) {
+    if (io.frameCapHz() > 0) {
       // Sleep out the rest of the frame's share of a second.
-      const auto next = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / game.fps_cap));
+      const auto next = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / io.frameCapHz()));
       std::this_thread::sleep_until(next);
     }
   }
-  if (options.json) std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << "}\n";
+  if (options.json) {
+    std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << ",\"frames_s\":" << frames_s
+              << "," << io.jsonFields() << "}\n";
+  }
   return kExitOk;
 }
 

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--camera", play.camera, "chase|inside|bumper")
       ->check(CLI::IsMember({"chase", "inside", "bumper"}));
   play_cmd->add_flag("--fullscreen", play.fullscreen, "Start fullscreen");
-  play_cmd->add_option("--fps-cap", play.fps_cap, "30|60|0 (uncapped)")
+  CLI::Option* fps_cap = play_cmd->add_option("--fps-cap", play.fps_cap, "30|60|0 (uncapped); default: settings.toml")
       ->check(CLI::IsMember({0, 30, 60}));
   play_cmd->add_option("--frames", play.max_frames, "Quit after N frames (start-up timing)")
       ->check(CLI::Range(1, 100000000));
@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
     if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
+    play.fps_cap_given = fps_cap->count() > 0;
     return runPlayCommand(play, common);
   } catch (const std::exception& e) {
     // Our bug, not the user's: say so plainly rather than crash.

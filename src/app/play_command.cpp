@@ -12,6 +12,7 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
   game.camera = play.camera;
   game.fullscreen = play.fullscreen;
   game.fps_cap = play.fps_cap;
+  game.fps_cap_given = play.fps_cap_given;
   game.max_frames = play.max_frames;
   std::string why;
   if (const std::optional<int> code = runGameWindow(game, options, why)) return *code;

@@ -10,6 +10,7 @@ struct PlayOptions {
   std::string camera = "chase";
   bool fullscreen = false;
   int fps_cap = 60;
+  bool fps_cap_given = false;  ///< --fps-cap was given (it then overrides settings.toml).
   int max_frames = 0;  ///< --frames N: quit after N frames (start-up timing, tests).
 };
 

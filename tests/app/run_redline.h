@@ -35,9 +35,10 @@ inline std::filesystem::path scratch(const std::string& suite) {
   return dir;
 }
 
-/// `redline ARGS` with stdin closed and $XDG_DATA_HOME in `dir`.
-inline CommandRun runRedline(const std::filesystem::path& dir, const std::string& args) {
-  const std::string cmd = "XDG_DATA_HOME=" + (dir / "xdg").string() + " " + REDLINE_BINARY + " " + args +
+/// `redline ARGS` with stdin closed and $XDG_DATA_HOME in `dir`; `env` ("NAME=value ...") is
+/// set for the command too.
+inline CommandRun runRedline(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " XDG_DATA_HOME=" + (dir / "xdg").string() + " " + REDLINE_BINARY + " " + args +
                           " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};

@@ -1,0 +1,213 @@
+#include "app/io/settings_menu.h"
+
+#include <imgui.h>
+
+#include <array>
+#include <cstdio>
+
+namespace redline {
+namespace {
+
+bool sliderDouble(const char* label, double& v, double lo, double hi, const char* format = "%.2f") {
+  return ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format);
+}
+
+// A binding as the menu shows it: the device's GUID shortened to its first 8 digits.
+std::string shortText(const Binding& b) {
+  Binding shown = b;
+  if (shown.device.size() > 8 && shown.kind != SourceKind::Key) shown.device = shown.device.substr(0, 8) + "..";
+  return bindingText(shown);
+}
+
+void displayTab(DisplaySettings& d, SettingsMenuResult& r) {
+  constexpr std::array<std::array<int, 2>, 5> kSizes = {{{1280, 720}, {1600, 900}, {1920, 1080}, {2560, 1440}, {3840, 2160}}};
+  char current[32];
+  std::snprintf(current, sizeof current, "%d x %d", d.width_px, d.height_px);
+  if (ImGui::BeginCombo("Resolution", current)) {
+    for (const auto& [w, h] : kSizes) {
+      char item[32];
+      std::snprintf(item, sizeof item, "%d x %d", w, h);
+      if (ImGui::Selectable(item, w == d.width_px && h == d.height_px)) {
+        d.width_px = w;
+        d.height_px = h;
+        r.display = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  r.display |= ImGui::Checkbox("Fullscreen (F11)", &d.fullscreen);
+  r.display |= ImGui::Checkbox("Vsync (V)", &d.vsync);
+  constexpr std::array<int, 5> kCaps = {0, 30, 60, 120, 144};
+  char cap[32];
+  std::snprintf(cap, sizeof cap, d.frame_cap_hz == 0 ? "none" : "%d Hz", d.frame_cap_hz);
+  if (ImGui::BeginCombo("Frame cap", cap)) {
+    for (const int c : kCaps) {
+      char item[32];
+      std::snprintf(item, sizeof item, c == 0 ? "none" : "%d Hz", c);
+      if (ImGui::Selectable(item, c == d.frame_cap_hz)) {
+        d.frame_cap_hz = c;
+        r.display = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+}
+
+bool axisEditor(const char* name, AxisSettings& a) {
+  bool changed = false;
+  if (ImGui::TreeNode(name)) {
+    changed |= sliderDouble("deadzone", a.deadzone, 0, 0.5);
+    changed |= sliderDouble("saturation", a.saturation, a.deadzone + 0.01, 1);
+    changed |= sliderDouble("gamma", a.gamma, 0.2, 5);
+    changed |= ImGui::Checkbox("inverted", &a.inverted);
+    ImGui::TreePop();
+  }
+  return changed;
+}
+
+// A capture started here that has finished: take its binding, or say why there is none. Done
+// whichever tab is showing, so a capture is never lost to a change of tab.
+void takeCapture(ControlSettings& c, SettingsMenuState& state, RebindCapture& capture, SettingsMenuResult& r) {
+  if (state.awaiting_capture && capture.state() != RebindCapture::State::Listening) {
+    state.awaiting_capture = false;
+    const std::string control(controlName(capture.control()));
+    if (capture.state() == RebindCapture::State::Bound && capture.result()) {
+      assignBinding(c.bindings, capture.control(), *capture.result());
+      state.capture_message = control + " bound to " + shortText(*capture.result());
+      r.controls = true;
+    } else {
+      state.capture_message = control + ": " +
+                              (capture.state() == RebindCapture::State::TimedOut ? "nothing pressed; unchanged" : "cancelled");
+    }
+  }
+}
+
+void controlsTab(ControlSettings& c, SettingsMenuState& state, RebindCapture& capture, SettingsMenuResult& r) {
+  const bool listening = capture.state() == RebindCapture::State::Listening;
+  if (listening) {
+    ImGui::TextColored({1, 0.8f, 0.2f, 1}, "Press the control to bind to %s (move an axis the way it should act; Esc cancels)",
+                       std::string(controlName(capture.control())).c_str());
+  } else if (!state.capture_message.empty()) {
+    ImGui::TextUnformatted(state.capture_message.c_str());
+  }
+  ImGui::TextDisabled("Click a binding to remove it; + to add one.");
+  if (ImGui::BeginTable("bindings", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (ControlBindings& cb : c.bindings) {
+      ImGui::PushID(static_cast<int>(cb.control));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(std::string(controlName(cb.control)).c_str());
+      ImGui::TableNextColumn();
+      for (std::size_t i = 0; i < cb.sources.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        if (ImGui::SmallButton(shortText(cb.sources[i]).c_str()) && !listening) {
+          cb.sources.erase(cb.sources.begin() + static_cast<std::ptrdiff_t>(i));
+          r.controls = true;
+          ImGui::PopID();
+          break;
+        }
+        ImGui::PopID();
+        ImGui::SameLine();
+      }
+      if (ImGui::SmallButton("+") && !listening) {
+        capture.start(cb.control);
+        state.awaiting_capture = true;
+        state.capture_message.clear();
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::Button("Default bindings") && !listening) {
+    c.bindings = defaultBindings();
+    r.controls = true;
+  }
+  r.controls |= axisEditor("Steering axis", c.steer_axis);
+  r.controls |= axisEditor("Throttle axis", c.throttle_axis);
+  r.controls |= axisEditor("Brake axis", c.brake_axis);
+  r.controls |= axisEditor("Clutch axis", c.clutch_axis);
+  if (ImGui::TreeNode("Keyboard ramps (per second)")) {
+    r.controls |= sliderDouble("steer", c.keyboard.steer_rate_per_s, 0.5, 20);
+    r.controls |= sliderDouble("steer return", c.keyboard.steer_return_per_s, 0.5, 20);
+    r.controls |= sliderDouble("pedal", c.keyboard.pedal_rate_per_s, 0.5, 50);
+    r.controls |= sliderDouble("pedal release", c.keyboard.pedal_release_per_s, 0.5, 50);
+    ImGui::TreePop();
+  }
+}
+
+void feedbackTab(Settings& s, const SettingsMenuContext& ctx, SettingsMenuResult& r) {
+  if (ImGui::BeginCombo("Device", std::string(feedbackDeviceName(s.feedback_device)).c_str())) {
+    for (const FeedbackDevice d : {FeedbackDevice::Auto, FeedbackDevice::Wheel, FeedbackDevice::Rumble, FeedbackDevice::None}) {
+      if (ImGui::Selectable(std::string(feedbackDeviceName(d)).c_str(), d == s.feedback_device)) {
+        s.feedback_device = d;
+        r.feedback = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::Text("Driving: %s", ctx.feedback_device.c_str());
+  FeedbackSettings& f = s.feedback;
+  r.feedback |= sliderDouble("Overall gain", f.gain, 0, 2);
+  r.feedback |= sliderDouble("Lateral G", f.lateral_strength, 0, 1);
+  r.feedback |= sliderDouble("Aligning torque", f.aligning_strength, 0, 1);
+  r.feedback |= sliderDouble("Throttle", f.throttle_strength, 0, 1);
+  r.feedback |= sliderDouble("Collisions", f.collision_strength, 0, 1);
+  r.feedback |= sliderDouble("Road rumble", f.rumble_strength, 0, 1);
+}
+
+void audioTab(SoundSettings& a, const SettingsMenuContext& ctx, SettingsMenuResult& r) {
+  ImGui::Text("Sound: %s", ctx.audio.c_str());
+  r.audio |= sliderDouble("Master", a.master, 0, 1);
+  r.audio |= sliderDouble("Engine", a.engine, 0, 1);
+  r.audio |= sliderDouble("Tires", a.tires, 0, 1);
+  r.audio |= sliderDouble("Wind", a.wind, 0, 1);
+  r.audio |= sliderDouble("Shifts and collisions", a.effects, 0, 1);
+}
+
+}  // namespace
+
+SettingsMenuResult drawSettingsMenu(Settings& s, SettingsMenuState& state, RebindCapture& capture,
+                                    const SettingsMenuContext& ctx) {
+  SettingsMenuResult r;
+  takeCapture(s.controls, state, capture, r);
+  const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({screen.x / 2, screen.y / 2}, ImGuiCond_Appearing, {0.5f, 0.5f});
+  ImGui::SetNextWindowSize({620, 520}, ImGuiCond_Appearing);
+  ImGui::Begin("Settings", nullptr, ImGuiWindowFlags_NoCollapse);
+  if (ImGui::BeginTabBar("tabs")) {
+    if (ImGui::BeginTabItem("Display")) {
+      displayTab(s.display, r);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Controls")) {
+      controlsTab(s.controls, state, capture, r);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Feedback")) {
+      feedbackTab(s, ctx, r);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Audio")) {
+      audioTab(s.audio, ctx, r);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Units")) {
+      int units = s.units == SpeedUnits::Mph ? 1 : 0;
+      r.units |= ImGui::RadioButton("km/h", &units, 0);
+      ImGui::SameLine();
+      r.units |= ImGui::RadioButton("mph", &units, 1);
+      s.units = units == 1 ? SpeedUnits::Mph : SpeedUnits::Kmh;
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::Separator();
+  ImGui::Text("Devices: %zu connected", ctx.devices.size());
+  for (const std::string& d : ctx.devices) ImGui::BulletText("%s", d.c_str());
+  ImGui::TextDisabled("%s", ctx.save_status.c_str());
+  if (ImGui::Button("Back", {120, 0}) && capture.state() != RebindCapture::State::Listening) r.close = true;
+  ImGui::End();
+  return r;
+}
+
+}  // namespace redline
