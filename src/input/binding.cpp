@@ -10,9 +10,9 @@ constexpr std::array<std::string_view, static_cast<std::size_t>(Control::kCount)
     "steer_left", "steer_right", "throttle", "brake", "clutch", "handbrake", "gear_up",
     "gear_down", "reverse", "neutral", "camera", "reset_car", "pause", "forward"};
 
-Binding key(std::string code) { return {SourceKind::Key, "keyboard", std::move(code), AxisDirection::Positive}; }
-Binding button(std::string code) { return {SourceKind::Button, "", std::move(code), AxisDirection::Positive}; }
-Binding axis(std::string code, AxisDirection d) { return {SourceKind::Axis, "", std::move(code), d}; }
+Binding key(std::string code) { return {SourceKind::Key, "keyboard", std::move(code), AxisDirection::Positive, false}; }
+Binding button(std::string code) { return {SourceKind::Button, "", std::move(code), AxisDirection::Positive, false}; }
+Binding axis(std::string code, AxisDirection d) { return {SourceKind::Axis, "", std::move(code), d, false}; }
 
 }  // namespace
 
@@ -31,7 +31,7 @@ std::string bindingText(const Binding& b) {
     case SourceKind::Key: return "key:" + b.code;
     case SourceKind::Button: text = "button:" + b.code; break;
     case SourceKind::Axis:
-      text = "axis:" + b.code + (b.direction == AxisDirection::Negative ? "-" : "+");
+      text = (b.whole_travel ? "pedal:" : "axis:") + b.code + (b.direction == AxisDirection::Negative ? "-" : "+");
       break;
   }
   if (!b.device.empty()) text += "@" + b.device;
@@ -54,11 +54,12 @@ std::optional<Binding> bindingFromText(std::string_view text) {
   Binding b;
   if (kind == "button") {
     b = button(std::string(rest));
-  } else if (kind == "axis") {
+  } else if (kind == "axis" || kind == "pedal") {
     const char sign = rest.back();
     if ((sign != '+' && sign != '-') || rest.size() < 2) return std::nullopt;
     b = axis(std::string(rest.substr(0, rest.size() - 1)),
              sign == '-' ? AxisDirection::Negative : AxisDirection::Positive);
+    b.whole_travel = kind == "pedal";
   } else {
     return std::nullopt;
   }

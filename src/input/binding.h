@@ -26,6 +26,9 @@ struct Binding {
   std::string device;   ///< "keyboard", or a controller's GUID ("" = any controller).
   std::string code;     ///< Key name ("Left", "W"), button ("a", "rightshoulder") or axis ("leftx").
   AxisDirection direction = AxisDirection::Positive;  ///< Axes only.
+  /// Axes only: the axis's whole travel counts (−1..1 read as 0..1 in `direction`), for a pedal
+  /// that rests at one end of a raw axis; otherwise only the half from 0 in `direction`.
+  bool whole_travel = false;
   friend bool operator==(const Binding&, const Binding&) = default;
 };
 
@@ -38,8 +41,9 @@ struct ControlBindings {
 std::string_view controlName(Control control);
 std::optional<Control> controlFromName(std::string_view name);
 
-/// "key:Left", "button:a", "axis:lefttrigger+", "axis:leftx-" and back (device: "keyboard"
-/// for keys, "" for buttons and axes of any controller; a GUID may follow after '@').
+/// "key:Left", "button:a", "axis:lefttrigger+", "axis:leftx-", "pedal:axis2-" (whole travel)
+/// and back (device: "keyboard" for keys, "" for buttons and axes of any controller; a GUID
+/// may follow after '@').
 std::string bindingText(const Binding& binding);
 std::optional<Binding> bindingFromText(std::string_view text);
 

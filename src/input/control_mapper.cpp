@@ -35,7 +35,8 @@ ControlMapper::Level ControlMapper::level(Control control, const RawInputs& raw)
           for (const RawDevice& d : raw.devices) {
             const auto it = d.axes.find(b.code);
             if (!matches(b, d) || it == d.axes.end() || !std::isfinite(it->second)) continue;
-            const double travel = static_cast<double>(b.direction) * it->second;
+            const double along = static_cast<double>(b.direction) * it->second;
+            const double travel = b.whole_travel ? (along + 1) / 2 : along;  // −1..1 → 0..1.
             out.axis = std::max(out.axis, std::clamp(travel, 0.0, 1.0));
           }
           break;

@@ -3,6 +3,9 @@
 #include <cmath>
 
 namespace redline {
+namespace {
+constexpr double kEndRest = 0.5;  ///< An axis resting this far from 0 rests at an end.
+}  // namespace
 
 void RebindCapture::start(Control control) {
   control_ = control;
@@ -23,11 +26,11 @@ void RebindCapture::tick(double dt_s) {
 }
 
 void RebindCapture::keyPressed(const std::string& key_name) {
-  if (state_ == State::Listening && !key_name.empty()) bind({SourceKind::Key, "keyboard", key_name, AxisDirection::Positive});
+  if (state_ == State::Listening && !key_name.empty()) bind({SourceKind::Key, "keyboard", key_name, AxisDirection::Positive, false});
 }
 
 void RebindCapture::buttonPressed(const std::string& device, const std::string& button) {
-  if (state_ == State::Listening && !button.empty()) bind({SourceKind::Button, device, button, AxisDirection::Positive});
+  if (state_ == State::Listening && !button.empty()) bind({SourceKind::Button, device, button, AxisDirection::Positive, false});
 }
 
 void RebindCapture::axisMoved(const std::string& device, const std::string& axis, double value) {
@@ -37,7 +40,10 @@ void RebindCapture::axisMoved(const std::string& device, const std::string& axis
   if (first) return;
   const double moved = value - it->second;
   if (std::abs(moved) < settings_.axis_threshold) return;
-  bind({SourceKind::Axis, device, axis, moved < 0 ? AxisDirection::Negative : AxisDirection::Positive});
+  // An axis resting at one end (a raw pedal at −1 or +1) and moved towards the other is a
+  // pedal: its whole travel counts, or half of it would read as nothing.
+  const bool whole = std::abs(it->second) >= kEndRest && it->second * moved < 0;
+  bind({SourceKind::Axis, device, axis, moved < 0 ? AxisDirection::Negative : AxisDirection::Positive, whole});
 }
 
 void RebindCapture::bind(Binding b) {

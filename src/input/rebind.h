@@ -3,6 +3,8 @@
 // axis moved clearly away from where it rested when the capture began, becomes the binding,
 // with the direction it moved. Axes are compared with their resting value rather than 0, as
 // pedals and triggers rest at one end; movement below `axis_threshold` is noise and ignored.
+// An axis that rests at an end and moves towards the other binds its whole travel (a "pedal:"
+// binding), so a raw pedal reading −1..1 gives 0..1, not only its upper half.
 // Without any of that within `timeout_s` the capture gives up. Fed events, not a device, so
 // it is tested without SDL.
 

@@ -10,7 +10,7 @@ namespace {
 
 TEST(Binding, TextRoundTrips) {
   for (const std::string text : {"key:Left", "button:a", "axis:leftx-", "axis:righttrigger+",
-                                 "button:rightshoulder@030000005e0400008e02000014010000"}) {
+                                 "button:rightshoulder@030000005e0400008e02000014010000", "pedal:axis2-@abc"}) {
     const std::optional<Binding> b = bindingFromText(text);
     ASSERT_TRUE(b) << text;
     EXPECT_EQ(bindingText(*b), text);
@@ -51,7 +51,9 @@ TEST(Binding, AssigningABindingTakesItFromEveryOtherControl) {
   for (const ControlBindings& cb : b) {
     const auto n = std::count(cb.sources.begin(), cb.sources.end(), c);
     EXPECT_EQ(n, cb.control == Control::Clutch ? 1 : 0) << controlName(cb.control);
-    if (cb.control == Control::Camera) EXPECT_EQ(bindingText(cb.sources.at(0)), "button:y");
+    if (cb.control == Control::Camera) {
+      EXPECT_EQ(bindingText(cb.sources.at(0)), "button:y");
+    }
   }
   std::vector<ControlBindings> none;
   assignBinding(none, Control::Throttle, *bindingFromText("axis:axis2+@wheel"));

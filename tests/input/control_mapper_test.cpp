@@ -105,5 +105,17 @@ TEST(ControlMapper, ABindingForOneDeviceIgnoresAnother) {
   EXPECT_NEAR(m.update(pad({{"righty", -0.5}}, {}, "wheel"), kDt).driver.throttle, 0.5, 1e-6);
 }
 
+TEST(ControlMapper, APedalBindingReadsTheWholeTravelOfItsAxis) {
+  ControlMapperSettings s = linear();
+  for (ControlBindings& cb : s.bindings) {
+    if (cb.control == Control::Brake) cb.sources = {*bindingFromText("pedal:axis1-@w")};  // Rests at +1.
+  }
+  const double readings[][2] = {{1.0, 0.0}, {0.0, 0.5}, {-0.5, 0.75}, {-1.0, 1.0}};
+  for (const auto& [raw, brake] : readings) {
+    ControlMapper m(s);
+    EXPECT_NEAR(m.update(pad({{"axis1", raw}}, {}, "w"), kDt).driver.brake, brake, 1e-6) << raw;
+  }
+}
+
 }  // namespace
 }  // namespace redline

@@ -28,8 +28,8 @@ TEST(JoystickReading, AWheelsAxesDriveTheControlsTheyAreBoundTo) {
   for (ControlBindings& cb : s.bindings) {
     if (cb.control == Control::SteerLeft) cb.sources = {*bindingFromText("axis:axis0-@w")};
     if (cb.control == Control::SteerRight) cb.sources = {*bindingFromText("axis:axis0+@w")};
-    // Pedals that read −1 at rest and +1 pressed use the positive half (docs/design.md).
-    if (cb.control == Control::Throttle) cb.sources = {*bindingFromText("axis:axis1+@w")};
+    // A pedal that reads −1 at rest and +1 pressed, over its whole travel.
+    if (cb.control == Control::Throttle) cb.sources = {*bindingFromText("pedal:axis1+@w")};
     if (cb.control == Control::GearUp) cb.sources = {*bindingFromText("button:button5@w")};
   }
   ControlMapper m(s);
@@ -39,7 +39,11 @@ TEST(JoystickReading, AWheelsAxesDriveTheControlsTheyAreBoundTo) {
   EXPECT_NEAR(out.driver.steer, -0.5, 1e-3);
   EXPECT_NEAR(out.driver.throttle, 1.0, 1e-6);
   EXPECT_EQ(out.driver.gear, GearRequest::Up);
-  raw.devices[0].guid = "another";  // The same axes on another device drive nothing.
+  raw.devices[0] = rawDeviceFromJoystick({"w", {0, 0}, {}, {}});
+  EXPECT_NEAR(m.update(raw, 0.01).driver.throttle, 0.5, 1e-6);  // Half way down.
+  raw.devices[0] = rawDeviceFromJoystick({"w", {0, -32768}, {}, {}});
+  EXPECT_EQ(m.update(raw, 0.01).driver.throttle, 0.0f);  // At rest.
+  raw.devices[0] = rawDeviceFromJoystick({"another", {0, 32767}, {}, {}});  // Another device: nothing.
   EXPECT_EQ(m.update(raw, 0.01).driver.throttle, 0.0f);
 }
 

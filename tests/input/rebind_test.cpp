@@ -27,7 +27,21 @@ TEST(Rebind, AnAxisIsBoundWithTheWayItMovedFromRestAndNoiseIsIgnored) {
   EXPECT_EQ(r.state(), RebindCapture::State::Listening);
   r.axisMoved("pad", "lefttrigger", 0.3);
   ASSERT_EQ(r.state(), RebindCapture::State::Bound);
-  EXPECT_EQ(bindingText(*r.result()), "axis:lefttrigger+@pad");
+  // Resting at one end, it binds its whole travel: −1..1 reads 0..1.
+  EXPECT_EQ(bindingText(*r.result()), "pedal:lefttrigger+@pad");
+}
+
+TEST(Rebind, APedalRestingHighBindsItsWholeTravelDownAndACentredAxisHalf) {
+  RebindCapture r;
+  r.start(Control::Throttle);
+  r.axisMoved("wheel", "axis2", 1.0);
+  r.axisMoved("wheel", "axis2", 0.2);
+  ASSERT_EQ(r.state(), RebindCapture::State::Bound);
+  EXPECT_EQ(bindingText(*r.result()), "pedal:axis2-@wheel");
+  r.start(Control::Throttle);
+  r.axisMoved("pad", "righttrigger", 0.0);  // SDL's triggers rest at 0: the half from 0 is all.
+  r.axisMoved("pad", "righttrigger", 0.8);
+  EXPECT_EQ(bindingText(*r.result()), "axis:righttrigger+@pad");
 }
 
 TEST(Rebind, AStickPushedLeftBindsTheNegativeDirection) {

@@ -68,7 +68,7 @@ TEST_F(SettingsMenuTest, AnAxisCaptureKeepsItsDirection) {
   capture.axisMoved("wheel", "axis2", 1.0);   // A pedal at rest at +1 ...
   capture.axisMoved("wheel", "axis2", -0.6);  // ... pressed towards −1.
   EXPECT_TRUE(frame().controls);
-  EXPECT_TRUE(has(Control::Throttle, "axis:axis2-@wheel"));
+  EXPECT_TRUE(has(Control::Throttle, "pedal:axis2-@wheel"));  // Its whole travel, downwards.
 }
 
 TEST_F(SettingsMenuTest, ACancelledOrTimedOutCaptureChangesNothing) {
