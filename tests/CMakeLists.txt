@@ -85,4 +85,4 @@ target_link_libraries(audio_tests PRIVATE redline_audio_sdl)
 # SDL's controller subsystem, no device), HUD units, the car's sound events, and the Settings
 # menu drawn headless.
 redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp app/io/controller_db_test.cpp
-  app/io/settings_menu_test.cpp)
+  app/io/settings_menu_test.cpp app/io/game_controls_test.cpp)
