@@ -28,6 +28,8 @@ class GameControls {
   MappedInput frame(double dt_s);
   /// The input for the next tick: the frame's driving, and any gear request once.
   DriverInput tickInput();
+  /// Forgets a gear request not yet taken (one made while the game stood still).
+  void dropGearRequest() { pending_gear_ = GearRequest::None; }
 
   RebindCapture& rebind() { return rebind_; }
   [[nodiscard]] const SdlControllers& pads() const { return pads_; }

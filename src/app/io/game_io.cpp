@@ -82,6 +82,7 @@ void GameIo::afterTick(const VehicleState& before, const VehicleState& after, bo
 }
 
 void GameIo::output(const VehicleState& state, bool driving) {
+  if (!driving) controls_->dropGearRequest();  // A shift pressed in the pause menu is not kept for later.
   feedback_->frame(driving);
   audio_->frame(state, throttle_, driving);
 }
