@@ -1,5 +1,6 @@
 #include "input/binding.h"
 
+#include <algorithm>
 #include <array>
 
 namespace redline {
@@ -7,11 +8,11 @@ namespace {
 
 constexpr std::array<std::string_view, static_cast<std::size_t>(Control::kCount)> kNames = {
     "steer_left", "steer_right", "throttle", "brake", "clutch", "handbrake", "gear_up",
-    "gear_down", "reverse", "neutral", "camera", "reset_car", "pause"};
+    "gear_down", "reverse", "neutral", "camera", "reset_car", "pause", "forward"};
 
-Binding key(std::string code) { return {SourceKind::Key, "keyboard", std::move(code), AxisDirection::Positive}; }
-Binding button(std::string code) { return {SourceKind::Button, "", std::move(code), AxisDirection::Positive}; }
-Binding axis(std::string code, AxisDirection d) { return {SourceKind::Axis, "", std::move(code), d}; }
+Binding key(std::string code) { return {SourceKind::Key, "keyboard", std::move(code), AxisDirection::Positive, false}; }
+Binding button(std::string code) { return {SourceKind::Button, "", std::move(code), AxisDirection::Positive, false}; }
+Binding axis(std::string code, AxisDirection d) { return {SourceKind::Axis, "", std::move(code), d, false}; }
 
 }  // namespace
 
@@ -30,7 +31,7 @@ std::string bindingText(const Binding& b) {
     case SourceKind::Key: return "key:" + b.code;
     case SourceKind::Button: text = "button:" + b.code; break;
     case SourceKind::Axis:
-      text = "axis:" + b.code + (b.direction == AxisDirection::Negative ? "-" : "+");
+      text = (b.whole_travel ? "pedal:" : "axis:") + b.code + (b.direction == AxisDirection::Negative ? "-" : "+");
       break;
   }
   if (!b.device.empty()) text += "@" + b.device;
@@ -53,11 +54,12 @@ std::optional<Binding> bindingFromText(std::string_view text) {
   Binding b;
   if (kind == "button") {
     b = button(std::string(rest));
-  } else if (kind == "axis") {
+  } else if (kind == "axis" || kind == "pedal") {
     const char sign = rest.back();
     if ((sign != '+' && sign != '-') || rest.size() < 2) return std::nullopt;
     b = axis(std::string(rest.substr(0, rest.size() - 1)),
              sign == '-' ? AxisDirection::Negative : AxisDirection::Positive);
+    b.whole_travel = kind == "pedal";
   } else {
     return std::nullopt;
   }
@@ -65,22 +67,40 @@ std::optional<Binding> bindingFromText(std::string_view text) {
   return b;
 }
 
+void assignBinding(std::vector<ControlBindings>& bindings, Control control, const Binding& source) {
+  bool present = false;
+  for (ControlBindings& cb : bindings) {
+    if (cb.control != control) {
+      std::erase(cb.sources, source);
+    } else if (std::find(cb.sources.begin(), cb.sources.end(), source) == cb.sources.end()) {
+      cb.sources.push_back(source);
+      present = true;
+    } else {
+      present = true;
+    }
+  }
+  if (!present) bindings.push_back({control, {source}});
+}
+
 std::vector<ControlBindings> defaultBindings() {
   using D = AxisDirection;
   // Keys by SDL key name (SDL_GetKeyName), buttons and axes by SDL GameController names, so
   // the game client resolves them with SDL_GetKeyFromName / SDL_GameControllerGet*FromString.
+  // The keys are the game window's own (README, "Playing"); Tab (tuning), F11 (fullscreen) and
+  // V (vsync) are the window's and not rebindable.
   return {
       {Control::SteerLeft, {key("Left"), key("A"), axis("leftx", D::Negative)}},
       {Control::SteerRight, {key("Right"), key("D"), axis("leftx", D::Positive)}},
       {Control::Throttle, {key("Up"), key("W"), axis("righttrigger", D::Positive)}},
       {Control::Brake, {key("Down"), key("S"), axis("lefttrigger", D::Positive)}},
-      {Control::Clutch, {key("C"), button("leftstick")}},
+      {Control::Clutch, {key("Left Shift"), button("leftstick")}},
       {Control::Handbrake, {key("Space"), button("b")}},
-      {Control::GearUp, {key("E"), button("rightshoulder")}},
-      {Control::GearDown, {key("Q"), button("leftshoulder")}},
+      {Control::GearUp, {key("E"), key("X"), button("rightshoulder")}},
+      {Control::GearDown, {key("Q"), key("Z"), button("leftshoulder")}},
       {Control::Reverse, {key("R"), button("x")}},
+      {Control::Forward, {key("F"), button("dpup")}},
       {Control::Neutral, {key("N"), button("dpdown")}},
-      {Control::Camera, {key("V"), button("y")}},
+      {Control::Camera, {key("C"), button("y")}},
       {Control::ResetCar, {key("Backspace"), button("back")}},
       {Control::Pause, {key("Escape"), button("start")}},
   };

@@ -13,7 +13,7 @@ namespace redline {
 
 enum class Control : std::uint8_t {
   SteerLeft, SteerRight, Throttle, Brake, Clutch, Handbrake, GearUp, GearDown, Reverse,
-  Neutral, Camera, ResetCar, Pause, kCount
+  Neutral, Camera, ResetCar, Pause, Forward, kCount
 };
 
 enum class SourceKind : std::uint8_t { Key, Button, Axis };
@@ -26,6 +26,9 @@ struct Binding {
   std::string device;   ///< "keyboard", or a controller's GUID ("" = any controller).
   std::string code;     ///< Key name ("Left", "W"), button ("a", "rightshoulder") or axis ("leftx").
   AxisDirection direction = AxisDirection::Positive;  ///< Axes only.
+  /// Axes only: the axis's whole travel counts (−1..1 read as 0..1 in `direction`), for a pedal
+  /// that rests at one end of a raw axis; otherwise only the half from 0 in `direction`.
+  bool whole_travel = false;
   friend bool operator==(const Binding&, const Binding&) = default;
 };
 
@@ -38,12 +41,17 @@ struct ControlBindings {
 std::string_view controlName(Control control);
 std::optional<Control> controlFromName(std::string_view name);
 
-/// "key:Left", "button:a", "axis:lefttrigger+", "axis:leftx-" and back (device: "keyboard"
-/// for keys, "" for buttons and axes of any controller; a GUID may follow after '@').
+/// "key:Left", "button:a", "axis:lefttrigger+", "axis:leftx-", "pedal:axis2-" (whole travel)
+/// and back (device: "keyboard" for keys, "" for buttons and axes of any controller; a GUID
+/// may follow after '@').
 std::string bindingText(const Binding& binding);
 std::optional<Binding> bindingFromText(std::string_view text);
 
-/// Keyboard and gamepad defaults for every control (README, "Controls").
+/// Adds `source` to `control`'s bindings (once) and takes it from every other control, so one
+/// key or axis never drives two controls (the rebind screen's rule).
+void assignBinding(std::vector<ControlBindings>& bindings, Control control, const Binding& source);
+
+/// Keyboard and gamepad defaults for every control (README, "Playing"): the game window's keys.
 std::vector<ControlBindings> defaultBindings();
 
 }  // namespace redline

@@ -35,7 +35,8 @@ ControlMapper::Level ControlMapper::level(Control control, const RawInputs& raw)
           for (const RawDevice& d : raw.devices) {
             const auto it = d.axes.find(b.code);
             if (!matches(b, d) || it == d.axes.end() || !std::isfinite(it->second)) continue;
-            const double travel = static_cast<double>(b.direction) * it->second;
+            const double along = static_cast<double>(b.direction) * it->second;
+            const double travel = b.whole_travel ? (along + 1) / 2 : along;  // −1..1 → 0..1.
             out.axis = std::max(out.axis, std::clamp(travel, 0.0, 1.0));
           }
           break;
@@ -79,10 +80,12 @@ MappedInput ControlMapper::update(const RawInputs& raw, double dt_s) {
   const bool up = pressed(Control::GearUp, level(Control::GearUp, raw));
   const bool down = pressed(Control::GearDown, level(Control::GearDown, raw));
   const bool reverse = pressed(Control::Reverse, level(Control::Reverse, raw));
+  const bool forward = pressed(Control::Forward, level(Control::Forward, raw));
   const bool neutral = pressed(Control::Neutral, level(Control::Neutral, raw));
   out.driver.gear = up        ? GearRequest::Up
                     : down    ? GearRequest::Down
                     : reverse ? GearRequest::Reverse
+                    : forward ? GearRequest::Forward
                     : neutral ? GearRequest::Neutral
                               : GearRequest::None;
   out.camera = pressed(Control::Camera, level(Control::Camera, raw));

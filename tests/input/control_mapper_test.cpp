@@ -60,7 +60,7 @@ TEST(ControlMapper, GearAndGameActionsFireOnThePressOnly) {
   EXPECT_EQ(m.update(r, kDt).driver.gear, GearRequest::Up);
   EXPECT_EQ(m.update(r, kDt).driver.gear, GearRequest::None);  // Still held.
   r = pad({}, {});
-  r.keys = {"Escape", "V"};
+  r.keys = {"Escape", "C"};
   MappedInput out = m.update(r, kDt);
   EXPECT_TRUE(out.pause);
   EXPECT_TRUE(out.camera);
@@ -72,6 +72,29 @@ TEST(ControlMapper, GearAndGameActionsFireOnThePressOnly) {
   EXPECT_TRUE(out.driver.handbrake);
 }
 
+// The game window's keys (README, "Playing"): both gear keys of each pair, R and F, and V is not
+// the camera (it toggles vsync in the window).
+TEST(ControlMapper, DefaultKeysAreTheGameWindowsKeys) {
+  const std::pair<const char*, GearRequest> gears[] = {{"E", GearRequest::Up},      {"X", GearRequest::Up},
+                                                       {"Q", GearRequest::Down},    {"Z", GearRequest::Down},
+                                                       {"R", GearRequest::Reverse}, {"F", GearRequest::Forward},
+                                                       {"N", GearRequest::Neutral}};
+  for (const auto& [key, gear] : gears) {
+    ControlMapper m(linear());
+    RawInputs r;
+    r.keys = {key};
+    EXPECT_EQ(m.update(r, kDt).driver.gear, gear) << key;
+  }
+  ControlMapper m(linear());
+  RawInputs r;
+  r.keys = {"V"};
+  EXPECT_FALSE(m.update(r, kDt).camera);
+  r.keys = {"C"};
+  EXPECT_TRUE(m.update(r, kDt).camera);
+  r.keys = {"Backspace"};
+  EXPECT_TRUE(m.update(r, kDt).reset_car);
+}
+
 TEST(ControlMapper, ABindingForOneDeviceIgnoresAnother) {
   ControlMapperSettings s = linear();
   for (ControlBindings& cb : s.bindings) {
@@ -80,6 +103,18 @@ TEST(ControlMapper, ABindingForOneDeviceIgnoresAnother) {
   ControlMapper m(s);
   EXPECT_NEAR(m.update(pad({{"righty", -0.5}}, {}, "other"), kDt).driver.throttle, 0.0, 1e-6);
   EXPECT_NEAR(m.update(pad({{"righty", -0.5}}, {}, "wheel"), kDt).driver.throttle, 0.5, 1e-6);
+}
+
+TEST(ControlMapper, APedalBindingReadsTheWholeTravelOfItsAxis) {
+  ControlMapperSettings s = linear();
+  for (ControlBindings& cb : s.bindings) {
+    if (cb.control == Control::Brake) cb.sources = {*bindingFromText("pedal:axis1-@w")};  // Rests at +1.
+  }
+  const double readings[][2] = {{1.0, 0.0}, {0.0, 0.5}, {-0.5, 0.75}, {-1.0, 1.0}};
+  for (const auto& [raw, brake] : readings) {
+    ControlMapper m(s);
+    EXPECT_NEAR(m.update(pad({{"axis1", raw}}, {}, "w"), kDt).driver.brake, brake, 1e-6) << raw;
+  }
 }
 
 }  // namespace
