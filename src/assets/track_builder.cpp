@@ -85,7 +85,18 @@ TriangleMesh collisionMesh(const Centerline& line, double half_width, double wal
   return mesh;
 }
 
-TriangleMesh visualMesh(const Centerline& line, double half_width, bool ground = true) {
+// The visual walls, lower than the collision walls (report 5.1): what of the track casts shadows.
+TriangleMesh visualWalls(const Centerline& line, double half_width) {
+  TriangleMesh mesh;
+  addStrip(mesh, line, half_width, half_width, 0, kVisualWallHeightM, true,
+           [](int) { return kConcrete; });
+  addStrip(mesh, line, -half_width, -half_width, kVisualWallHeightM, 0, true,
+           [](int) { return kConcrete; });
+  return mesh;
+}
+
+// The road with its markings and kerbs, and the ground: surfaces that only receive shadows.
+TriangleMesh visualSurfaces(const Centerline& line, double half_width, bool ground) {
   TriangleMesh mesh;
   const double inner = half_width - kKerbWidthM;
   auto kerb = [&](int i) {
@@ -102,10 +113,6 @@ TriangleMesh visualMesh(const Centerline& line, double half_width, bool ground =
            [](int i) { return (i / 2) % 2 == 0 ? kLineWhite : kAsphalt; });
   addStrip(mesh, line, inner, half_width, 0, 0, false, kerb);
   addStrip(mesh, line, -half_width, -inner, 0, 0, false, kerb);
-  addStrip(mesh, line, half_width, half_width, 0, kVisualWallHeightM, true,
-           [](int) { return kConcrete; });
-  addStrip(mesh, line, -half_width, -half_width, kVisualWallHeightM, 0, true,
-           [](int) { return kConcrete; });
   if (!ground) return mesh;
   // Ground: a plane under everything, a few centimetres down so it never shows through the road,
   // in squares of kGroundCellM so that a renderer can cull it and draw it after what stands on it
@@ -160,7 +167,8 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
   track.centerline = Centerline(resampleClosed(points.value(), kCenterlinePoints), 0.5 * spec.road_width_m);
   track.collision = collision.value();
   if (spec.visual_mesh.empty()) {
-    track.visual = visualMesh(track.centerline, 0.5 * spec.road_width_m);
+    track.visual = visualWalls(track.centerline, 0.5 * spec.road_width_m);
+    track.visual.append(visualSurfaces(track.centerline, 0.5 * spec.road_width_m, true));
   } else {
     const Result<TriangleMesh> visual = importMesh(
         spec.visual_mesh, Error{spec.file, spec.visual_mesh_line, "track.visual_mesh", "", ""});
@@ -253,13 +261,17 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   }
 
   track.collision = collisionMesh(line, half, spec.wall_height_m);
-  track.visual = visualMesh(line, half, terrain.empty());
-  if (!terrain.empty()) track.visual.append(terrain.mesh());
+  // What casts shadows first (walls, buildings), then what only receives them (road, ground).
+  track.visual = visualWalls(line, half);
   if (spec.city) {
     const std::vector<Building> city = planCity(line, spec.city_settings);
     track.visual.append(cityShells(city));
     if (options.visual_detail) track.visual_detail = cityDetail(city);
   }
+  track.visual_casters = track.visual.triangleCount();
+  track.visual.append(visualSurfaces(line, half, terrain.empty()));
+  if (!terrain.empty()) track.visual.append(terrain.mesh());
+  track.visual_one_sided = true;  // tests/assets/visual_winding_test.cpp holds the builder to it.
   track.terrain = std::move(terrain);
   return track;
 }

@@ -101,7 +101,8 @@ void appendFlatFrom(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
 
 }  // namespace
 
-ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings) {
+ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings,
+                             std::size_t base_casters) {
   const auto base_cells = byCell(base, settings.cell_m);
   const auto detail_cells = byCell(detail, settings.cell_m);
   std::vector<CellKey> keys;
@@ -135,6 +136,11 @@ ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detai
     chunk.first = static_cast<std::uint32_t>(out.vertices.size());
     appendFlat(near.vertices, near.indices, out.vertices);
     chunk.base_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.first;
+    // A cell's triangles keep their order in the mesh, so its casters come first.
+    if (b != base_cells.end()) {
+      const auto casters = std::count_if(b->second.begin(), b->second.end(), [&](std::uint32_t t) { return t < base_casters; });
+      chunk.caster_count = static_cast<std::uint32_t>(3 * casters);
+    }
     appendFlatFrom(detail, d == detail_cells.end() ? none : d->second, chunk.box, out.vertices);
     chunk.count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.first;
     chunk.lod_first = static_cast<std::uint32_t>(out.vertices.size());

@@ -42,6 +42,7 @@ struct Chunk {
   std::uint32_t first = 0;  ///< Full detail: first vertex in ChunkedMesh::vertices.
   std::uint32_t count = 0;  ///< The base and then the detail.
   std::uint32_t base_count = 0;  ///< The base alone: the first `base_count` of `count`.
+  std::uint32_t caster_count = 0;  ///< The base's shadow casters: the first `caster_count`.
   std::uint32_t lod_first = 0;  ///< Coarse level.
   std::uint32_t lod_count = 0;
 };
@@ -52,7 +53,9 @@ struct ChunkedMesh {
   std::size_t triangles = 0;  ///< Full detail (base and detail), all chunks.
 };
 
-/// `base` at both levels (simplified at the coarse one), `detail` at full detail only.
-ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings);
+/// `base` at both levels (simplified at the coarse one), `detail` at full detail only. The first
+/// `base_casters` triangles of `base` cast shadows (Track::visual_casters).
+ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings,
+                             std::size_t base_casters = SIZE_MAX);
 
 }  // namespace redline

@@ -142,8 +142,8 @@ float distanceToBox(Vec3f p, const Aabb& b) {
 
 }  // namespace
 
-Renderer::Renderer(const Track& track, const CarSettings& car) {
-  scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{});
+Renderer::Renderer(const Track& track, const CarSettings& car) : one_sided_(track.visual_one_sided) {
+  scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{}, track.visual_casters);
   glGenVertexArrays(1, &scene_vao_);
   glBindVertexArray(scene_vao_);
   glGenBuffers(1, &scene_vbo_);
@@ -307,7 +307,8 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
     const bool coarse = distance > static_cast<float>(defaults.lod_distance_m);
     const bool detail = level != SceneLevel::ShadowCasters && distance <= static_cast<float>(defaults.detail_distance_m);
     const std::uint32_t first = coarse ? c.lod_first : c.first;
-    const std::uint32_t count = coarse ? c.lod_count : detail ? c.count : c.base_count;
+    const std::uint32_t full = level == SceneLevel::ShadowCasters ? c.caster_count : detail ? c.count : c.base_count;
+    const std::uint32_t count = coarse ? c.lod_count : full;
     if (count == 0) continue;
     counts.push_back(static_cast<GLsizei>(count));
     firsts.push_back(static_cast<GLint>(first));
@@ -317,10 +318,17 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
   const Mat4 identity;
   glUniformMatrix4fv(model_location, 1, GL_FALSE, identity.m.data());
   glBindVertexArray(scene_vao_);
+  // A procedural track's every triangle faces the side it is seen from (up, or the road), so
+  // back faces can go before they are rasterised: the far walls of buildings, window frames'
+  // hidden sides. On llvmpipe this is about a sixth of the frame at 1280×720. Not for --naive,
+  // nor for an imported mesh, whose winding nobody promised.
+  const bool cull_back_faces = lod && one_sided_;
+  if (cull_back_faces) glEnable(GL_CULL_FACE);
   if (!counts.empty()) {
     glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(counts.size()));
     stats.draw_calls = 1;
   }
+  if (cull_back_faces) glDisable(GL_CULL_FACE);
   return stats;
 }
 
@@ -419,8 +427,9 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     const GLint model = glGetUniformLocation(shadow_program_, "u_model");
     glUniformMatrix4fv(glGetUniformLocation(shadow_program_, "u_view_projection"), 1, GL_FALSE, sun_vp.m.data());
     const Frustum sun_box(sun_vp);
-    // Casters without the facade detail: a window frame 15 cm proud of its wall casts no shadow
-    // worth its triangles.
+    // Casters only: without the road and the ground, which would fill the whole map to cast on
+    // nothing, and without the facade detail (a window frame 15 cm proud of its wall casts no
+    // shadow worth its triangles).
     const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye,
                                     s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
     stats.triangles_drawn += sh.triangles_drawn;

@@ -1,11 +1,12 @@
 #pragma once
 // Draws one frame of the world from a read-only car snapshot; never steps the sim. Passes:
-//   1. shadow: depth from the sun into a square map centred ahead of the car (casters culled
-//      against the sun's box);
-//   2. opaque: the static chunks in the view frustum (far ones at the coarse level), the car
-//      body, the dash (inside camera) and the four wheels, into a colour texture;
+//   1. shadow: depth from the sun into a square map centred ahead of the car: the car and the
+//      casters (walls, buildings) of the chunks in the sun's box;
+//   2. opaque: the car, then the static chunks in the view frustum nearest first (the facade
+//      detail near, the coarse level far, back faces culled), into a colour texture;
 //   3. glass: the car's glass triangles sorted back to front, blended, depth writes off;
-//   4. antialias: FXAA from that texture into the window's framebuffer, where the HUD draws next.
+//   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, where
+//      the HUD draws next.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
@@ -46,7 +47,7 @@ class Renderer {
   void release(Mesh& mesh);
   void ensureTargets(int width, int height, const RenderSettings& settings);
   /// Full: every chunk's full detail (`--naive`); ByDistance: detail near, coarse far; ShadowCasters:
-  /// as ByDistance without the facade detail.
+  /// near chunks' casters only (Track::visual_casters), without the facade detail.
   enum class SceneLevel { Full, ByDistance, ShadowCasters };
   FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
                        GLint model_location);
@@ -66,6 +67,7 @@ class Renderer {
   GLuint fxaa_program_ = 0, empty_vao_ = 0;
   int target_w_ = 0, target_h_ = 0;
   bool naive_ = false;
+  bool one_sided_ = false;  ///< Track::visual_one_sided: the scene may cull back faces.
 };
 
 }  // namespace redline

@@ -19,7 +19,8 @@ class ChunkedCity : public testing::Test {
     track_ = new Track(buildTrack(loadTrackSpec(std::string(REDLINE_DATA_DIR) + "/tracks/greeble_city.toml").value(),
                                   TrackBuildOptions{true})
                            .value());
-    chunks_ = new ChunkedMesh(buildChunkedMesh(track_->visual, track_->visual_detail, ChunkSettings{}));
+    chunks_ = new ChunkedMesh(
+        buildChunkedMesh(track_->visual, track_->visual_detail, ChunkSettings{}, track_->visual_casters));
   }
   static void TearDownTestSuite() {
     delete chunks_;
@@ -32,13 +33,16 @@ Track* ChunkedCity::track_ = nullptr;
 ChunkedMesh* ChunkedCity::chunks_ = nullptr;
 
 TEST_F(ChunkedCity, EveryTriangleIsInExactlyOneChunkAtFullDetail) {
-  std::size_t full = 0, base = 0;
+  std::size_t full = 0, base = 0, casters = 0;
   for (const Chunk& c : chunks_->chunks) {
     EXPECT_EQ(c.count % 3, 0u);
+    EXPECT_LE(c.caster_count, c.base_count);
     EXPECT_LE(c.base_count, c.count);
     full += c.count / 3;
     base += c.base_count / 3;
+    casters += c.caster_count / 3;
   }
+  EXPECT_EQ(casters, track_->visual_casters);
   EXPECT_EQ(full, track_->visual.triangleCount() + track_->visual_detail.triangleCount());
   EXPECT_EQ(base, track_->visual.triangleCount());
   EXPECT_EQ(chunks_->triangles, full);

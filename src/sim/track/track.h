@@ -3,6 +3,7 @@
 // cars drive on and hit, and the visual mesh the renderer draws (separate, report 5.1–5.2,
 // lying exactly on top of each other). Built by assets/ from a spec or imported meshes.
 
+#include <cstdint>
 #include <string>
 
 #include "sim/track/centerline.h"
@@ -24,6 +25,13 @@ struct Track {
   /// Drawn only near the eye, over `visual` (the city's facades); built only for a renderer
   /// (TrackBuildOptions), since nothing else looks at it.
   TriangleMesh visual_detail;
+  /// Every visual triangle is wound counter-clockwise seen from the side it is seen from (up, or
+  /// towards the road; buildings outwards), as the procedural builder makes them: a renderer may
+  /// cull back faces. False for an imported mesh.
+  bool visual_one_sided = false;
+  /// The first `visual_casters` triangles of `visual` cast shadows (walls, buildings); the rest
+  /// (road, ground) only receive them, so a shadow map can leave them out. SIZE_MAX: all cast.
+  std::size_t visual_casters = SIZE_MAX;
   Heightfield terrain;   ///< Ground under and around the road; empty for a flat track.
   int sectors = 3;
   double wall_height_m = 5;
