@@ -8,15 +8,12 @@
 
 #include "core/units.h"
 #include "sim/ai/speed_profile.h"
+#include "sim/race/stuck_watch.h"
 #include "sim/simulation.h"
 
 namespace redline {
 namespace {
 
-// A car slower than this for this long, or on its side, is put back on the road (m/s, s).
-constexpr double kStuckSpeedMps = 1.0;
-constexpr double kStuckAfterS = 4.0;
-constexpr double kUpsetUpZ = 0.3;
 // The race gives up after this many seconds per lap (s).
 constexpr double kMaxSecondsPerLap = 600;
 // The share of the classic model's step-friction grip the AI plans with (-).
@@ -31,7 +28,7 @@ struct Entrant {
   std::unique_ptr<TrackProgress> progress;
   std::unique_ptr<AiDriver> driver;
   CarRaceResult result;
-  double stuck_s = 0;
+  StuckWatch stuck;  ///< Puts the car back on the road when stuck or upset.
   bool touching_wall = false;
   bool touching_car = false;
 };
@@ -133,12 +130,10 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
       if (touching_cars[i] && !e.touching_car) ++e.result.car_contacts;
       e.touching_car = touching_cars[i];
       // Stuck against something, or upset: back onto the road where it is, facing the right way.
-      e.stuck_s = (groundSpeedMps(s) < kStuckSpeedMps || s.up_z < kUpsetUpZ) ? e.stuck_s + dt : 0;
-      if (e.stuck_s > kStuckAfterS && now > kStuckAfterS) {
+      if (e.stuck.update(s, now, dt)) {
         const CenterlinePoint& p = track.centerline[e.progress->index()];
         v.resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
         e.driver->rejoin();
-        e.stuck_s = 0;
         ++e.result.resets;
       }
       all_done = all_done && e.result.finished;
