@@ -39,6 +39,8 @@ redline_test(sim_ai_tests sim/ai/ai_driver_test.cpp)
 redline_test(sim_world_tests sim/world/physics_world_test.cpp)
 redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progress_test.cpp
   sim/race/race_test.cpp)
+# The competition's pure parts: the lap delta and the lap buffer (ghost, delta, telemetry).
+redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp)

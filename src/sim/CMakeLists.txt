@@ -39,6 +39,8 @@ add_library(redline_sim STATIC
   ai/speed_profile.cpp
   ai/ai_driver.cpp
   race/race.cpp
+  race/lap_delta.cpp
+  race/lap_trace.cpp
   scenarios/proving_ground_rig.cpp
   scenarios/accel.cpp
   scenarios/topspeed.cpp
