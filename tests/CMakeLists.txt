@@ -55,6 +55,7 @@ add_dependencies(client_tests redline)
 # the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
 # the files the store must refuse.
 redline_test(records_tests assets/records/lap_store_test.cpp assets/records/replay_file_test.cpp
+  assets/records/ghost_file_test.cpp
   assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
 target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
 

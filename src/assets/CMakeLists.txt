@@ -4,7 +4,7 @@ add_library(redline_assets STATIC toml_table_reader.cpp car_loader.cpp data_path
   track_spec.cpp track_builder.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
   city_generator.cpp heightmap.cpp car_mesh.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp
-  records/lap_store.cpp)
+  records/lap_store.cpp records/ghost_file.cpp)
 target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE tomlplusplus::tomlplusplus assimp::assimp
   SQLite::SQLite3)
 target_compile_definitions(redline_assets PRIVATE REDLINE_DATA_DIR="${REDLINE_DATA_DIR}")

@@ -4,20 +4,19 @@
 #include <cstring>
 
 #include "assets/records/atomic_write.h"
+#include "assets/records/binary_codec.h"
 #include "assets/records/content_hash.h"
 
 namespace redline {
 namespace {
 
-static_assert(std::endian::native == std::endian::little,
-              "The replay codec copies floats as little-endian words; add a byte swap here to "
-              "build on a big-endian machine.");
+using codec::Reader;
+using codec::Writer;
 
 // Limits a decoder trusts before it allocates: the CLI's own ranges for laps and cars, and a
-// string no car or track file comes near (bytes).
+// string no car or track file comes near (binary_codec.h).
 constexpr int kMaxCars = 64;
 constexpr int kMaxLaps = 1000;
-constexpr std::uint32_t kMaxStringBytes = 16u << 20;
 
 // One byte per car per tick says which of the input's floats changed since that car's previous
 // tick; only those follow, as their 32-bit patterns. The handbrake and gear request are so small
@@ -32,96 +31,6 @@ constexpr int kGearShift = 5;  // Bits 5..7: the GearRequest (0..5).
 constexpr std::uint8_t kMaxGearRequest = static_cast<std::uint8_t>(GearRequest::Neutral);
 
 std::uint32_t bitsOf(float v) { return std::bit_cast<std::uint32_t>(v); }
-
-class Writer {
- public:
-  void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
-  void u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
-  }
-  void u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
-  }
-  void i32(int v) { u32(static_cast<std::uint32_t>(v)); }
-  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
-  void str(const std::string& s) {
-    u32(static_cast<std::uint32_t>(s.size()));
-    out_ += s;
-  }
-  void raw(const char* p, std::size_t n) { out_.append(p, n); }
-  [[nodiscard]] std::string& bytes() { return out_; }
-
- private:
-  std::string out_;
-};
-
-// Reads fields in order; the first read past the end, or the first value out of range, becomes
-// the Error, and every later read is a no-op, so a decoder can read on and check once.
-class Reader {
- public:
-  /// Reads from byte `start` on; offsets in messages count from the file's first byte.
-  Reader(std::string_view bytes, const std::string& path, std::size_t start)
-      : bytes_(bytes), path_(path), at_(start) {}
-
-  std::uint8_t u8(const char* key) {
-    if (!need(1, key)) return 0;
-    return static_cast<std::uint8_t>(bytes_[at_++]);
-  }
-  std::uint32_t u32(const char* key) {
-    if (!need(4, key)) return 0;
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<std::uint8_t>(bytes_[at_++])} << (8 * i);
-    return v;
-  }
-  std::uint64_t u64(const char* key) {
-    if (!need(8, key)) return 0;
-    std::uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= std::uint64_t{static_cast<std::uint8_t>(bytes_[at_++])} << (8 * i);
-    return v;
-  }
-  int i32(const char* key, int lo, int hi) {
-    const int v = static_cast<int>(u32(key));
-    if (ok() && (v < lo || v > hi)) {
-      fail(key, "a value from " + std::to_string(lo) + " to " + std::to_string(hi),
-           std::to_string(v));
-    }
-    return v;
-  }
-  double f64(const char* key) { return std::bit_cast<double>(u64(key)); }
-  std::string str(const char* key) {
-    const std::uint32_t n = u32(key);
-    if (ok() && n > kMaxStringBytes) {
-      fail(key, "a string under 16 MiB", std::to_string(n) + " bytes");
-    }
-    if (!need(n, key)) return {};
-    std::string s(bytes_.substr(at_, n));
-    at_ += n;
-    return s;
-  }
-
-  [[nodiscard]] bool need(std::size_t n, const char* key) {
-    if (!ok()) return false;
-    if (bytes_.size() - at_ < n) {
-      fail(key, std::to_string(n) + " more bytes at byte " + std::to_string(at_),
-           "the end of the file at byte " + std::to_string(bytes_.size()) + " (truncated)");
-      return false;
-    }
-    return true;
-  }
-  void fail(const std::string& key, const std::string& expected, const std::string& got) {
-    if (ok()) error_ = Error{path_, 0, key, expected, got};
-  }
-  [[nodiscard]] bool ok() const { return error_.expected.empty(); }
-  [[nodiscard]] const Error& error() const { return error_; }
-  [[nodiscard]] std::size_t offset() const { return at_; }
-  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - at_; }
-
- private:
-  std::string_view bytes_;
-  std::string path_;
-  std::size_t at_ = 0;
-  Error error_;
-};
 
 void writeInputs(Writer& w, const Replay& r) {
   std::vector<DriverInput> previous(static_cast<std::size_t>(r.cars));
