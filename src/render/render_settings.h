@@ -21,6 +21,7 @@ struct RenderSettings {
 struct FrameStats {
   std::size_t triangles_drawn = 0;  ///< Scene pass and shadow pass together.
   int draw_calls = 0;
+  int ghosts_drawn = 0;              ///< Ghost cars drawn (ghost_car.h).
 };
 
 }  // namespace redline

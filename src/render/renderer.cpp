@@ -374,7 +374,7 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
 }
 
 FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int width,
-                          int height) {
+                          int height, std::span<const GhostPose> ghosts) {
   ensureTargets(width, height, s);
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
   const CameraView cam = cameraView(mode, car, car_, aspect);
@@ -454,6 +454,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
+  drawGhosts(ghosts, car, model, stats);
 
   if (s.antialias) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -4,17 +4,20 @@
 //      against the sun's box);
 //   2. opaque: the static chunks in the view frustum (far ones at the coarse level), the car
 //      body, the dash (inside camera) and the four wheels, into a colour texture;
-//   3. glass: the car's glass triangles sorted back to front, blended, depth writes off;
+//   3. glass: the car's glass triangles sorted back to front, blended, depth writes off; then
+//      the ghost cars, if any (ghost_car.h);
 //   4. antialias: FXAA from that texture into the window's framebuffer, where the HUD draws next.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
 
+#include <span>
 #include <vector>
 
 #include "assets/car_mesh.h"
 #include "render/camera.h"
 #include "render/chunked_mesh.h"
+#include "render/ghost_car.h"
 #include "render/render_settings.h"
 #include "sim/track/track.h"
 
@@ -30,9 +33,10 @@ class Renderer {
   /// Replaces the car's meshes (the tuning panel's car dropdown).
   void setCar(const CarSettings& car);
 
-  /// Draws into the default framebuffer, `width`×`height` pixels.
+  /// Draws into the default framebuffer, `width`×`height` pixels; `ghosts` translucent after
+  /// the opaque scene and the glass (ghost_car.h).
   FrameStats draw(const VehicleState& car, CameraMode mode, const RenderSettings& settings,
-                  int width, int height);
+                  int width, int height, std::span<const GhostPose> ghosts = {});
 
   /// Triangles in the whole scene at full detail: static geometry plus one car.
   [[nodiscard]] std::size_t sceneTriangles() const;
@@ -49,6 +53,9 @@ class Renderer {
                        GLint model_location);
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
+  // In ghost_car.cpp.
+  void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
+                  FrameStats& stats);
 
   CarSettings car_;
   CarMeshes car_meshes_;
