@@ -54,6 +54,12 @@ void drawHud(const HudData& h) {
   std::snprintf(buf, sizeof buf, "BEST  %s", t);
   label(dl, {14, y}, buf, 1.3f);
   y += 24;
+  if (h.delta_s) {
+    // Green while ahead of the best lap, red while behind it.
+    std::snprintf(buf, sizeof buf, "DELTA %+.2f", *h.delta_s);
+    label(dl, {14, y}, buf, 1.3f, *h.delta_s <= 0 ? IM_COL32(60, 220, 90, 255) : kRed);
+    y += 24;
+  }
   const double pct = h.lap_length_m > 0 ? 100.0 * h.lap_distance_m / h.lap_length_m : 0;
   std::snprintf(buf, sizeof buf, "%.0f / %.0f m  (%.1f %%)", h.lap_distance_m, h.lap_length_m, pct);
   label(dl, {14, y}, buf, 1.1f);

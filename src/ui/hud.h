@@ -15,6 +15,8 @@ struct HudData {
   int lap = 1;                  ///< The lap being driven, 1-based.
   double speed_kmh = 0;
   std::optional<double> best_lap_s;
+  /// Now against the best lap at the same distance (s; negative: ahead); empty without one.
+  std::optional<double> delta_s;
   double lap_time_s = 0;
   double rpm = 0;
   double redline_rpm = 8250;    ///< Where the dial's red zone starts (the limiter).

@@ -1,0 +1,36 @@
+#pragma once
+// The results screen after a session: this session's laps with their sectors, its best lap,
+// where the driver stands on the track's leaderboard, and the track's top list from the lap
+// records. Needs a current ImGui frame.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "assets/records/lap_store.h"
+#include "sim/track/track_progress.h"
+
+namespace redline {
+
+struct SessionLap {
+  LapRecord lap;
+  bool stored = false;  ///< In the lap records (false: a reset during it, or no records).
+};
+
+struct ResultsData {
+  std::string driver;
+  std::string track;
+  std::vector<SessionLap> laps;
+  std::optional<double> best_lap_s;
+  std::optional<int> rank;       ///< The driver's place on the track's board.
+  int board_drivers = 0;         ///< Drivers on the board.
+  std::vector<LeaderboardEntry> top;
+  std::vector<std::string> notes;  ///< What else the player should know (replay saved, errors).
+};
+
+enum class ResultsAction { None, Close, SaveReplay };
+
+/// What the player chose this frame. `can_save_replay` shows the save button.
+ResultsAction drawResultsScreen(const ResultsData& results, bool can_save_replay);
+
+}  // namespace redline
