@@ -12,8 +12,7 @@ constexpr double kRollingStartMaxMps = 30;  // As the headless races roll off th
 }
 
 GameSession::GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling)
-    : track_(&track), settings_(car) {
-  addTrackToWorld(sim_.world(), track);
+    : track_(&track), settings_(car), walls_(&addTrackToWorld(sim_.world(), track)) {
   const AiSettings ai;
   line_ = computeRacingLine(track.centerline, ai.edge_margin_m);
   fillSpeedProfile(line_, carLimits(car, model, ai.grip_margin));
@@ -31,19 +30,33 @@ GameSession::GameSession(const Track& track, const CarSettings& car, VehicleMode
   previous_ = current();
 }
 
-void GameSession::tick(const DriverInput* player) {
+std::optional<LapRecord> GameSession::tick(const DriverInput* player) {
   previous_ = current();
   const double dt = sim_.clock().dt();
-  const DriverInput input =
+  last_input_ =
       player != nullptr ? *player : ai_->drive(current(), progress_->index(), progress_->lapDistanceM(), {}, dt);
-  sim_.step(input);
+  inputs_.push_back(last_input_);
+  sim_.step(last_input_);
   const VehicleState& s = current();
-  progress_->update(s.position, s.velocity, sim_.clock().seconds(), dt);
+  const double now = sim_.clock().seconds();
+  // In the order runRace keeps for its cars, so a replay of this session re-simulates it.
+  std::optional<LapRecord> lap = progress_->update(s.position, s.velocity, now, dt);
+  const bool on_wall = sim_.world().touchesWall(sim_.vehicle(0).chassisBody(), *walls_);
+  if (on_wall && !touching_wall_) ++wall_hits_;
+  touching_wall_ = on_wall;
+  if (stuck_.update(s, now, dt)) {
+    const CenterlinePoint& p = track_->centerline[progress_->index()];
+    sim_.vehicle(0).resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
+    ai_->rejoin();
+    ++resets_;
+  }
+  return lap;
 }
 
 void GameSession::applySettings(const CarSettings& settings) {
   settings_ = settings;
   sim_.queueSettings(0, settings);
+  tuned_ = true;
 }
 
 void GameSession::resetCar() {
@@ -51,6 +64,8 @@ void GameSession::resetCar() {
   sim_.vehicle(0).resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
   ai_->rejoin();
   previous_ = current();
+  ++resets_;
+  ++manual_resets_;
 }
 
 HudData GameSession::hud(double fps) const {

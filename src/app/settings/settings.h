@@ -31,7 +31,7 @@ struct Settings {
   FeedbackSettings feedback;  ///< The gain and strengths are the player's; the rest are the model's.
   SoundSettings audio;        ///< The volumes are the player's; the rest are the synth's.
   SpeedUnits units = SpeedUnits::Kmh;
-  std::string driver_name = "Player";
+  std::string driver_name;    ///< Empty until the player gives one (the game then asks).
 };
 
 }  // namespace redline

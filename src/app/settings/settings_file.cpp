@@ -288,7 +288,7 @@ std::string settingsToml(const Settings& s) {
   o.precision(17);  // Doubles round-trip exactly.
   o << "# Redline settings. Written by the game; edits are kept. See README, \"Controls\".\n";
   o << "units = \"" << (s.units == SpeedUnits::Mph ? "mph" : "kmh") << "\"\n";
-  o << "driver_name = " << quoted(s.driver_name) << '\n';
+  if (!s.driver_name.empty()) o << "driver_name = " << quoted(s.driver_name) << '\n';
   const DisplaySettings& d = s.display;
   o << "\n[display]\nwidth = " << d.width_px << "\nheight = " << d.height_px
     << "\nfullscreen = " << (d.fullscreen ? "true" : "false") << "\nvsync = " << (d.vsync ? "true" : "false")
