@@ -47,8 +47,9 @@ redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)
 add_dependencies(app_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
-# be made), and a tuning change reaching the sim at the next tick.
-redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp)
+# be made), a tuning change reaching the sim at the next tick, and play with ghost, records and
+# replay files (offscreen too).
+redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_records_test.cpp)
 target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 add_dependencies(client_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
@@ -58,6 +59,9 @@ redline_test(records_tests assets/records/lap_store_test.cpp assets/records/repl
   assets/records/ghost_file_test.cpp
   assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
 target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
+# The game's competition: records, ghosts and results from a session the AI drives, the session
+# as a replay, and the replay viewer's timeline (headless).
+redline_test(game_records_tests app/game_records_test.cpp app/replay_viewer_test.cpp)
 
 # No uninitialised memory may reach the physics (docs/design.md, "Determinism"): a whole brake
 # test under valgrind's memcheck, in the normal build (ASan and valgrind do not mix).

@@ -3,7 +3,8 @@ add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cp
   bench_command.cpp play_command.cpp drive_command.cpp track_command.cpp race_json.cpp
   lap_recorder.cpp records_path.cpp ffb_log.cpp settings/settings_file.cpp replay_command.cpp
   leaderboard_command.cpp gl_window.cpp game_session.cpp screenshot.cpp render_command.cpp
-  keyboard_driver.cpp game_window.cpp)
+  keyboard_driver.cpp game_window.cpp game_records.cpp session_replay.cpp replay_scene.cpp replay_viewer.cpp
+  replay_window.cpp game_competition.cpp)
 target_link_libraries(redline_app PUBLIC redline_ui redline_input redline_audio nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_include_directories(redline_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/car_selection.h"
+#include "app/game_competition.h"
 #include "app/game_session.h"
 #include "app/gl_window.h"
 #include "app/keyboard_driver.h"
@@ -37,7 +38,7 @@ MenuChoice pauseMenu() {
   if (ImGui::Button("Resume (Esc)", {200, 0})) choice = MenuChoice::Resume;
   if (ImGui::Button("Restart", {200, 0})) choice = MenuChoice::Restart;
   if (ImGui::Button("Quit", {200, 0})) choice = MenuChoice::Quit;
-  ImGui::TextUnformatted("C camera, Tab tuning, F11 fullscreen, V vsync");
+  ImGui::TextUnformatted("C camera, Tab tuning, T telemetry, F11 fullscreen, V vsync");
   ImGui::End();
   return choice;
 }
@@ -55,6 +56,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   const CarSettings& car = selection.value().car;
   const VehicleModel model = selection.value().model;
   const Track& track = selection.value().track;
+  Result<GameCompetition> opened = GameCompetition::open(game.competition, options, track);
+  if (!opened) {
+    std::cerr << "redline: " << opened.error().message() << '\n';
+    return kExitBadInput;
+  }
+  GameCompetition& competition = opened.value();
   GlWindowSettings ws;
   ws.fullscreen = game.fullscreen;
   bool vsync = game.fps_cap == 60;
@@ -65,11 +72,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
   auto session = std::make_unique<GameSession>(track, car, model, false);
+  competition.startSession(*session, false);
   KeyboardDriver keyboard;
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
   CarSettings tuned = car;
-  bool paused = false, quit = false, panel = false;
+  bool paused = false, quit = false, panel = false, tuned_before = false;
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
   long frames = 0;
@@ -79,8 +87,9 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       if (imgui.handle(e)) continue;
-      if (e.type == SDL_QUIT) quit = true;
+      if (e.type == SDL_QUIT) quit = competition.requestQuit(*session);
       if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
+      if (competition.blocking() || competition.handleKey(e.key.keysym.scancode)) continue;
       switch (e.key.keysym.scancode) {
         case SDL_SCANCODE_ESCAPE: paused = !paused; break;
         case SDL_SCANCODE_TAB: panel = !panel; break;
@@ -103,24 +112,28 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     last = now;
     if (frame_s > 0) fps = fps == 0 ? 1.0 / frame_s : 0.9 * fps + 0.1 / frame_s;
     // The game stands still while paused or while the mouse is over a panel.
-    const bool frozen = paused || imgui.mouseOverPanel();
+    const bool frozen = paused || imgui.mouseOverPanel() || competition.blocking();
     if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
     const Uint8* keys = SDL_GetKeyboardState(nullptr);
     while (accumulator >= session->tickS()) {
       const DriverInput input = keyboard.tick(keys, session->tickS());
-      session->tick(&input);
+      competition.afterTick(*session, session->tick(&input));
       accumulator -= session->tickS();
     }
 
     int width = 0, height = 0;
     window->size(width, height);
     const VehicleState shown = interpolate(session->previous(), session->current(), accumulator / session->tickS());
-    renderer.draw(shown, camera, settings, width, height);
+    competition.countFrame(renderer.draw(shown, camera, settings, width, height, competition.ghosts(*session)));
     imgui.beginFrame();
-    drawHud(session->hud(fps));
+    HudData hud = session->hud(fps);
+    competition.fillHud(*session, hud);
+    drawHud(hud);
+    if (competition.drawUi(*session)) quit = true;
     if (panel) {
       const TuningPanelResult tuning = drawTuningPanel(tuned, settings, camera);
       if (tuning.settings_changed) session->applySettings(tuned);  // Reaches the car next tick.
+      tuned_before = tuned_before || tuning.settings_changed;
       if (tuning.reset_car) session->resetCar();
     }
     if (paused) {
@@ -128,10 +141,11 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
         case MenuChoice::Resume: paused = false; break;
         case MenuChoice::Restart:
           session = std::make_unique<GameSession>(track, tuned, model, false);
+          competition.startSession(*session, tuned_before);
           accumulator = 0;
           paused = false;
           break;
-        case MenuChoice::Quit: quit = true; break;
+        case MenuChoice::Quit: paused = false; quit = competition.requestQuit(*session); break;
         case MenuChoice::None: break;
       }
     }
@@ -148,8 +162,11 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       std::this_thread::sleep_until(next);
     }
   }
-  if (options.json) std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << "}\n";
-  return kExitOk;
+  const int code = competition.finish(*session);
+  if (options.json) {
+    std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << competition.jsonFields() << "}\n";
+  }
+  return code;
 }
 
 }  // namespace redline

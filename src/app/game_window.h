@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/common_options.h"
+#include "app/game_competition.h"
 
 namespace redline {
 
@@ -15,6 +16,7 @@ struct GameWindowOptions {
   bool fullscreen = false;
   int fps_cap = 60;      ///< 30, 60 or 0 (uncapped).
   int max_frames = 0;    ///< Quit after this many frames (0: when the player quits).
+  CompetitionOptions competition;  ///< --name, --db, --record.
 };
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,

@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({0, 30, 60}));
   play_cmd->add_option("--frames", play.max_frames, "Quit after N frames (start-up timing)")
       ->check(CLI::Range(1, 100000000));
+  play_cmd->add_option("--name", play.name, "Driver name the laps are stored under (remembered)");
+  play_cmd->add_option("--db", play.db, "Lap records database (default: $XDG_DATA_HOME/redline/records.db)");
+  play_cmd->add_option("--record", play.record, "Save the session as a replay file here on quitting");
+  play_cmd->add_option("--replay", play.replay, "Watch a replay file (pause, seek, speed, camera)");
 
   RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "Draw frames offscreen; write a PNG and frame times");
@@ -172,6 +176,20 @@ int main(int argc, char** argv) {
     if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
+    if (!play.replay.empty()) {
+      // As `replay`: a replay shows the car, track and model it was recorded with.
+      for (const char* flag : {"--car", "--track", "--model"}) {
+        if (app.get_option(flag)->count() > 0) {
+          std::cerr << "redline: key '" << flag << "': expected no " << flag
+                    << " with --replay (it shows the car, track and model it was recorded with)\n";
+          return kExitBadInput;
+        }
+      }
+      if (!play.record.empty()) {
+        std::cerr << "redline: key '--record': expected no --record with --replay (a replay is not driven)\n";
+        return kExitBadInput;
+      }
+    }
     return runPlayCommand(play, common);
   } catch (const std::exception& e) {
     // Our bug, not the user's: say so plainly rather than crash.

@@ -4,6 +4,8 @@
 
 #include "app/drive_command.h"
 #include "app/game_window.h"
+#include "app/replay_command.h"
+#include "app/replay_window.h"
 
 namespace redline {
 
@@ -13,7 +15,15 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
   game.fullscreen = play.fullscreen;
   game.fps_cap = play.fps_cap;
   game.max_frames = play.max_frames;
+  game.competition = {play.name, play.db, play.record};
   std::string why;
+  if (!play.replay.empty()) {
+    if (const std::optional<int> code = runReplayWindow(play.replay, game, options, why)) return *code;
+    // No window: the replay runs headless instead, as `redline replay` runs it.
+    std::cerr << "redline: cannot open the game window (" << why << "); running the replay headless instead\n";
+    const int code = runReplayCommand(play.replay, options);
+    return code == kExitOk ? kExitRuntime : code;
+  }
   if (const std::optional<int> code = runGameWindow(game, options, why)) return *code;
   // shared/CLI.md: with no display, say so in one line, run a one-lap headless race with the AI
   // driver, print its result, exit 1.

@@ -11,6 +11,10 @@ struct PlayOptions {
   bool fullscreen = false;
   int fps_cap = 60;
   int max_frames = 0;  ///< --frames N: quit after N frames (start-up timing, tests).
+  std::string name;    ///< --name: the driver the laps are stored under (remembered in settings).
+  std::string db;      ///< --db: the lap records (default $XDG_DATA_HOME/redline/records.db).
+  std::string record;  ///< --record F: save the session as a replay on quitting.
+  std::string replay;  ///< --replay F: watch a replay instead of driving.
 };
 
 int runPlayCommand(const PlayOptions& play, const CommonOptions& options);

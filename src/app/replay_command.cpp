@@ -2,12 +2,8 @@
 
 #include <iostream>
 
-#include "app/car_selection.h"
 #include "app/race_json.h"
-#include "assets/car_loader.h"
-#include "assets/records/atomic_write.h"
-#include "assets/records/content_hash.h"
-#include "assets/records/replay_file.h"
+#include "app/replay_scene.h"
 #include "core/state_hash.h"
 #include "sim/race/race.h"
 
@@ -34,32 +30,16 @@ bool sameLapTimes(const RaceResult& r, const Replay& replay) {
 }  // namespace
 
 int runReplayCommand(const std::string& path, const CommonOptions& options) {
-  const Result<Replay> read = readReplayFile(path);
-  if (!read) return badInput(read.error());
-  const Replay& replay = read.value();
-  const std::optional<VehicleModel> model = parseVehicleModel(replay.model);
-  if (!model) {
-    return badInput(Error{path, 0, "model", "one of: " + vehicleModelChoices(), "'" + replay.model + "'"});
-  }
-  // The replay's own copy of the car file: the setup that was driven, whatever the file says now.
-  const Result<CarSettings> car = parseCarToml(replay.car_toml, path + " (its car, " + replay.car + ")");
-  if (!car) return badInput(car.error());
-  const std::filesystem::path spec_path = selectedTrackPath(replay.track);
-  const Result<std::string> spec = readWholeFile(spec_path, "the track spec the replay was recorded on");
-  if (!spec) return badInput(spec.error());
-  if (const std::uint64_t now = contentHash(spec.value()); now != replay.track_hash) {
-    return badInput(Error{spec_path.string(), 0, "track",
-                          "the track spec " + path + " was recorded on (hash " +
-                              toHex64(replay.track_hash) + ")",
-                          "a spec that has changed since (hash " + toHex64(now) + ")"});
-  }
-  const Result<Track> track = loadSelectedTrack(replay.track);
-  if (!track) return badInput(track.error());
+  const Result<ReplayScene> scene = loadReplayScene(path);
+  if (!scene) return badInput(scene.error());
+  const Replay& replay = scene.value().replay;
+  const Track& track = scene.value().track;
+  const CarSettings& car = scene.value().car;
 
   RaceOptions race;
   race.laps = replay.laps;
   race.cars = replay.cars;
-  race.model = *model;
+  race.model = scene.value().model;
   race.tick_hz = replay.tick_hz;
   race.rolling_start = replay.rolling_start;
   const std::size_t cars = static_cast<std::size_t>(replay.cars);
@@ -69,7 +49,7 @@ int runReplayCommand(const std::string& path, const CommonOptions& options) {
     inputs.assign(first, first + static_cast<std::ptrdiff_t>(cars));
     return true;
   };
-  const RaceResult r = runRace(track.value(), car.value(), race);
+  const RaceResult r = runRace(track, car, race);
 
   const Json j = raceJson(r, replay.model);
   if (options.json) {

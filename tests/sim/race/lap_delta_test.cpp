@@ -33,12 +33,19 @@ TEST(LapDelta, HasNoValueOutsideTheReferenceLap) {
   EXPECT_FALSE(LapDelta({{0, 0}}).valid());
 }
 
-TEST(LapDelta, KeepsTheFirstTimeEachDistanceWasReached) {
-  // The reference car stopped (50 m twice) and rolled back (40 m): the first passage counts.
-  const LapDelta best({{0, 0}, {50, 2}, {50, 5}, {40, 6}, {60, 9}});
-  ASSERT_EQ(best.samples().size(), 3u);
-  EXPECT_DOUBLE_EQ(*best.timeAtS(50), 2);
-  EXPECT_DOUBLE_EQ(*best.timeAtS(55), 2 + 0.5 * 7);
+TEST(LapDelta, KeepsTheLastTimeEachDistanceWasLeft) {
+  // The reference car waited at the start (0 m until 3 s), then stopped at 50 m and rolled back
+  // to 40 m: each distance's time is when the car moved on from it.
+  const LapDelta best({{0, 0}, {0, 1}, {0, 3}, {25, 4}, {50, 5}, {50, 7}, {40, 8}, {60, 9}});
+  ASSERT_EQ(best.samples().size(), 4u);
+  EXPECT_DOUBLE_EQ(*best.timeAtS(0), 3);
+  EXPECT_DOUBLE_EQ(*best.timeAtS(25), 4);
+  EXPECT_DOUBLE_EQ(*best.timeAtS(50), 8);
+  EXPECT_DOUBLE_EQ(*best.timeAtS(55), 8.5);
+  // Times stay in order, so the interpolation never runs backwards.
+  for (std::size_t i = 1; i < best.samples().size(); ++i) {
+    EXPECT_GE(best.samples()[i].time_s, best.samples()[i - 1].time_s);
+  }
 }
 
 }  // namespace
