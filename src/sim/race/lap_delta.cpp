@@ -6,7 +6,11 @@ namespace redline {
 
 LapDelta::LapDelta(const std::vector<DistanceTime>& samples) {
   for (const DistanceTime& s : samples) {
-    if (samples_.empty() || s.distance_m > samples_.back().distance_m) samples_.push_back(s);
+    if (samples_.empty() || s.distance_m > samples_.back().distance_m) {
+      samples_.push_back(s);
+    } else {
+      samples_.back().time_s = s.time_s;
+    }
   }
 }
 

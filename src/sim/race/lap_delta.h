@@ -17,9 +17,11 @@ struct DistanceTime {
 class LapDelta {
  public:
   LapDelta() = default;
-  /// Samples in the order driven. Distance may stall or step back (the car stopped or reversed);
-  /// only samples past the farthest distance so far are kept, so each distance has one time: the
-  /// first time the lap got there.
+  /// Samples in the order driven. Distance may stall or step back (the car waited on the grid,
+  /// stopped or reversed): a sample not past the farthest distance so far moves that farthest
+  /// sample's time on to its own, so each distance has one time, the last time the lap was there
+  /// before it moved on. A standing start then counts from when the car left, not from the first
+  /// tick it sat there.
   explicit LapDelta(const std::vector<DistanceTime>& samples);
 
   /// False with fewer than two usable samples.
