@@ -183,13 +183,15 @@ int GameCompetition::finish(const GameSession& session) {
   return saved ? kExitOk : kExitRuntime;
 }
 
-std::string GameCompetition::jsonFields() const {
+std::string GameCompetition::jsonFields(const GameSession& session) const {
   int stored = 0;
   for (const SessionLap& l : records_.sessionLaps()) stored += l.stored ? 1 : 0;
   return ",\"ghost_loaded\":" + std::string(ghost_loaded_ ? "true" : "false") +
          ",\"ghost_frames\":" + std::to_string(ghost_frames_) +
          ",\"laps\":" + std::to_string(records_.sessionLaps().size()) + ",\"laps_stored\":" + std::to_string(stored) +
-         ",\"ghosts_written\":" + std::to_string(records_.ghostsWritten());
+         ",\"ghosts_written\":" + std::to_string(records_.ghostsWritten()) +
+         ",\"sim_time_s\":" + std::to_string(session.timeS()) +
+         ",\"waiting_for_name\":" + (asking_name_ ? "true" : "false");
 }
 
 }  // namespace redline

@@ -59,7 +59,7 @@ class GameCompetition {
   /// replay could not be saved).
   int finish(const GameSession& session);
   /// ,"key":value pairs for play's --json line.
-  [[nodiscard]] std::string jsonFields() const;
+  [[nodiscard]] std::string jsonFields(const GameSession& session) const;
 
  private:
   GameCompetition(CompetitionOptions options, GameRecords records, SessionSource source, bool ask_name);

@@ -164,7 +164,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   }
   const int code = competition.finish(*session);
   if (options.json) {
-    std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << competition.jsonFields() << "}\n";
+    std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << competition.jsonFields(*session) << "}\n";
   }
   return code;
 }

@@ -115,6 +115,25 @@ TEST(PlayRecords, ABadGhostFileIsAWarningNamingItAndIsLeftAsItWas) {
   EXPECT_EQ(test::slurp(play.ghostFile()), bytes);
 }
 
+TEST(PlayRecords, WithNoNameKnownTheGameAsksAndWaits) {
+  const Play play = freshPlay("askname");
+  const CommandRun r = play.run("play --frames 4 --fps-cap 0 --json");
+  if (noWindow(r)) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["waiting_for_name"].get<bool>());
+  EXPECT_EQ(j["sim_time_s"].get<double>(), 0);  // The car waits for the driver's name.
+
+  // A name remembered in settings.toml is used without asking.
+  std::filesystem::create_directories(play.dir / "config" / "redline");
+  std::ofstream(play.dir / "config" / "redline" / "settings.toml") << "driver_name = \"Remembered\"\n";
+  const CommandRun again = play.run("play --frames 4 --fps-cap 0 --json");
+  ASSERT_EQ(again.code, 0) << again.err;
+  const auto k = nlohmann::json::parse(again.out);
+  EXPECT_FALSE(k["waiting_for_name"].get<bool>());
+  EXPECT_GT(k["sim_time_s"].get<double>(), 0);
+}
+
 TEST(PlayRecords, ABadNameIsExitTwo) {
   const Play play = freshPlay("badname");
   const CommandRun r = play.run("play --frames 1 --name ' Spacey'");
