@@ -55,9 +55,11 @@ void drawHud(const HudData& h) {
   label(dl, {14, y}, buf, 1.3f);
   y += 24;
   if (h.delta_s) {
-    // Green while ahead of the best lap, red while behind it.
+    // Green while ahead of the best lap, red while behind it, white while level to the
+    // hundredth shown.
     std::snprintf(buf, sizeof buf, "DELTA %+.2f", *h.delta_s);
-    label(dl, {14, y}, buf, 1.3f, *h.delta_s <= 0 ? IM_COL32(60, 220, 90, 255) : kRed);
+    const ImU32 colour = std::abs(*h.delta_s) < 0.005 ? kText : *h.delta_s < 0 ? IM_COL32(60, 220, 90, 255) : kRed;
+    label(dl, {14, y}, buf, 1.3f, colour);
     y += 24;
   }
   const double pct = h.lap_length_m > 0 ? 100.0 * h.lap_distance_m / h.lap_length_m : 0;

@@ -44,10 +44,11 @@ void series(ImDrawList* dl, const std::vector<float>& v, ImVec2 at, ImVec2 size,
 }  // namespace
 
 void drawTelemetryPanel(const LapTrace& current, const LapTrace* best, double lap_length_m) {
-  const ImVec2 screen = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos({screen.x - 470, 40}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({450, 0}, ImGuiCond_FirstUseEver);
-  ImGui::Begin("Telemetry (T)", nullptr, ImGuiWindowFlags_NoCollapse);
+  // Left, under the HUD's lap times: the tachometer has the bottom right.
+  ImGui::SetNextWindowPos({8, 172}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({420, 0}, ImGuiCond_FirstUseEver);
+  // No inputs: the game stands still while the mouse is over a panel, and this one is only read.
+  ImGui::Begin("Telemetry (T)", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoInputs);
   // The axis covers the lap, and farther where a lap ran farther (a standing start's lap 1).
   double length = lap_length_m;
   if (best != nullptr && !best->samples.empty()) length = std::max(length, best->samples.back().distance_m);
@@ -65,7 +66,7 @@ void drawTelemetryPanel(const LapTrace& current, const LapTrace* best, double la
     if (hi - lo < 1e-3f) hi = lo + 1;
     ImGui::Text("%s  (%.2f .. %.2f)", channelName(channel), lo, hi);
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    const ImVec2 size{width, 40};
+    const ImVec2 size{width, 30};
     dl->AddRectFilled(at, {at.x + size.x, at.y + size.y}, IM_COL32(20, 20, 24, 200));
     series(dl, then, at, size, lo, hi, kBest);
     series(dl, now, at, size, lo, hi, kNow);
