@@ -185,9 +185,13 @@ int main(int argc, char** argv) {
           return kExitBadInput;
         }
       }
-      if (!play.record.empty()) {
-        std::cerr << "redline: key '--record': expected no --record with --replay (a replay is not driven)\n";
-        return kExitBadInput;
+      for (const auto& [flag, value] : {std::pair<const char*, const std::string*>{"--record", &play.record},
+                                        {"--name", &play.name}, {"--db", &play.db}}) {
+        if (!value->empty()) {
+          std::cerr << "redline: key '" << flag << "': expected no " << flag
+                    << " with --replay (a replay is watched, not driven: no laps are stored)\n";
+          return kExitBadInput;
+        }
       }
     }
     return runPlayCommand(play, common);

@@ -180,6 +180,9 @@ TEST(PlayRecords, ABadReplayIsExitTwoNamingIt) {
   const CommandRun missing = play.run("play --replay " + (play.dir / "none.rlr").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(play.run("play --replay " + rlr.string() + " --car audi_r8").code, 2);
+  const CommandRun named = play.run("play --replay " + rlr.string() + " --name Alice");
+  EXPECT_EQ(named.code, 2);
+  EXPECT_NE(named.err.find("--name"), std::string::npos) << named.err;
 }
 
 }  // namespace
