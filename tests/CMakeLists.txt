@@ -39,6 +39,8 @@ redline_test(sim_ai_tests sim/ai/ai_driver_test.cpp)
 redline_test(sim_world_tests sim/world/physics_world_test.cpp)
 redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progress_test.cpp
   sim/race/race_test.cpp)
+# The competition's pure parts: the lap delta and the lap buffer (ghost, delta, telemetry).
+redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp)
@@ -47,16 +49,22 @@ redline_test(render_tests render/chunked_mesh_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)
 add_dependencies(app_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
-# be made), and a tuning change reaching the sim at the next tick.
-redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_settings_test.cpp)
+# be made), a tuning change reaching the sim at the next tick, play with a settings file, and
+# play with ghost, records and replay files (offscreen too).
+redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_settings_test.cpp
+  app/play_records_test.cpp)
 target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 add_dependencies(client_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
 # the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
 # the files the store must refuse.
 redline_test(records_tests assets/records/lap_store_test.cpp assets/records/replay_file_test.cpp
+  assets/records/ghost_file_test.cpp
   assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
 target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
+# The game's competition: records, ghosts and results from a session the AI drives, the session
+# as a replay, and the replay viewer's timeline (headless).
+redline_test(game_records_tests app/game_records_test.cpp app/replay_viewer_test.cpp)
 
 # No uninitialised memory may reach the physics (docs/design.md, "Determinism"): a whole brake
 # test under valgrind's memcheck, in the normal build (ASan and valgrind do not mix).

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "app/car_selection.h"
+#include "app/game_competition.h"
 #include "app/game_session.h"
 #include "app/gl_window.h"
 #include "app/io/game_io.h"
@@ -38,7 +39,7 @@ MenuChoice pauseMenu() {
   if (ImGui::Button("Restart", {200, 0})) choice = MenuChoice::Restart;
   if (ImGui::Button("Settings", {200, 0})) choice = MenuChoice::Settings;
   if (ImGui::Button("Quit", {200, 0})) choice = MenuChoice::Quit;
-  ImGui::TextUnformatted("C camera, Tab tuning, F11 fullscreen, V vsync");
+  ImGui::TextUnformatted("C camera, Tab tuning, T telemetry, F11 fullscreen, V vsync");
   ImGui::End();
   return choice;
 }
@@ -57,6 +58,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   const VehicleModel model = selection.value().model;
   const Track& track = selection.value().track;
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});  // settings.toml, then the devices.
+  Result<GameCompetition> opened = GameCompetition::open(game.competition, options, track);
+  if (!opened) {
+    std::cerr << "redline: " << opened.error().message() << '\n';
+    return kExitBadInput;
+  }
+  GameCompetition& competition = opened.value();
   const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
   if (!window) return std::nullopt;
@@ -65,10 +72,11 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
   auto session = std::make_unique<GameSession>(track, car, model, false);
+  competition.startSession(*session, false);
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
   CarSettings tuned = car;
-  bool paused = false, quit = false, panel = false;
+  bool paused = false, quit = false, panel = false, tuned_before = false;
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
   long frames = 0;
@@ -79,8 +87,10 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       if (io.handleEvent(e) || imgui.handle(e)) continue;
-      if (e.type == SDL_QUIT) quit = true;
-      if (e.type == SDL_KEYDOWN && !e.key.repeat && e.key.keysym.scancode == SDL_SCANCODE_TAB) panel = !panel;
+      if (e.type == SDL_QUIT) quit = competition.requestQuit(*session);
+      if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
+      if (competition.blocking() || competition.handleKey(e.key.keysym.scancode)) continue;
+      if (e.key.keysym.scancode == SDL_SCANCODE_TAB) panel = !panel;
     }
 
     const auto now = Clock::now();
@@ -88,16 +98,19 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     last = now;
     if (frame_s > 0) fps = fps == 0 ? 1.0 / frame_s : 0.9 * fps + 0.1 / frame_s;
     const MappedInput actions = io.frame(frame_s);  // Keyboard, pads and wheels (settings.toml's bindings).
-    if (actions.pause) paused = !paused;
-    if (actions.camera) camera = nextCameraMode(camera);
-    if (actions.reset_car) session->resetCar();
+    if (!competition.blocking()) {  // Not while the player types a name.
+      if (actions.pause) paused = !paused;
+      if (actions.camera) camera = nextCameraMode(camera);
+      if (actions.reset_car) session->resetCar();
+    }
     // The game stands still while paused or while the mouse is over a panel.
-    const bool frozen = paused || imgui.mouseOverPanel();
+    const bool frozen = paused || imgui.mouseOverPanel() || competition.blocking();
     if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
     while (accumulator >= session->tickS()) {
       const DriverInput input = io.tickInput();
-      session->tick(&input);
+      const std::optional<LapRecord> lap = session->tick(&input);
       io.afterTick(session->previous(), session->current(), session->inContact(), session->tickS());
+      competition.afterTick(*session, lap);
       accumulator -= session->tickS();
     }
     io.output(session->current(), !frozen);  // Force feedback and sound; stopped while frozen.
@@ -105,14 +118,17 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     int width = 0, height = 0;
     window->size(width, height);
     const VehicleState shown = interpolate(session->previous(), session->current(), accumulator / session->tickS());
-    renderer.draw(shown, camera, settings, width, height);
+    competition.countFrame(renderer.draw(shown, camera, settings, width, height, competition.ghosts(*session)));
     imgui.beginFrame();
     HudData hud = session->hud(fps);
     io.decorateHud(hud);  // The player's units.
+    competition.fillHud(*session, hud);
     drawHud(hud);
+    if (competition.drawUi(*session)) quit = true;
     if (panel) {
       const TuningPanelResult tuning = drawTuningPanel(tuned, settings, camera);
       if (tuning.settings_changed) session->applySettings(tuned);  // Reaches the car next tick.
+      tuned_before = tuned_before || tuning.settings_changed;
       if (tuning.reset_car) session->resetCar();
     }
     if (paused && !io.settingsOpen()) {
@@ -121,10 +137,11 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
         case MenuChoice::Resume: paused = false; break;
         case MenuChoice::Restart:
           session = std::make_unique<GameSession>(track, tuned, model, false);
+          competition.startSession(*session, tuned_before);
           accumulator = 0;
           paused = false;
           break;
-        case MenuChoice::Quit: quit = true; break;
+        case MenuChoice::Quit: paused = false; quit = competition.requestQuit(*session); break;
         case MenuChoice::None: break;
       }
     }
@@ -144,11 +161,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       std::this_thread::sleep_until(next);
     }
   }
+  const int code = competition.finish(*session);
   if (options.json) {
     std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << ",\"frames_s\":" << frames_s
-              << "," << io.jsonFields() << "}\n";
+              << "," << io.jsonFields() << competition.jsonFields(*session) << "}\n";
   }
-  return kExitOk;
+  return code;
 }
 
 }  // namespace redline

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/common_options.h"
+#include "app/game_competition.h"
 
 namespace redline {
 
@@ -16,6 +17,7 @@ struct GameWindowOptions {
   int fps_cap = 60;      ///< 30, 60 or 0 (uncapped),
   bool fps_cap_given = false;  ///< when given on the command line (else settings.toml's [display]).
   int max_frames = 0;    ///< Quit after this many frames (0: when the player quits).
+  CompetitionOptions competition;  ///< --name, --db, --record.
 };
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,

@@ -61,6 +61,14 @@ void drawHud(const HudData& h) {
   std::snprintf(buf, sizeof buf, "BEST  %s", t);
   label(dl, {14, y}, buf, 1.3f);
   y += 24;
+  if (h.delta_s) {
+    // Green while ahead of the best lap, red while behind it, white while level to the
+    // hundredth shown.
+    std::snprintf(buf, sizeof buf, "DELTA %+.2f", *h.delta_s);
+    const ImU32 colour = std::abs(*h.delta_s) < 0.005 ? kText : *h.delta_s < 0 ? IM_COL32(60, 220, 90, 255) : kRed;
+    label(dl, {14, y}, buf, 1.3f, colour);
+    y += 24;
+  }
   const double pct = h.lap_length_m > 0 ? 100.0 * h.lap_distance_m / h.lap_length_m : 0;
   std::snprintf(buf, sizeof buf, "%.0f / %.0f m  (%.1f %%)", h.lap_distance_m, h.lap_length_m, pct);
   label(dl, {14, y}, buf, 1.1f);

@@ -16,6 +16,8 @@ struct HudData {
   double speed_kmh = 0;
   bool mph = false;             ///< Show the speed in mph (settings: units = "mph").
   std::optional<double> best_lap_s;
+  /// Now against the best lap at the same distance (s; negative: ahead); empty without one.
+  std::optional<double> delta_s;
   double lap_time_s = 0;
   double rpm = 0;
   double redline_rpm = 8250;    ///< Where the dial's red zone starts (the limiter).

@@ -33,7 +33,7 @@ struct Settings {
   FeedbackDevice feedback_device = FeedbackDevice::Auto;  ///< [feedback] device.
   SoundSettings audio;        ///< The volumes are the player's; the rest are the synth's.
   SpeedUnits units = SpeedUnits::Kmh;
-  std::string driver_name = "Player";
+  std::string driver_name;    ///< Empty until the player gives one (the game then asks).
 };
 
 }  // namespace redline
