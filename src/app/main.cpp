@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   bool no_shadows = false, no_aa = false;
   render_cmd->add_flag("--no-shadows", no_shadows, "Without the sun's shadow map");
   render_cmd->add_flag("--no-aa", no_aa, "Without edge antialiasing");
+  render_cmd->add_flag("--mirror", render.mirror, "With the rear-view mirror");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");

@@ -71,6 +71,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.naive = r.naive;
   settings.shadows = r.shadows;
   settings.antialias = r.antialias;
+  settings.mirror = r.mirror;
   std::vector<double> frame_ms;
   std::vector<double> triangles;
   std::vector<std::uint8_t> pixels;

@@ -17,6 +17,7 @@ struct RenderOptions {
   bool hud = true;            ///< --no-hud draws the scene alone.
   bool shadows = true;        ///< --no-shadows
   bool antialias = true;      ///< --no-aa
+  bool mirror = false;        ///< --mirror
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

@@ -64,4 +64,22 @@ CameraView cameraView(CameraMode mode, const VehicleState& car, const CarSetting
   return v;
 }
 
+CameraView mirrorView(const VehicleState& car, const CarSettings& settings, float aspect) {
+  const ChassisSettings& c = settings.chassis;
+  const Vec3f pos{static_cast<float>(car.position.x), static_cast<float>(car.position.y),
+                  static_cast<float>(car.position.z)};
+  const Mat4 body = rigid(car.orientation, pos);
+  // Car frame: y forward, z up from the centre of mass. Above the roof, so that the car's own
+  // body (not drawn from here) would not fill the view.
+  const Vec3f local_eye{0, 0, static_cast<float>(c.body_height_m - c.cg_height_m) + 0.15f};
+  CameraView v;
+  v.eye = transformPoint(body, local_eye);
+  const Vec3f behind = transformPoint(body, local_eye + Vec3f{0, -10.0f, -0.6f});
+  const Vec3f up = transformPoint(body, local_eye + Vec3f{0, 0, 1}) - v.eye;
+  v.forward = normalize(behind - v.eye);
+  v.view = lookAt(v.eye, behind, up);
+  v.projection = scaling({-1, 1, 1}) * perspective(0.42f, aspect, 0.3f, 800.0f);
+  return v;
+}
+
 }  // namespace redline

@@ -29,4 +29,8 @@ struct CameraView {
 
 CameraView cameraView(CameraMode mode, const VehicleState& car, const CarSettings& settings, float aspect);
 
+/// The rear-view mirror: from just above the roof, looking back down the road, narrow, and
+/// mirrored left to right as a mirror shows it (so its triangles wind clockwise on screen).
+CameraView mirrorView(const VehicleState& car, const CarSettings& settings, float aspect);
+
 }  // namespace redline

@@ -12,6 +12,9 @@ struct RenderSettings {
   /// 23 ms to 105 ms at 1280×720; the post pass costs about 7 ms there.
   bool antialias = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
+  /// A rear-view mirror at the top of the screen: the scene again from the roof, looking back,
+  /// without the facade detail (the report dropped it for frame rate; here it is an option).
+  bool mirror = false;
   /// Everything at full detail with no culling (the comparison of `redline render --naive`).
   bool naive = false;
   int shadow_map_px = 1024;     ///< Shadow map side (texels).

@@ -305,7 +305,8 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
     const Chunk& c = *chunk;
     const float distance = lod ? box_distance : 0.0f;
     const bool coarse = distance > static_cast<float>(defaults.lod_distance_m);
-    const bool detail = level != SceneLevel::ShadowCasters && distance <= static_cast<float>(defaults.detail_distance_m);
+    const bool detail = (level == SceneLevel::Full || level == SceneLevel::ByDistance) &&
+                        distance <= static_cast<float>(defaults.detail_distance_m);
     const std::uint32_t first = coarse ? c.lod_first : c.first;
     const std::uint32_t full = level == SceneLevel::ShadowCasters ? c.caster_count : detail ? c.count : c.base_count;
     const std::uint32_t count = coarse ? c.lod_count : full;
@@ -392,6 +393,34 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
   glDrawElements(GL_TRIANGLES, glass_.count, GL_UNSIGNED_INT, nullptr);
   stats.triangles_drawn += static_cast<std::size_t>(glass_.count / 3);
   ++stats.draw_calls;
+}
+
+void Renderer::drawMirror(const VehicleState& car, int width, int height, FrameStats& stats) {
+  // A strip a third of the screen wide at the top centre, 4:1, a little below the edge.
+  const int w = std::max(16, width * 3 / 10), h = std::max(4, w / 4);
+  const int x = (width - w) / 2, y = height - h - height / 40;
+  glEnable(GL_SCISSOR_TEST);
+  constexpr int kFramePx = 3;  // A dark surround, as the mirror's housing.
+  glScissor(x - kFramePx, y - kFramePx, w + 2 * kFramePx, h + 2 * kFramePx);
+  glClearColor(0.08f, 0.08f, 0.09f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glScissor(x, y, w, h);
+  glViewport(x, y, w, h);
+  glClearColor(kSky.x, kSky.y, kSky.z, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const CameraView m = mirrorView(car, car_, static_cast<float>(w) / static_cast<float>(h));
+  const Mat4 vp = m.projection * m.view;
+  glUniformMatrix4fv(glGetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE, vp.m.data());
+  glUniform3f(glGetUniformLocation(program_, "u_eye"), m.eye.x, m.eye.y, m.eye.z);
+  glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
+  glFrontFace(GL_CW);  // Mirrored left to right: what faces the eye now winds clockwise.
+  const Frustum view(vp);
+  const FrameStats sc = drawScene(vp, &view, m.eye, SceneLevel::Base, glGetUniformLocation(program_, "u_model"));
+  glFrontFace(GL_CCW);
+  stats.triangles_drawn += sc.triangles_drawn;
+  stats.draw_calls += sc.draw_calls;
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, width, height);
 }
 
 FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int width,
@@ -481,6 +510,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_BLEND);
   }
   drawGhosts(ghosts, car, model, stats);
+  if (s.mirror) drawMirror(car, width, height, stats);
 
   if (s.antialias) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -51,12 +51,15 @@ class Renderer {
   void release(Mesh& mesh);
   void ensureTargets(int width, int height, const RenderSettings& settings);
   /// Full: every chunk's full detail (`--naive`); ByDistance: detail near, coarse far; ShadowCasters:
-  /// near chunks' casters only (Track::visual_casters), without the facade detail.
-  enum class SceneLevel { Full, ByDistance, ShadowCasters };
+  /// near chunks' casters only (Track::visual_casters), without the facade detail; Base: as
+  /// ByDistance without the facade detail (the mirror).
+  enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
   FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
                        GLint model_location);
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
+  /// The mirror into its strip of the current framebuffer, with program_ bound.
+  void drawMirror(const VehicleState& car, int width, int height, FrameStats& stats);
   // In ghost_car.cpp.
   void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
                   FrameStats& stats);

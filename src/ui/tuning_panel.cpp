@@ -71,6 +71,8 @@ TuningPanelResult drawTuningPanel(CarSettings& s, RenderSettings& effects, Camer
   ImGui::Checkbox("antialias", &effects.antialias);
   ImGui::SameLine();
   ImGui::Checkbox("fog", &effects.fog);
+  ImGui::SameLine();
+  ImGui::Checkbox("mirror", &effects.mirror);
   r.reset_car = ImGui::Button("Reset car");
   ImGui::End();
   return r;

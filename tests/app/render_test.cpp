@@ -100,6 +100,19 @@ TEST(RenderOffscreen, FrameIsNotBlankAndHudIsDrawn) {
   EXPECT_LT(meanDiff(*with, *without, 200, 150, 340, 265), 2.0) << "the scene itself changed";
 }
 
+TEST(RenderOffscreen, TheMirrorShowsTheRoadBehindInAStripAtTheTop) {
+  std::string why;
+  const std::optional<Image> with = render(tempPng("mirror"), "--no-hud --mirror", why);
+  if (!with && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(with) << why;
+  const std::optional<Image> without = render(tempPng("nomirror"), "--no-hud", why);
+  ASSERT_TRUE(without) << why;
+  // The strip: 30% of the width, centred, 4:1, near the top (480×270: x 168..312, y 7..43 from
+  // the top). It holds the road behind, so its lower half is darker than the sky it replaces.
+  EXPECT_GT(meanDiff(*with, *without, 175, 25, 305, 40), 10.0) << "no mirror";
+  EXPECT_LT(meanDiff(*with, *without, 0, 120, 480, 270), 2.0) << "the mirror changed the scene below it";
+}
+
 TEST(RenderOffscreen, BadCameraIsBadInput) {
   const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --camera sideways > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
