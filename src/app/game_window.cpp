@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "app/car_selection.h"
+#include "assets/data_paths.h"
 #include "app/game_competition.h"
 #include "app/game_session.h"
 #include "app/gl_window.h"
@@ -44,39 +46,79 @@ MenuChoice pauseMenu() {
   return choice;
 }
 
+// What one track and car need for a session at the wheel: the car, model and track, the
+// records and ghost for them, the renderer of that track and the session itself. Picking another
+// track or car in the tuning panel replaces the whole stage; the window, the devices and the
+// settings stay.
+struct Stage {
+  CommonOptions options;
+  SessionSelection selection;
+  std::optional<GameCompetition> competition;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<GameSession> session;
+  CarSettings tuned;          ///< The tuning panel's copy of the car.
+  bool tuned_before = false;  ///< Tuned in an earlier session of this stage (its laps are modified).
+};
+
+// Loads the selection and opens its records; a bad one is the Error (exit 2 at start).
+Result<std::unique_ptr<Stage>> loadStage(const CommonOptions& options, const CompetitionOptions& competition) {
+  auto stage = std::make_unique<Stage>();
+  stage->options = options;
+  Result<SessionSelection> selection = loadSessionSelection(options);
+  if (!selection) return selection.error();
+  stage->selection = std::move(selection.value());
+  Result<GameCompetition> opened = GameCompetition::open(competition, options, stage->selection.track);
+  if (!opened) return opened.error();
+  stage->competition.emplace(std::move(opened.value()));
+  stage->tuned = stage->selection.car;
+  return stage;
+}
+
+// Needs the window's GL context current.
+void startStage(Stage& stage) {
+  const SessionSelection& s = stage.selection;
+  stage.renderer = std::make_unique<Renderer>(s.track, s.car);
+  stage.session = std::make_unique<GameSession>(s.track, s.car, s.model, false);
+  stage.competition->startSession(*stage.session, false);
+}
+
+// The dropdowns' names, with the stage's own track and car picked ("default" is the default
+// track's own name).
+SessionChoice choiceFor(const CommonOptions& options) {
+  SessionChoice choice{shippedTracks(), shippedCars(), 0, 0};
+  const std::filesystem::path track = selectedTrackPath(options.track);
+  for (std::size_t i = 0; i < choice.tracks.size(); ++i) {
+    if (selectedTrackPath(choice.tracks[i]) == track) choice.track = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < choice.cars.size(); ++i) {
+    if (choice.cars[i] == options.car) choice.car = static_cast<int>(i);
+  }
+  return choice;
+}
+
 }  // namespace
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
                                  std::string& why_no_window) {
   const auto started = Clock::now();
-  const Result<SessionSelection> selection = loadSessionSelection(options);
-  if (!selection) {
-    std::cerr << "redline: " << selection.error().message() << '\n';
+  Result<std::unique_ptr<Stage>> loaded = loadStage(options, game.competition);
+  if (!loaded) {
+    std::cerr << "redline: " << loaded.error().message() << '\n';
     return kExitBadInput;
   }
-  const CarSettings& car = selection.value().car;
-  const VehicleModel model = selection.value().model;
-  const Track& track = selection.value().track;
+  std::unique_ptr<Stage> stage = std::move(loaded.value());
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});  // settings.toml, then the devices.
-  Result<GameCompetition> opened = GameCompetition::open(game.competition, options, track);
-  if (!opened) {
-    std::cerr << "redline: " << opened.error().message() << '\n';
-    return kExitBadInput;
-  }
-  GameCompetition& competition = opened.value();
   const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
   if (!window) return std::nullopt;
   io.start(*window);
 
-  Renderer renderer(track, car);
   ImGuiLayer imgui(window->window(), window->context());
-  auto session = std::make_unique<GameSession>(track, car, model, false);
-  competition.startSession(*session, false);
+  startStage(*stage);
+  SessionChoice choice = choiceFor(stage->options);
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   RenderSettings settings;
-  CarSettings tuned = car;
-  bool paused = false, quit = false, panel = false, tuned_before = false;
+  bool paused = false, quit = false, panel = false, switch_stage = false;
   double accumulator = 0, fps = 0;
   auto last = Clock::now();
   long frames = 0;
@@ -84,10 +126,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   auto first_frame = Clock::now();
 
   while (!quit) {
+    GameCompetition& competition = *stage->competition;
+    GameSession& session = *stage->session;
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       if (io.handleEvent(e) || imgui.handle(e)) continue;
-      if (e.type == SDL_QUIT) quit = competition.requestQuit(*session);
+      if (e.type == SDL_QUIT) quit = competition.requestQuit(session);
       if (e.type != SDL_KEYDOWN || e.key.repeat) continue;
       if (competition.blocking() || competition.handleKey(e.key.keysym.scancode)) continue;
       if (e.key.keysym.scancode == SDL_SCANCODE_TAB) panel = !panel;
@@ -101,47 +145,50 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     if (!competition.blocking()) {  // Not while the player types a name.
       if (actions.pause) paused = !paused;
       if (actions.camera) camera = nextCameraMode(camera);
-      if (actions.reset_car) session->resetCar();
+      if (actions.reset_car) session.resetCar();
     }
     // The game stands still while paused or while the mouse is over a panel.
     const bool frozen = paused || imgui.mouseOverPanel() || competition.blocking();
     if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
-    while (accumulator >= session->tickS()) {
+    while (accumulator >= session.tickS()) {
       const DriverInput input = io.tickInput();
-      const std::optional<LapRecord> lap = session->tick(&input);
-      io.afterTick(session->previous(), session->current(), session->inContact(), session->tickS());
-      competition.afterTick(*session, lap);
-      accumulator -= session->tickS();
+      const std::optional<LapRecord> lap = session.tick(&input);
+      io.afterTick(session.previous(), session.current(), session.inContact(), session.tickS());
+      competition.afterTick(session, lap);
+      accumulator -= session.tickS();
     }
-    io.output(session->current(), !frozen);  // Force feedback and sound; stopped while frozen.
+    io.output(session.current(), !frozen);  // Force feedback and sound; stopped while frozen.
 
     int width = 0, height = 0;
     window->size(width, height);
-    const VehicleState shown = interpolate(session->previous(), session->current(), accumulator / session->tickS());
-    competition.countFrame(renderer.draw(shown, camera, settings, width, height, competition.ghosts(*session)));
+    const VehicleState shown = interpolate(session.previous(), session.current(), accumulator / session.tickS());
+    competition.countFrame(stage->renderer->draw(shown, camera, settings, width, height, competition.ghosts(session)));
     imgui.beginFrame();
-    HudData hud = session->hud(fps);
+    HudData hud = session.hud(fps);
     io.decorateHud(hud);  // The player's units.
-    competition.fillHud(*session, hud);
+    competition.fillHud(session, hud);
     drawHud(hud);
-    if (competition.drawUi(*session)) quit = true;
+    if (competition.drawUi(session)) quit = true;
     if (panel) {
-      const TuningPanelResult tuning = drawTuningPanel(tuned, settings, camera);
-      if (tuning.settings_changed) session->applySettings(tuned);  // Reaches the car next tick.
-      tuned_before = tuned_before || tuning.settings_changed;
-      if (tuning.reset_car) session->resetCar();
+      const TuningPanelResult tuning = drawTuningPanel(stage->tuned, settings, camera, choice);
+      if (tuning.settings_changed) session.applySettings(stage->tuned);  // Reaches the car next tick.
+      stage->tuned_before = stage->tuned_before || tuning.settings_changed;
+      if (tuning.reset_car) session.resetCar();
+      switch_stage = switch_stage || tuning.selection_changed;
     }
     if (paused && !io.settingsOpen()) {
       switch (pauseMenu()) {
         case MenuChoice::Settings: io.openSettings(); break;
         case MenuChoice::Resume: paused = false; break;
-        case MenuChoice::Restart:
-          session = std::make_unique<GameSession>(track, tuned, model, false);
-          competition.startSession(*session, tuned_before);
+        case MenuChoice::Restart: {
+          const SessionSelection& s = stage->selection;
+          stage->session = std::make_unique<GameSession>(s.track, stage->tuned, s.model, false);
+          competition.startSession(*stage->session, stage->tuned_before);
           accumulator = 0;
           paused = false;
           break;
-        case MenuChoice::Quit: paused = false; quit = competition.requestQuit(*session); break;
+        }
+        case MenuChoice::Quit: paused = false; quit = competition.requestQuit(session); break;
         case MenuChoice::None: break;
       }
     }
@@ -155,17 +202,37 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     }
     frames_s = std::chrono::duration<double>(Clock::now() - first_frame).count();  // First frame to this one.
     if (game.max_frames > 0 && frames >= game.max_frames) quit = true;
+    if (switch_stage && !quit) {
+      // Another track or car: the laps so far are stored as they were driven; the new stage
+      // starts on its grid. A selection that will not load keeps this one and says why.
+      switch_stage = false;
+      CommonOptions next = stage->options;
+      next.track = choice.tracks[static_cast<std::size_t>(choice.track)];
+      next.car = choice.cars[static_cast<std::size_t>(choice.car)];
+      Result<std::unique_ptr<Stage>> other = loadStage(next, game.competition);
+      if (other) {
+        competition.finish(session);
+        stage = std::move(other.value());
+        startStage(*stage);
+        accumulator = 0;
+        std::cerr << "redline: now " << stage->selection.track.name << " with " << next.car << '\n';
+      } else {
+        std::cerr << "redline: " << other.error().message() << '\n';
+        choice = choiceFor(stage->options);
+      }
+    }
     if (io.frameCapHz() > 0) {
       // Sleep out the rest of the frame's share of a second.
       const auto next = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / io.frameCapHz()));
       std::this_thread::sleep_until(next);
     }
   }
-  const int code = competition.finish(*session);
+  const int code = stage->competition->finish(*stage->session);
   if (options.json) {
     std::cout << "{\"frames\":" << frames << ",\"first_frame_ms\":" << first_frame_ms << ",\"frames_s\":" << frames_s
-              << "," << io.jsonFields() << competition.jsonFields(*session) << "}\n";
+              << "," << io.jsonFields() << stage->competition->jsonFields(*stage->session) << "}\n";
   }
+  stage->renderer.reset();  // Its GL objects go while the window's context still exists.
   return code;
 }
 

@@ -25,9 +25,27 @@ bool axleSlider(const char* label, double& front, double& rear, float low, float
   return true;
 }
 
+/// A dropdown over `names`; true when another one was picked.
+bool pick(const char* label, const std::vector<std::string>& names, int& index) {
+  if (names.empty()) return false;
+  index = std::clamp(index, 0, static_cast<int>(names.size()) - 1);
+  bool changed = false;
+  if (ImGui::BeginCombo(label, names[static_cast<std::size_t>(index)].c_str())) {
+    for (int i = 0; i < static_cast<int>(names.size()); ++i) {
+      if (ImGui::Selectable(names[static_cast<std::size_t>(i)].c_str(), i == index) && i != index) {
+        index = i;
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
 }  // namespace
 
-TuningPanelResult drawTuningPanel(CarSettings& s, RenderSettings& effects, CameraMode& camera) {
+TuningPanelResult drawTuningPanel(CarSettings& s, RenderSettings& effects, CameraMode& camera,
+                                  SessionChoice& choice) {
   TuningPanelResult r;
   ImGui::SetNextWindowPos({10, 150}, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize({340, 0}, ImGuiCond_FirstUseEver);
@@ -64,6 +82,9 @@ TuningPanelResult drawTuningPanel(CarSettings& s, RenderSettings& effects, Camer
   r.settings_changed = c;
 
   ImGui::Separator();
+  // Another track or car starts a new session on it (the tuning above is for this car only).
+  r.selection_changed |= pick("track", choice.tracks, choice.track);
+  r.selection_changed |= pick("car", choice.cars, choice.car);
   int cam = static_cast<int>(camera);
   if (ImGui::Combo("camera", &cam, "chase\0inside\0bumper\0")) camera = static_cast<CameraMode>(cam);
   ImGui::Checkbox("shadows", &effects.shadows);
