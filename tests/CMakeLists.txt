@@ -43,7 +43,8 @@ redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progr
 redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
-  assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp)
+  assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
+  assets/car_model_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "assets/car_loader.h"
+#include "assets/car_model.h"
 #include "assets/records/atomic_write.h"
 #include "assets/records/content_hash.h"
 #include "assets/data_paths.h"
@@ -75,6 +76,11 @@ Result<VehicleModel> selectedModel(const CommonOptions& options) {
 Result<SessionSelection> loadSessionSelection(const CommonOptions& options) {
   Result<CarSettings> car = loadSelectedCar(options);
   if (!car) return car.error();
+  if (!car.value().visual.path.empty()) {
+    // Drawn at the wheel: a model that will not read is bad input now, not a lofted car later.
+    const Result<TriangleMesh> model = loadCarModel(car.value().visual);
+    if (!model) return model.error();
+  }
   const Result<VehicleModel> model = selectedModel(options);
   if (!model) return model.error();
   // At the wheel the track is drawn: with its facade detail.

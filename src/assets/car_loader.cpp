@@ -297,7 +297,30 @@ void readSim(R t, CarSettings& car) {
   t.finish();
 }
 
-CarSettings readCar(R root, const std::string& id) {
+// [visual]: model = "file" (OBJ, glTF, Collada or 3DS, beside the car file), axes = "car" (x right,
+// y forward, z up: the default) or "gltf" (y up, z forward), scale, offset_m = [x, y, z].
+void readVisual(R t, CarVisualModel& v, const std::filesystem::path& car_dir) {
+  const std::string file = t.string("model", {});
+  const std::filesystem::path path = car_dir / file;
+  std::error_code ec;
+  if (file.empty() || !std::filesystem::is_regular_file(path, ec)) {
+    t.fail("model", "a mesh file beside the car file (OBJ, glTF, Collada or 3DS)", "'" + file + "'");
+  }
+  v.path = std::filesystem::absolute(path, ec).string();
+  if (t.has("axes")) v.gltf_axes = t.string("axes", {"car", "gltf"}) == "gltf";
+  if (t.has("scale")) v.scale = t.number("scale", Bounds::positive(), "m per model unit");
+  if (t.has("offset_m")) {
+    const std::vector<double> o = t.numbers("offset_m", 3, Bounds::closed(-10, 10), "m");
+    if (o.size() == 3) {
+      v.offset_m = {o[0], o[1], o[2]};
+    } else if (!o.empty()) {
+      t.fail("offset_m", "three numbers [x, y, z] (m)", std::to_string(o.size()) + " numbers");
+    }
+  }
+  t.finish();
+}
+
+CarSettings readCar(R root, const std::string& id, const std::filesystem::path& car_dir) {
   CarSettings car;
   car.id = id;
   R meta = root.table("car");
@@ -329,6 +352,7 @@ CarSettings readCar(R root, const std::string& id) {
   readAero(root.table("aero"), car.aero);
   readClassic(root.table("classic"), car);
   readSim(root.table("sim"), car);
+  if (root.has("visual")) readVisual(root.table("visual"), car.visual, car_dir);
   root.finish();
   return car;
 }
@@ -340,7 +364,7 @@ Result<CarSettings> parseCarToml(std::string_view text, const std::string& path)
   if (auto error = parseToml(text, path, root)) return *error;
   ConfigFile file{path, std::nullopt};
   const std::string id = std::filesystem::path(path).stem().string();
-  CarSettings car = readCar(R(file, &root, "", 1), id);
+  CarSettings car = readCar(R(file, &root, "", 1), id, std::filesystem::path(path).parent_path());
   if (file.error) return *file.error;
   return car;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/car_model.h"
 #include "render/gl_program.h"
 
 namespace redline {
@@ -181,6 +182,14 @@ Renderer::~Renderer() {
 void Renderer::setCar(const CarSettings& car) {
   car_ = car;
   car_meshes_ = buildCarMeshes(car);
+  if (!car.visual.path.empty()) {
+    // A body made in another tool replaces the lofted one and its glass (the file was read once
+    // already when the car was selected, so a failure here leaves the lofted body).
+    if (Result<TriangleMesh> model = loadCarModel(car.visual)) {
+      car_meshes_.body = std::move(model.value());
+      car_meshes_.glass = {};
+    }
+  }
   release(body_);
   release(dash_);
   release(wheel_);

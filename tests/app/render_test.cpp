@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -111,6 +113,24 @@ TEST(RenderOffscreen, TheMirrorShowsTheRoadBehindInAStripAtTheTop) {
   // the top). It holds the road behind, so its lower half is darker than the sky it replaces.
   EXPECT_GT(meanDiff(*with, *without, 175, 25, 305, 40), 10.0) << "no mirror";
   EXPECT_LT(meanDiff(*with, *without, 0, 120, 480, 270), 2.0) << "the mirror changed the scene below it";
+}
+
+TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "redline_render_test_model";
+  fs::create_directories(dir);
+  std::ifstream in(std::string(REDLINE_DATA_DIR) + "/cars/audi_r8.toml");
+  std::ofstream(dir / "car.toml") << in.rdbuf() << "\n[visual]\nmodel = \"body.obj\"\n";
+  std::ofstream(dir / "body.obj") << "not a mesh\n";
+  const std::string cmd = "SDL_VIDEODRIVER=offscreen " + std::string(REDLINE_BINARY) + " render --out /dev/null --car " +
+                          (dir / "car.toml").string() + " > /dev/null 2> " + (dir / "log").string();
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  std::ifstream log(dir / "log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("body.obj"), std::string::npos) << text;
+  EXPECT_NE(text.find("visual.model"), std::string::npos) << text;
 }
 
 TEST(RenderOffscreen, BadCameraIsBadInput) {

@@ -2,6 +2,7 @@
 // Everything a car file sets: what the loader (assets/car_loader) fills and what the tuning
 // panel edits a copy of. No state here; vehicles hold their own.
 
+#include <array>
 #include <string>
 
 #include "sim/aero/aero_settings.h"
@@ -28,9 +29,19 @@ struct CarSpec {
   double peak_torque_rpm = 0.0;   ///< Speed of peak torque (rev/min).
 };
 
+/// A body made in another tool instead of the procedural one (the car file's optional [visual]
+/// table). The renderer's only; the physics never looks at it.
+struct CarVisualModel {
+  std::string path;          ///< Absolute, resolved from the car file's folder; empty: procedural.
+  bool gltf_axes = false;    ///< Written y up, +z forward (glTF's convention), not the car frame.
+  double scale = 1.0;        ///< Model units to metres.
+  std::array<double, 3> offset_m{0, 0, 0};  ///< Added after scaling, in the car frame (m).
+};
+
 struct CarSettings {
   std::string id;  ///< File stem, e.g. "audi_r8".
   CarSpec spec;
+  CarVisualModel visual;
   ChassisSettings chassis;
   WheelSettings front_wheel;
   WheelSettings rear_wheel;
