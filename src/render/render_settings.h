@@ -9,7 +9,7 @@ struct RenderSettings {
   bool shadows = true;          ///< Sun shadow map near the car.
   /// Edge smoothing by a post pass (FXAA-like, renderer.cpp) over the scene drawn to a texture.
   /// Multisampling was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from
-  /// 23 ms to 105 ms at 1280×720; the post pass costs about 7 ms there.
+  /// 23 ms to 105 ms at 1280×720; the post pass costs 7 to 8.5 ms there.
   bool antialias = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
   /// A rear-view mirror at the top of the screen: the scene again from the roof, looking back,
