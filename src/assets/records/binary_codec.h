@@ -112,4 +112,26 @@ class Reader {
   Error error_;
 };
 
+/// Opens a Redline binary file: `magic`, then a format version from 1 to `newest`. Anything else
+/// is the Error, saying the file should be a Redline `kind` ("replay", "ghost"). The reader
+/// stands after the version; a file too short to hold one comes back as a reader in error, for
+/// the decoder to read on and report once.
+inline Result<Reader> openFile(std::string_view bytes, const std::string& path, std::string_view magic,
+                               const std::string& kind, std::uint32_t newest) {
+  if (bytes.size() < magic.size() || bytes.substr(0, magic.size()) != magic) {
+    std::string shown(magic);
+    while (!shown.empty() && shown.back() == '\0') shown.pop_back();
+    return Error{path, 0, "magic", "a Redline " + kind + " (a file starting '" + shown + "')",
+                 bytes.size() < magic.size() ? "a file of " + std::to_string(bytes.size()) + " bytes" : "other bytes"};
+  }
+  Reader rd(bytes, path, magic.size());
+  const std::uint32_t version = rd.u32("format_version");
+  if (rd.ok() && (version == 0 || version > newest)) {
+    return Error{path, 0, "format_version",
+                 "format version " + std::to_string(newest) + " or older (a newer Redline wrote this " + kind + "?)",
+                 std::to_string(version)};
+  }
+  return rd;
+}
+
 }  // namespace redline::codec

@@ -38,20 +38,10 @@ std::string encodeGhost(const Ghost& g) {
 }
 
 Result<Ghost> decodeGhost(std::string_view bytes, const std::string& path) {
-  const std::string magic(kGhostMagic, sizeof kGhostMagic);
-  if (bytes.size() < sizeof kGhostMagic || bytes.substr(0, sizeof kGhostMagic) != magic) {
-    return Error{path, 0, "magic", "a Redline ghost (a file starting 'RLGHOST')",
-                 bytes.size() < sizeof kGhostMagic ? "a file of " + std::to_string(bytes.size()) + " bytes"
-                                                  : "other bytes"};
-  }
-  codec::Reader rd(bytes, path, sizeof kGhostMagic);
-  const std::uint32_t version = rd.u32("format_version");
-  if (rd.ok() && (version == 0 || version > kGhostFormatVersion)) {
-    return Error{path, 0, "format_version",
-                 "format version " + std::to_string(kGhostFormatVersion) +
-                     " or older (a newer Redline wrote this ghost?)",
-                 std::to_string(version)};
-  }
+  Result<codec::Reader> opened =
+      codec::openFile(bytes, path, std::string_view(kGhostMagic, sizeof kGhostMagic), "ghost", kGhostFormatVersion);
+  if (!opened) return opened.error();
+  codec::Reader& rd = opened.value();
   Ghost g;
   g.track = rd.str("track");
   g.driver = rd.str("driver");

@@ -117,20 +117,10 @@ std::string encodeReplay(const Replay& r) {
 }
 
 Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
-  const std::string magic_text(kReplayMagic, sizeof kReplayMagic);
-  if (bytes.size() < sizeof kReplayMagic || bytes.substr(0, sizeof kReplayMagic) != magic_text) {
-    return Error{path, 0, "magic", "a Redline replay (a file starting '" + magic_text + "')",
-                 bytes.size() < sizeof kReplayMagic ? "a file of " + std::to_string(bytes.size()) + " bytes"
-                                                   : "other bytes"};
-  }
-  Reader rd(bytes, path, sizeof kReplayMagic);
-  const std::uint32_t version = rd.u32("format_version");
-  if (rd.ok() && (version == 0 || version > kReplayFormatVersion)) {
-    return Error{path, 0, "format_version",
-                 "format version " + std::to_string(kReplayFormatVersion) +
-                     " or older (a newer Redline wrote this replay?)",
-                 std::to_string(version)};
-  }
+  Result<Reader> opened =
+      codec::openFile(bytes, path, std::string_view(kReplayMagic, sizeof kReplayMagic), "replay", kReplayFormatVersion);
+  if (!opened) return opened.error();
+  Reader& rd = opened.value();
   Replay r;
   r.track = rd.str("track");
   r.track_hash = rd.u64("track_hash");
