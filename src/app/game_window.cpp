@@ -82,17 +82,25 @@ void startStage(Stage& stage) {
   stage.competition->startSession(*stage.session, false);
 }
 
+// The index of `current` in `names` by `same`, appending it where it is not one of them (a track
+// spec or car file given by its path is offered beside the shipped ones).
+template <typename Same>
+int pickIn(std::vector<std::string>& names, const std::string& current, Same same) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (same(names[i])) return static_cast<int>(i);
+  }
+  names.push_back(current);
+  return static_cast<int>(names.size()) - 1;
+}
+
 // The dropdowns' names, with the stage's own track and car picked ("default" is the default
 // track's own name).
 SessionChoice choiceFor(const CommonOptions& options) {
   SessionChoice choice{shippedTracks(), shippedCars(), 0, 0};
   const std::filesystem::path track = selectedTrackPath(options.track);
-  for (std::size_t i = 0; i < choice.tracks.size(); ++i) {
-    if (selectedTrackPath(choice.tracks[i]) == track) choice.track = static_cast<int>(i);
-  }
-  for (std::size_t i = 0; i < choice.cars.size(); ++i) {
-    if (choice.cars[i] == options.car) choice.car = static_cast<int>(i);
-  }
+  choice.track = pickIn(choice.tracks, options.track,
+                        [&](const std::string& name) { return selectedTrackPath(name) == track; });
+  choice.car = pickIn(choice.cars, options.car, [&](const std::string& name) { return name == options.car; });
   return choice;
 }
 
