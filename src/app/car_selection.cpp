@@ -76,17 +76,19 @@ Result<VehicleModel> selectedModel(const CommonOptions& options) {
 Result<SessionSelection> loadSessionSelection(const CommonOptions& options) {
   Result<CarSettings> car = loadSelectedCar(options);
   if (!car) return car.error();
+  std::optional<TriangleMesh> body;
   if (!car.value().visual.path.empty()) {
     // Drawn at the wheel: a model that will not read is bad input now, not a lofted car later.
-    const Result<TriangleMesh> model = loadCarModel(car.value().visual);
+    Result<TriangleMesh> model = loadCarModel(car.value().visual);
     if (!model) return model.error();
+    body = std::move(model.value());
   }
   const Result<VehicleModel> model = selectedModel(options);
   if (!model) return model.error();
   // At the wheel the track is drawn: with its facade detail.
   Result<Track> track = loadSelectedTrack(options.track, TrackBuildOptions{true});
   if (!track) return track.error();
-  return SessionSelection{std::move(car.value()), model.value(), std::move(track.value())};
+  return SessionSelection{std::move(car.value()), std::move(body), model.value(), std::move(track.value())};
 }
 
 }  // namespace redline

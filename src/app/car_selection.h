@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "app/common_options.h"
@@ -41,6 +42,7 @@ Result<VehicleModel> selectedModel(const CommonOptions& options);
 /// What a session at the wheel needs from the common flags: the car, the model and the track.
 struct SessionSelection {
   CarSettings car;
+  std::optional<TriangleMesh> body;  ///< The car file's [visual] model, read once; none: lofted.
   VehicleModel model = VehicleModel::Sim;
   Track track;
 };

@@ -71,19 +71,15 @@ Result<GameCompetition> GameCompetition::open(const CompetitionOptions& options,
   if (!spec) return spec.error();
 
   GameRecordsSetup setup;
-  setup.driver = driver;
-  setup.car = car.value().id;
-  setup.model = modelName(model.value());
-  setup.setup_hash = car.value().setup_hash;
-  setup.modified = car.value().modified;
-  setup.track = track.name;
+  setup.run = RunIdentity{driver, car.value().id, modelName(model.value()), car.value().setup_hash,
+                          car.value().modified, track.name};
   setup.track_hash = contentHash(spec.value());
   setup.lap_length_m = track.centerline.length();
   setup.db = db.value();
   setup.ghost_dir = defaultGhostDir();
   Result<GameRecords> records = GameRecords::open(setup);
   if (!records) return records.error();
-  SessionSource source{common.track, setup.track_hash, common.car, car.value().toml, setup.model, common.seed};
+  SessionSource source{common.track, setup.track_hash, common.car, car.value().toml, setup.run.model, common.seed};
   if (!options.name.empty()) rememberName(driver);
   GameCompetition c(options, std::move(records.value()), std::move(source), driver.empty());
   c.ghost_loaded_ = c.records_.best().has_value();

@@ -21,16 +21,16 @@ Result<GameRecords> GameRecords::open(const GameRecordsSetup& setup) {
   if (!store) return store.error();
   GameRecords records(setup, std::move(store.value()));
   if (setup.ghost_dir.empty()) return records;
-  const std::filesystem::path path = ghostPathFor(setup.ghost_dir, setup.track);
+  const std::filesystem::path path = ghostPathFor(setup.ghost_dir, setup.run.track);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return records;
   Result<Ghost> ghost = readGhostFile(path);
   if (!ghost) {
     records.ghost_file_unusable_ = true;
     records.warn("ghost not loaded: " + ghost.error().message());
-  } else if (ghost.value().track != setup.track) {
+  } else if (ghost.value().track != setup.run.track) {
     records.ghost_file_unusable_ = true;
-    records.warn("ghost not loaded: " + path.string() + ": key 'track': expected '" + setup.track + "', got '" +
+    records.warn("ghost not loaded: " + path.string() + ": key 'track': expected '" + setup.run.track + "', got '" +
                  ghost.value().track + "'");
   } else if (ghost.value().track_hash != setup.track_hash) {
     records.ghost_file_unusable_ = true;
@@ -86,18 +86,8 @@ void GameRecords::onLapCompleted(const LapRecord& lap, const GameSession& sessio
   SessionLap& kept = laps_.emplace_back();
   kept.lap = lap;
   if (!valid) return;
-  StoredLap stored;
-  stored.driver = setup_.driver;
-  stored.car = setup_.car;
-  stored.model = setup_.model;
-  stored.setup_hash = setup_.setup_hash;
-  stored.modified = setup_.modified || session_modified_ || session.tuned();
-  stored.track = setup_.track;
-  stored.lap = lap.lap;
-  stored.lap_s = lap.time_s;
-  stored.sectors_s = lap.sector_times_s;
-  stored.wall_hits = wall_hits;
-  stored.date = utcNowIso8601();
+  StoredLap stored = storedLap(setup_.run, lap, wall_hits);
+  stored.modified = stored.modified || session_modified_ || session.tuned();
   if (const Result<std::int64_t> id = store_.insert(stored); id) {
     kept.stored = true;
   } else {
@@ -107,17 +97,17 @@ void GameRecords::onLapCompleted(const LapRecord& lap, const GameSession& sessio
   if (truncated || trace.samples.size() < 2) return;
   if (best_ && best_->lap.lap_s <= lap.time_s) return;
   Ghost ghost;
-  ghost.track = setup_.track;
+  ghost.track = setup_.run.track;
   ghost.track_hash = setup_.track_hash;
-  ghost.driver = setup_.driver;
-  ghost.car = setup_.car;
-  ghost.model = setup_.model;
+  ghost.driver = setup_.run.driver;
+  ghost.car = setup_.run.car;
+  ghost.model = setup_.run.model;
   ghost.date = stored.date;
   ghost.lap = std::move(trace);
   best_ = std::move(ghost);
   best_delta_ = best_->lap.delta();
   if (setup_.ghost_dir.empty()) return;
-  const std::filesystem::path path = ghostPathFor(setup_.ghost_dir, setup_.track);
+  const std::filesystem::path path = ghostPathFor(setup_.ghost_dir, setup_.run.track);
   if (ghost_file_unusable_) {
     // The file there was not ours to read; keep its bytes beside the new one.
     std::error_code ec;
@@ -152,18 +142,18 @@ std::optional<double> GameRecords::deltaS(const GameSession& session) const {
 
 ResultsData GameRecords::results(int top) const {
   ResultsData r;
-  r.driver = setup_.driver;
-  r.track = setup_.track;
+  r.driver = setup_.run.driver;
+  r.track = setup_.run.track;
   r.laps = laps_;
   for (const SessionLap& l : laps_) {
     if (!r.best_lap_s || l.lap.time_s < *r.best_lap_s) r.best_lap_s = l.lap.time_s;
   }
-  const Result<std::vector<LeaderboardEntry>> board = store_.leaderboard({setup_.track, false});
+  const Result<std::vector<LeaderboardEntry>> board = store_.leaderboard({setup_.run.track, false});
   if (!board) {
     r.notes.push_back("leaderboard not read: " + board.error().message());
   } else {
     r.board_drivers = static_cast<int>(board.value().size());
-    r.rank = placeOf(board.value(), setup_.driver);
+    r.rank = placeOf(board.value(), setup_.run.driver);
     const std::size_t n = std::min(board.value().size(), static_cast<std::size_t>(std::max(top, 0)));
     r.top.assign(board.value().begin(), board.value().begin() + static_cast<std::ptrdiff_t>(n));
   }

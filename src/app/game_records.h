@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/game_session.h"
+#include "app/lap_recorder.h"
 #include "assets/records/ghost_file.h"
 #include "assets/records/lap_store.h"
 #include "core/error.h"
@@ -23,12 +24,7 @@ namespace redline {
 
 /// What every lap of the game's session shares, and where its records go.
 struct GameRecordsSetup {
-  std::string driver;                 ///< May be empty until the name prompt is answered.
-  std::string car;                    ///< The car file's id, e.g. "audi_r8".
-  std::string model;                  ///< "sim" or "classic".
-  std::uint64_t setup_hash = 0;
-  bool modified = false;              ///< Not the shipped car file.
-  std::string track;                  ///< The track's name.
+  RunIdentity run;                    ///< Its driver may be empty until the name prompt is answered.
   std::uint64_t track_hash = 0;       ///< contentHash of its spec.
   double lap_length_m = 0;
   std::filesystem::path db;           ///< records.db.
@@ -42,8 +38,8 @@ class GameRecords {
   /// ghost file that cannot be used is not: it is named in warnings() and left as it was.
   static Result<GameRecords> open(const GameRecordsSetup& setup);
 
-  void setDriver(const std::string& driver) { setup_.driver = driver; }
-  [[nodiscard]] const std::string& driver() const { return setup_.driver; }
+  void setDriver(const std::string& driver) { setup_.run.driver = driver; }
+  [[nodiscard]] const std::string& driver() const { return setup_.run.driver; }
 
   /// A new session (the start, or a restart): the lap buffer starts over. `modified`: the car
   /// the session drives is not the car file's (tuned before a restart).

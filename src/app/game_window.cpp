@@ -77,7 +77,7 @@ Result<std::unique_ptr<Stage>> loadStage(const CommonOptions& options, const Com
 // Needs the window's GL context current.
 void startStage(Stage& stage) {
   const SessionSelection& s = stage.selection;
-  stage.renderer = std::make_unique<Renderer>(s.track, s.car);
+  stage.renderer = std::make_unique<Renderer>(s.track, s.car, s.body ? &*s.body : nullptr);
   stage.session = std::make_unique<GameSession>(s.track, s.car, s.model, false);
   stage.competition->startSession(*stage.session, false);
 }

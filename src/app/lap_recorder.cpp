@@ -12,18 +12,7 @@ void LapRecorder::onLap(int car, const LapRecord& lap, const CarRaceResult& so_f
   resets_before_ = so_far.resets;
   wall_hits_before_ = so_far.wall_hits;
   if (reset_during_lap || error_) return;
-  StoredLap stored;
-  stored.driver = run_.driver;
-  stored.car = run_.car;
-  stored.model = run_.model;
-  stored.setup_hash = run_.setup_hash;
-  stored.modified = run_.modified;
-  stored.track = run_.track;
-  stored.lap = lap.lap;
-  stored.lap_s = lap.time_s;
-  stored.sectors_s = lap.sector_times_s;
-  stored.wall_hits = wall_hits;
-  stored.date = utcNowIso8601();
+  const StoredLap stored = storedLap(run_, lap, wall_hits);
   const Result<std::int64_t> id = store_->insert(stored);
   if (!id) {
     error_ = id.error();
@@ -40,6 +29,22 @@ std::string utcNowIso8601() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
+}
+
+StoredLap storedLap(const RunIdentity& run, const LapRecord& lap, int wall_hits) {
+  StoredLap stored;
+  stored.driver = run.driver;
+  stored.car = run.car;
+  stored.model = run.model;
+  stored.setup_hash = run.setup_hash;
+  stored.modified = run.modified;
+  stored.track = run.track;
+  stored.lap = lap.lap;
+  stored.lap_s = lap.time_s;
+  stored.sectors_s = lap.sector_times_s;
+  stored.wall_hits = wall_hits;
+  stored.date = utcNowIso8601();
+  return stored;
 }
 
 }  // namespace redline

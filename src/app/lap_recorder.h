@@ -55,4 +55,7 @@ class LapRecorder {
 /// The current time as ISO 8601 UTC to the second, e.g. "2026-12-13T05:37:39Z".
 std::string utcNowIso8601();
 
+/// `lap` of `run` as the lap store keeps it, dated now.
+StoredLap storedLap(const RunIdentity& run, const LapRecord& lap, int wall_hits);
+
 }  // namespace redline

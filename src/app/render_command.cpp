@@ -62,7 +62,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   int width = r.width, height = r.height;
   window->size(width, height);
 
-  Renderer renderer(track, car);
+  Renderer renderer(track, car, selection.value().body ? &*selection.value().body : nullptr);
   ImGuiLayer imgui(window->window(), window->context());
   GameSession session(track, car, model, true);
   for (double t = 0; t < kWarmUpS; t += session.tickS()) session.tick(nullptr);

@@ -6,10 +6,12 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "app/gl_window.h"
 #include "app/replay_viewer.h"
+#include "assets/car_model.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
 #include "ui/hud.h"
@@ -67,7 +69,12 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
   if (!window) return std::nullopt;
 
-  Renderer renderer(scene.value().track, scene.value().car);
+  // The recorded car's body made in another tool, where it still reads; else the lofted one.
+  std::optional<TriangleMesh> body;
+  if (!scene.value().car.visual.path.empty()) {
+    if (Result<TriangleMesh> model = loadCarModel(scene.value().car.visual)) body = std::move(model.value());
+  }
+  Renderer renderer(scene.value().track, scene.value().car, body ? &*body : nullptr);
   ImGuiLayer imgui(window->window(), window->context());
   ReplayViewer viewer(scene.value());
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);

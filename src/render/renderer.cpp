@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "assets/car_model.h"
 #include "render/gl_program.h"
 
 namespace redline {
@@ -143,7 +142,8 @@ float distanceToBox(Vec3f p, const Aabb& b) {
 
 }  // namespace
 
-Renderer::Renderer(const Track& track, const CarSettings& car) : one_sided_(track.visual_one_sided) {
+Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMesh* body)
+    : one_sided_(track.visual_one_sided) {
   scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{}, track.visual_casters);
   glGenVertexArrays(1, &scene_vao_);
   glBindVertexArray(scene_vao_);
@@ -158,7 +158,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car) : one_sided_(trac
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
   fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
   glGenVertexArrays(1, &empty_vao_);
-  setCar(car);
+  setCar(car, body);
 }
 
 Renderer::~Renderer() {
@@ -179,16 +179,13 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(1, &scene_depth_);
 }
 
-void Renderer::setCar(const CarSettings& car) {
+void Renderer::setCar(const CarSettings& car, const TriangleMesh* body) {
   car_ = car;
   car_meshes_ = buildCarMeshes(car);
-  if (!car.visual.path.empty()) {
-    // A body made in another tool replaces the lofted one and its glass (the file was read once
-    // already when the car was selected, so a failure here leaves the lofted body).
-    if (Result<TriangleMesh> model = loadCarModel(car.visual)) {
-      car_meshes_.body = std::move(model.value());
-      car_meshes_.glass = {};
-    }
+  if (body != nullptr) {
+    // A body made in another tool replaces the lofted one and its glass.
+    car_meshes_.body = *body;
+    car_meshes_.glass = {};
   }
   release(body_);
   release(dash_);
@@ -291,7 +288,7 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
+FrameStats Renderer::drawScene(const Frustum* cull, Vec3f eye, SceneLevel level,
                                GLint model_location) {
   const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
@@ -324,7 +321,6 @@ FrameStats Renderer::drawScene(const Mat4& view_projection, const Frustum* cull,
     firsts.push_back(static_cast<GLint>(first));
     stats.triangles_drawn += count / 3;
   }
-  (void)view_projection;
   const Mat4 identity;
   glUniformMatrix4fv(model_location, 1, GL_FALSE, identity.m.data());
   glBindVertexArray(scene_vao_);
@@ -424,7 +420,7 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, FrameS
   glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
   glFrontFace(GL_CW);  // Mirrored left to right: what faces the eye now winds clockwise.
   const Frustum view(vp);
-  const FrameStats sc = drawScene(vp, &view, m.eye, SceneLevel::Base, glGetUniformLocation(program_, "u_model"));
+  const FrameStats sc = drawScene(&view, m.eye, SceneLevel::Base, glGetUniformLocation(program_, "u_model"));
   glFrontFace(GL_CCW);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
@@ -468,7 +464,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     // Casters only: without the road and the ground, which would fill the whole map to cast on
     // nothing, and without the facade detail (a window frame 15 cm proud of its wall casts no
     // shadow worth its triangles).
-    const FrameStats sh = drawScene(sun_vp, s.naive ? nullptr : &sun_box, cam.eye,
+    const FrameStats sh = drawScene(s.naive ? nullptr : &sun_box, cam.eye,
                                     s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
     stats.triangles_drawn += sh.triangles_drawn;
     stats.draw_calls += sh.draw_calls;
@@ -505,7 +501,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
 
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
   drawCar(car, mode, model, stats);
-  const FrameStats sc = drawScene(view_projection, s.naive ? nullptr : &frustum, cam.eye,
+  const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, cam.eye,
                                   s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;

@@ -26,13 +26,14 @@ namespace redline {
 
 class Renderer {
  public:
-  Renderer(const Track& track, const CarSettings& car);
+  /// `body`: a body made in another tool (assets/car_model.h) drawn instead of the lofted one.
+  Renderer(const Track& track, const CarSettings& car, const TriangleMesh* body = nullptr);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   /// Replaces the car's meshes (the tuning panel's car dropdown).
-  void setCar(const CarSettings& car);
+  void setCar(const CarSettings& car, const TriangleMesh* body = nullptr);
 
   /// Draws into the default framebuffer, `width`×`height` pixels; `ghosts` translucent after
   /// the opaque scene and the glass (ghost_car.h).
@@ -54,7 +55,7 @@ class Renderer {
   /// near chunks' casters only (Track::visual_casters), without the facade detail; Base: as
   /// ByDistance without the facade detail (the mirror).
   enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
-  FrameStats drawScene(const Mat4& view_projection, const Frustum* cull, Vec3f eye, SceneLevel level,
+  FrameStats drawScene(const Frustum* cull, Vec3f eye, SceneLevel level,
                        GLint model_location);
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
@@ -76,7 +77,6 @@ class Renderer {
   GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
   GLuint fxaa_program_ = 0, empty_vao_ = 0;
   int target_w_ = 0, target_h_ = 0;
-  bool naive_ = false;
   bool one_sided_ = false;  ///< Track::visual_one_sided: the scene may cull back faces.
 };
 

@@ -34,11 +34,7 @@ std::filesystem::path freshDir(const std::string& name) {
 
 GameRecordsSetup setupIn(const std::filesystem::path& dir, const std::string& driver) {
   GameRecordsSetup s;
-  s.driver = driver;
-  s.car = "audi_r8";
-  s.model = "sim";
-  s.setup_hash = 0x1234;
-  s.track = shortLoop().name;
+  s.run = RunIdentity{driver, "audi_r8", "sim", 0x1234, false, shortLoop().name};
   s.track_hash = 0xabcd;
   s.lap_length_m = shortLoop().centerline.length();
   s.db = dir / "records.db";
