@@ -114,6 +114,22 @@ TriangleMesh cityShells(const std::vector<Building>& buildings) {
   return mesh;
 }
 
+std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings) {
+  std::vector<Occluder> out;
+  for (const Building& b : buildings) {
+    for (const FrameBox& t : b.tiers) {
+      // Each tier reaches down to the building's foot: it stands within the tier below it, so the
+      // column under it is solid too, and a culler sees no seam at the step back (where the
+      // coarse pixels on the line would be covered half by each box, wholly by neither).
+      const double u0 = t.u - t.half_u, u1 = t.u + t.half_u, v0 = t.v - t.half_v, v1 = t.v + t.half_v;
+      out.push_back({{b.frame.at(u0, v0, 0), b.frame.at(u1, v0, 0), b.frame.at(u1, v1, 0), b.frame.at(u0, v1, 0)},
+                     b.tiers.front().z0,
+                     t.z1});
+    }
+  }
+  return out;
+}
+
 TriangleMesh generateCity(const Centerline& line, const CitySettings& settings, int* buildings) {
   const std::vector<Building> plan = planCity(line, settings);
   if (buildings) *buildings = static_cast<int>(plan.size());

@@ -13,6 +13,7 @@
 
 #include "assets/mesh_builder.h"
 #include "sim/track/centerline.h"
+#include "sim/track/occluder.h"
 #include "sim/world/triangle_mesh.h"
 
 namespace redline {
@@ -44,6 +45,9 @@ std::vector<Building> planCity(const Centerline& line, const CitySettings& setti
 
 /// A box per tier, walls and roof (ten triangles a tier).
 TriangleMesh cityShells(const std::vector<Building>& buildings);
+
+/// The same boxes as cityShells, as solids a renderer may cull behind (Track::occluders).
+std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings);
 
 /// The shells of planCity's buildings; `buildings` receives their count.
 TriangleMesh generateCity(const Centerline& line, const CitySettings& settings, int* buildings = nullptr);

@@ -46,6 +46,50 @@ TEST(CityPlan, TowersStepBackOnTheTierBelow) {
   EXPECT_GT(towers, 10);
 }
 
+TEST(CityPlan, EveryOccluderIsSolidBuildingAndTheTrackCarriesOnePerTier) {
+  // A renderer culls what an occluder hides, so an occluder must never reach out of the shells.
+  const Track track = greebleCity(false);
+  const std::vector<Building> city = planCity(track.centerline, CitySettings{});
+  const std::vector<Occluder> occluders = cityOccluders(city);
+  std::size_t tiers = 0, k = 0;
+  for (const Building& b : city) {
+    const double c = std::cos(b.frame.angle_rad), s = std::sin(b.frame.angle_rad);
+    const auto inside = [&](double x, double y, double z) {
+      const double u = (x - b.frame.x) * c + (y - b.frame.y) * s, v = -(x - b.frame.x) * s + (y - b.frame.y) * c;
+      for (const FrameBox& t : b.tiers) {
+        if (std::fabs(u - t.u) <= t.half_u + 1e-6 && std::fabs(v - t.v) <= t.half_v + 1e-6 && z >= t.z0 - 1e-6 &&
+            z <= t.z1 + 1e-6) {
+          return true;
+        }
+      }
+      return false;
+    };
+    for (std::size_t t = 0; t < b.tiers.size(); ++t, ++k) {
+      const Occluder& o = occluders[k];
+      EXPECT_DOUBLE_EQ(o.top_m, b.tiers[t].z1);
+      for (int i = 0; i <= 4; ++i) {
+        for (int j = 0; j <= 4; ++j) {
+          for (int h = 0; h <= 4; ++h) {
+            // A grid over the box: between corners 0, 1 and 3 of the footprint, bottom to top.
+            const double a = i / 4.0, e = j / 4.0;
+            const Vec3& p0 = o.footprint[0];
+            const Vec3& p1 = o.footprint[1];
+            const Vec3& p3 = o.footprint[3];
+            const double x = p0.x + a * (p1.x - p0.x) + e * (p3.x - p0.x);
+            const double y = p0.y + a * (p1.y - p0.y) + e * (p3.y - p0.y);
+            const double z = o.bottom_m + h / 4.0 * (o.top_m - o.bottom_m);
+            ASSERT_TRUE(inside(x, y, z)) << "building at " << b.frame.x << ", " << b.frame.y << " tier " << t;
+          }
+        }
+      }
+    }
+    tiers += b.tiers.size();
+  }
+  EXPECT_EQ(occluders.size(), tiers);
+  EXPECT_EQ(track.occluders.size(), tiers);
+  EXPECT_GT(tiers, 100u);
+}
+
 TEST(CityDetail, AFourStoreyBlockHasAFramedWindowInEveryBayOfEveryFloor) {
   const TriangleMesh mesh = cityDetail({lowBlock(Facade::Concrete)});
   // Bays of 3.2 m: 6 along each 20 m face, 3 along each 12 m face; 18 a floor, 72 in all, ten

@@ -5,8 +5,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/track/centerline.h"
+#include "sim/track/occluder.h"
 #include "sim/vehicle/pose.h"
 #include "sim/world/heightfield.h"
 #include "sim/world/triangle_mesh.h"
@@ -32,6 +34,9 @@ struct Track {
   /// The first `visual_casters` triangles of `visual` cast shadows (walls, buildings); the rest
   /// (road, ground) only receive them, so a shadow map can leave them out. SIZE_MAX: all cast.
   std::size_t visual_casters = SIZE_MAX;
+  /// The solid boxes of `visual` (the city's tiers, as drawn there), for occlusion culling.
+  /// Empty for an imported mesh: nobody said what in it is solid.
+  std::vector<Occluder> occluders;
   Heightfield terrain;   ///< Ground under and around the road; empty for a flat track.
   int sectors = 3;
   double wall_height_m = 5;
