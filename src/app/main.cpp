@@ -95,6 +95,10 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-shadows", no_shadows, "Without the sun's shadow map");
   render_cmd->add_flag("--no-aa", no_aa, "Without edge antialiasing");
   render_cmd->add_flag("--mirror", render.mirror, "With the rear-view mirror");
+  render_cmd->add_option("--warmup-s", render.warmup_s, "Seconds of the AI's lap before the first frame (default 3)")
+      ->check(CLI::Range(0.0, 3600.0));
+  bool no_occlusion = false;
+  render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");
@@ -161,6 +165,7 @@ int main(int argc, char** argv) {
       render.hud = !no_hud;
       render.shadows = !no_shadows;
       render.antialias = !no_aa;
+      render.occlusion = !no_occlusion;
       return runRenderCommand(render, common);
     }
     if (replay_cmd->parsed()) {

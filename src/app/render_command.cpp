@@ -26,8 +26,6 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
-// The car is well under way before the first timed frame: 3 s of the AI's lap.
-constexpr double kWarmUpS = 3.0;
 // Frames are 1/60 s of sim apart, as the game at its default cap.
 constexpr double kFrameS = 1.0 / 60.0;
 
@@ -65,15 +63,17 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   Renderer renderer(track, car, selection.value().body ? &*selection.value().body : nullptr);
   ImGuiLayer imgui(window->window(), window->context());
   GameSession session(track, car, model, true);
-  for (double t = 0; t < kWarmUpS; t += session.tickS()) session.tick(nullptr);
+  // The car is well under way before the first timed frame (3 s of the AI's lap by default).
+  for (double t = 0; t < r.warmup_s; t += session.tickS()) session.tick(nullptr);
 
   RenderSettings settings;
   settings.naive = r.naive;
   settings.shadows = r.shadows;
   settings.antialias = r.antialias;
   settings.mirror = r.mirror;
+  settings.occlusion = r.occlusion;
   std::vector<double> frame_ms;
-  std::vector<double> triangles;
+  std::vector<double> triangles, hidden;
   std::vector<std::uint8_t> pixels;
   const double ticks_per_frame = kFrameS / session.tickS();
   double tick_debt = 0;
@@ -99,6 +99,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     glFinish();  // Count the frame only once the rasteriser has finished it.
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     triangles.push_back(static_cast<double>(stats.triangles_drawn));
+    hidden.push_back(stats.chunks_hidden);
   }
   if (!writePng(r.out, width, height, pixels)) {
     std::cerr << "redline: key '--out': cannot write '" << r.out << "'\n";
@@ -113,6 +114,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["frame_ms_p95"] = percentile(frame_ms, 0.95);
   j["triangles_drawn_median"] = percentile(triangles, 0.5);
   j["triangles_scene"] = renderer.sceneTriangles();
+  j["chunks_hidden_median"] = percentile(hidden, 0.5);
   j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   j["camera"] = cameraModeName(*camera);
   j["naive"] = r.naive;

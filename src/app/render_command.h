@@ -18,6 +18,8 @@ struct RenderOptions {
   bool shadows = true;        ///< --no-shadows
   bool antialias = true;      ///< --no-aa
   bool mirror = false;        ///< --mirror
+  bool occlusion = true;      ///< --no-occlusion
+  double warmup_s = 3.0;      ///< --warmup-s: the AI's lap driven (s) before the first frame.
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

@@ -99,6 +99,32 @@ void appendFlatFrom(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
   }
 }
 
+// Each triangle from `first` on grows the box of the part_m square its centroid falls in
+// (clamped into the cell: a coarse triangle's centroid may stray just outside it).
+std::vector<Aabb> partBoxes(const std::vector<SceneVertex>& vertices, std::size_t first, const CellKey& key,
+                            const ChunkSettings& settings) {
+  const int n = std::max(1, static_cast<int>(std::lround(settings.cell_m / settings.part_m)));
+  const double part = settings.cell_m / n;
+  const double x0 = static_cast<double>(key.first) * settings.cell_m;
+  const double y0 = static_cast<double>(key.second) * settings.cell_m;
+  std::vector<Aabb> grid(static_cast<std::size_t>(n * n));
+  std::vector<bool> used(grid.size(), false);
+  for (std::size_t v = first; v + 2 < vertices.size(); v += 3) {
+    const SceneVertex* t = &vertices[v];
+    const double cx = (t[0].x + t[1].x + t[2].x) / 3.0, cy = (t[0].y + t[1].y + t[2].y) / 3.0;
+    const int i = std::clamp(static_cast<int>(std::floor((cx - x0) / part)), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(std::floor((cy - y0) / part)), 0, n - 1);
+    const auto k = static_cast<std::size_t>(j * n + i);
+    for (int c = 0; c < 3; ++c) grid[k].add({t[c].x, t[c].y, t[c].z});
+    used[k] = true;
+  }
+  std::vector<Aabb> parts;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    if (used[k]) parts.push_back(grid[k]);
+  }
+  return parts;
+}
+
 }  // namespace
 
 ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings,
@@ -146,6 +172,7 @@ ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detai
     chunk.lod_first = static_cast<std::uint32_t>(out.vertices.size());
     appendFlat(near.vertices, coarse, out.vertices);
     chunk.lod_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.lod_first;
+    chunk.parts = partBoxes(out.vertices, chunk.first, key, settings);
     out.chunks.push_back(chunk);
   }
   return out;

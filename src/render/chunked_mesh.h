@@ -35,6 +35,8 @@ struct ChunkSettings {
   /// chunk's size). Buildings' boxes cannot lose triangles; terrain and long walls can.
   float lod_triangle_share = 0.25f;
   float lod_error = 0.02f;
+  /// Side of the squares a chunk's content is boxed in for occlusion tests (Chunk::parts).
+  double part_m = 20;
 };
 
 struct Chunk {
@@ -45,6 +47,10 @@ struct Chunk {
   std::uint32_t caster_count = 0;  ///< The base's shadow casters: the first `caster_count`.
   std::uint32_t lod_first = 0;  ///< Coarse level.
   std::uint32_t lod_count = 0;
+  /// Tighter boxes round the same triangles, by part_m squares of the cell: every triangle of
+  /// either level lies wholly inside one. An 80 m box reaches from the ground to its tallest
+  /// building's roof, where a street's near buildings hide its parts one by one.
+  std::vector<Aabb> parts;
 };
 
 struct ChunkedMesh {

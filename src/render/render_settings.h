@@ -15,6 +15,9 @@ struct RenderSettings {
   /// A rear-view mirror at the top of the screen: the scene again from the roof, looking back,
   /// without the facade detail (the report dropped it for frame rate; here it is an option).
   bool mirror = false;
+  /// Leave out the chunks hidden behind the city's buildings (occlusion_culler.h). Off only to
+  /// measure what it saves (`redline render --no-occlusion`): it changes no pixel.
+  bool occlusion = true;
   /// Everything at full detail with no culling (the comparison of `redline render --naive`).
   bool naive = false;
   int shadow_map_px = 1024;     ///< Shadow map side (texels).
@@ -25,6 +28,8 @@ struct FrameStats {
   std::size_t triangles_drawn = 0;  ///< Scene pass and shadow pass together.
   int draw_calls = 0;
   int ghosts_drawn = 0;              ///< Ghost cars drawn (ghost_car.h).
+  int chunks_drawn = 0;              ///< Opaque pass: chunks drawn from the camera.
+  int chunks_hidden = 0;             ///< Opaque pass: chunks in the frustum left out as hidden.
 };
 
 }  // namespace redline

@@ -140,6 +140,13 @@ float distanceToBox(Vec3f p, const Aabb& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// The whole box first (one test for a chunk far behind a block), then its parts one by one.
+bool hiddenChunk(const OcclusionCuller& occlusion, const Chunk& c) {
+  if (occlusion.hidden(c.box)) return true;
+  return !c.parts.empty() &&
+         std::all_of(c.parts.begin(), c.parts.end(), [&](const Aabb& part) { return occlusion.hidden(part); });
+}
+
 }  // namespace
 
 Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMesh* body)
@@ -159,6 +166,16 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
   glGenVertexArrays(1, &empty_vao_);
   setCar(car, body);
+  for (const Occluder& o : track.occluders) {
+    Solid solid;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const Vec3& f = o.footprint[k % 4];
+      solid.corners[k] = {static_cast<float>(f.x), static_cast<float>(f.y),
+                          static_cast<float>(k < 4 ? o.bottom_m : o.top_m)};
+      solid.box.add(solid.corners[k]);
+    }
+    solids_.push_back(solid);
+  }
 }
 
 Renderer::~Renderer() {
@@ -288,7 +305,25 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-FrameStats Renderer::drawScene(const Frustum* cull, Vec3f eye, SceneLevel level,
+void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projection, const Frustum& frustum,
+                                Vec3f eye) const {
+  culler.begin(view_projection);
+  const auto range = static_cast<float>(ChunkSettings{}.lod_distance_m);
+  for (const Solid& s : solids_) {
+    // From below its bottom a shell is open (its boxes have no floor): it hides nothing.
+    if (eye.z <= s.box.low.z) continue;
+    const float d = distanceToBox(eye, s.box);
+    if (d <= 0.0f || d > range || !frustum.intersects(s.box)) continue;
+    // Its farthest corner too: beyond the range a chunk may be drawn coarse, and the coarse level
+    // is a simplified mesh, not held to the box.
+    float far = 0;
+    for (const Vec3f& c : s.corners) far = std::max(far, dot(c - eye, c - eye));
+    if (far > range * range) continue;
+    culler.addBox(s.corners);
+  }
+}
+
+FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
                                GLint model_location) {
   const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
@@ -300,12 +335,19 @@ FrameStats Renderer::drawScene(const Frustum* cull, Vec3f eye, SceneLevel level,
   counts.clear();
   firsts.clear();
   visible.clear();
+  int hidden = 0;
   for (const Chunk& c : scene_.chunks) {
     if (cull != nullptr && !cull->intersects(c.box)) continue;
+    if (occlusion != nullptr && hiddenChunk(*occlusion, c)) {
+      ++hidden;
+      continue;
+    }
     visible.emplace_back(distanceToBox(eye, c.box), &c);
   }
   if (lod) std::sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   FrameStats stats;
+  stats.chunks_hidden = hidden;
+  stats.chunks_drawn = static_cast<int>(visible.size());
   const ChunkSettings defaults;
   for (const auto& [box_distance, chunk] : visible) {
     const Chunk& c = *chunk;
@@ -400,7 +442,7 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
   ++stats.draw_calls;
 }
 
-void Renderer::drawMirror(const VehicleState& car, int width, int height, FrameStats& stats) {
+void Renderer::drawMirror(const VehicleState& car, int width, int height, bool occlusion, FrameStats& stats) {
   // A strip a third of the screen wide at the top centre, 4:1, a little below the edge.
   const int w = std::max(16, width * 3 / 10), h = std::max(4, w / 4);
   const int x = (width - w) / 2, y = height - h - height / 40;
@@ -420,7 +462,9 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, FrameS
   glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
   glFrontFace(GL_CW);  // Mirrored left to right: what faces the eye now winds clockwise.
   const Frustum view(vp);
-  const FrameStats sc = drawScene(&view, m.eye, SceneLevel::Base, glGetUniformLocation(program_, "u_model"));
+  if (occlusion) prepareOcclusion(mirror_culler_, vp, view, m.eye);
+  const FrameStats sc = drawScene(&view, occlusion ? &mirror_culler_ : nullptr, m.eye, SceneLevel::Base,
+                                  glGetUniformLocation(program_, "u_model"));
   glFrontFace(GL_CCW);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
@@ -464,7 +508,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     // Casters only: without the road and the ground, which would fill the whole map to cast on
     // nothing, and without the facade detail (a window frame 15 cm proud of its wall casts no
     // shadow worth its triangles).
-    const FrameStats sh = drawScene(s.naive ? nullptr : &sun_box, cam.eye,
+    const FrameStats sh = drawScene(s.naive ? nullptr : &sun_box, nullptr, cam.eye,
                                     s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
     stats.triangles_drawn += sh.triangles_drawn;
     stats.draw_calls += sh.draw_calls;
@@ -501,10 +545,14 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
 
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
   drawCar(car, mode, model, stats);
-  const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, cam.eye,
+  const bool occlusion = s.occlusion && !s.naive && !solids_.empty();
+  if (occlusion) prepareOcclusion(culler_, view_projection, frustum, cam.eye);
+  const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, occlusion ? &culler_ : nullptr, cam.eye,
                                   s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
+  stats.chunks_drawn = sc.chunks_drawn;
+  stats.chunks_hidden = sc.chunks_hidden;
   if (mode != CameraMode::Bumper) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -515,7 +563,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_BLEND);
   }
   drawGhosts(ghosts, car, model, stats);
-  if (s.mirror) drawMirror(car, width, height, stats);
+  if (s.mirror) drawMirror(car, width, height, s.occlusion && !s.naive, stats);
 
   if (s.antialias) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

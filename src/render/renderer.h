@@ -2,8 +2,9 @@
 // Draws one frame of the world from a read-only car snapshot; never steps the sim. Passes:
 //   1. shadow: depth from the sun into a square map centred ahead of the car: the car and the
 //      casters (walls, buildings) of the chunks in the sun's box;
-//   2. opaque: the car, then the static chunks in the view frustum nearest first (the facade
-//      detail near, the coarse level far, back faces culled), into a colour texture;
+//   2. opaque: the car, then the static chunks in the view frustum and not hidden behind the
+//      city's buildings (occlusion_culler.h), nearest first (the facade detail near, the coarse
+//      level far, back faces culled), into a colour texture;
 //   3. glass: the car's glass triangles sorted back to front, blended, depth writes off; then
 //      the ghost cars, if any (ghost_car.h);
 //   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, where
@@ -19,6 +20,7 @@
 #include "render/camera.h"
 #include "render/chunked_mesh.h"
 #include "render/ghost_car.h"
+#include "render/occlusion_culler.h"
 #include "render/render_settings.h"
 #include "sim/track/track.h"
 
@@ -55,12 +57,18 @@ class Renderer {
   /// near chunks' casters only (Track::visual_casters), without the facade detail; Base: as
   /// ByDistance without the facade detail (the mirror).
   enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
-  FrameStats drawScene(const Frustum* cull, Vec3f eye, SceneLevel level,
+  /// `occlusion`, if any, has drawn the view's occluders (prepareOcclusion).
+  FrameStats drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
                        GLint model_location);
+  /// Draws into `culler` the track's solids that can hide chunks from `eye`: in the frustum, within
+  /// the distance where chunks are still drawn at their base level (the coarse level is not held
+  /// to the solids' shapes), not round the eye, and seen from above their open bottoms.
+  void prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projection, const Frustum& frustum,
+                        Vec3f eye) const;
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
   /// The mirror into its strip of the current framebuffer, with program_ bound.
-  void drawMirror(const VehicleState& car, int width, int height, FrameStats& stats);
+  void drawMirror(const VehicleState& car, int width, int height, bool occlusion, FrameStats& stats);
   // In ghost_car.cpp.
   void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
                   FrameStats& stats);
@@ -78,6 +86,12 @@ class Renderer {
   GLuint fxaa_program_ = 0, empty_vao_ = 0;
   int target_w_ = 0, target_h_ = 0;
   bool one_sided_ = false;  ///< Track::visual_one_sided: the scene may cull back faces.
+  struct Solid {
+    std::array<Vec3f, 8> corners;  ///< Track::occluders: the footprint at the bottom, then the top.
+    Aabb box;
+  };
+  std::vector<Solid> solids_;
+  OcclusionCuller culler_, mirror_culler_{128, 32};
 };
 
 }  // namespace redline

@@ -29,15 +29,18 @@ struct Image {
   }
 };
 
-/// Runs `redline render` into `png`; empty with `why` set when it could not render.
-std::optional<Image> render(const std::string& png, const std::string& flags, std::string& why) {
+/// Runs `redline render` into `png`; empty with `why` set when it could not render. With `json`,
+/// the command's --json output goes there.
+std::optional<Image> render(const std::string& png, const std::string& flags, std::string& why,
+                            std::string* json = nullptr) {
   const std::string log = png + ".log";
   // Leak checking is off for this one command (ASan's other checks and UBSan stay on): Mesa's
   // llvmpipe driver, loaded by EGL with dlopen, keeps two 56-byte blocks for the life of the
   // process, and LeakSanitizer cannot name the library they come from to suppress only them.
   const std::string cmd = "SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " +
                           std::string(REDLINE_BINARY) + " render --out " + png +
-                          " --frames 3 --width 480 --height 270 " + flags + " > /dev/null 2> " + log;
+                          " --frames 3 --width 480 --height 270 " + flags +
+                          (json != nullptr ? " --json > " + png + ".json" : std::string(" > /dev/null")) + " 2> " + log;
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     std::FILE* f = std::fopen(log.c_str(), "r");
@@ -58,6 +61,10 @@ std::optional<Image> render(const std::string& png, const std::string& flags, st
   }
   img.rgb.assign(data, data + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3);
   stbi_image_free(data);
+  if (json != nullptr) {
+    std::ifstream in(png + ".json");
+    json->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   return img;
 }
 
@@ -113,6 +120,33 @@ TEST(RenderOffscreen, TheMirrorShowsTheRoadBehindInAStripAtTheTop) {
   // the top). It holds the road behind, so its lower half is darker than the sky it replaces.
   EXPECT_GT(meanDiff(*with, *without, 175, 25, 305, 40), 10.0) << "no mirror";
   EXPECT_LT(meanDiff(*with, *without, 0, 120, 480, 270), 2.0) << "the mirror changed the scene below it";
+}
+
+/// The number after `"key":` in a one-line JSON object, or −1.
+double jsonNumber(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
+}
+
+TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
+  // Among the city blocks of the lap's second half, the chunks behind the buildings are left out;
+  // the frame must be the same, pixel for pixel, as the one drawn with every chunk in the frustum.
+  for (const char* at : {"3", "80"}) {
+    std::string why, json, json_all;
+    const std::string flags = std::string("--no-hud --warmup-s ") + at;
+    const std::optional<Image> culled = render(tempPng("occlusion"), flags, why, &json);
+    if (!culled && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(culled) << why;
+    const std::optional<Image> all = render(tempPng("no_occlusion"), flags + " --no-occlusion", why, &json_all);
+    ASSERT_TRUE(all) << why;
+    EXPECT_GT(jsonNumber(json, "chunks_hidden_median"), 10.0) << json;
+    EXPECT_EQ(jsonNumber(json_all, "chunks_hidden_median"), 0.0) << json_all;
+    EXPECT_LT(jsonNumber(json, "triangles_drawn_median"), jsonNumber(json_all, "triangles_drawn_median"));
+    ASSERT_EQ(culled->rgb.size(), all->rgb.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < culled->rgb.size(); ++i) differ += culled->rgb[i] != all->rgb[i] ? 1 : 0;
+    EXPECT_EQ(differ, 0u) << "at " << at << " s";
+  }
 }
 
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {

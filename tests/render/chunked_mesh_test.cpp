@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <utility>
+
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 
@@ -31,6 +34,43 @@ class ChunkedCity : public testing::Test {
 };
 Track* ChunkedCity::track_ = nullptr;
 ChunkedMesh* ChunkedCity::chunks_ = nullptr;
+
+TEST_F(ChunkedCity, EveryTriangleOfEitherLevelLiesWhollyInOneOfItsChunksPartBoxes) {
+  // The occlusion culler hides a chunk when it hides all its parts: a triangle outside them all
+  // could be culled while in sight.
+  std::size_t checked = 0;
+  for (const Chunk& c : chunks_->chunks) {
+    ASSERT_FALSE(c.parts.empty());
+    EXPECT_LE(c.parts.size(), 16u);  // 80 m cells in 20 m squares.
+    for (const Aabb& part : c.parts) {
+      EXPECT_GE(part.low.x, c.box.low.x);
+      EXPECT_LE(part.high.z, c.box.high.z);
+    }
+    for (const auto [first, count] : {std::pair{c.first, c.count}, std::pair{c.lod_first, c.lod_count}}) {
+      for (std::uint32_t v = first; v + 2 < first + count; v += 3) {
+        const SceneVertex* t = &chunks_->vertices[v];
+        const bool in_one = std::any_of(c.parts.begin(), c.parts.end(), [&](const Aabb& part) {
+          return inside(part, t[0]) && inside(part, t[1]) && inside(part, t[2]);
+        });
+        ASSERT_TRUE(in_one) << "triangle at vertex " << v << " is in no part box";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 700000u);
+}
+
+TEST_F(ChunkedCity, PartBoxesAreTighterThanTheChunksBoxes) {
+  // What they are for: a chunk's box reaches its tallest roof; most of its parts stay lower.
+  std::size_t lower = 0, parts = 0;
+  for (const Chunk& c : chunks_->chunks) {
+    for (const Aabb& part : c.parts) {
+      ++parts;
+      if (part.high.z < c.box.high.z - 5.0f) ++lower;
+    }
+  }
+  EXPECT_GT(lower, parts / 3);
+}
 
 TEST_F(ChunkedCity, EveryTriangleIsInExactlyOneChunkAtFullDetail) {
   std::size_t full = 0, base = 0, casters = 0;
