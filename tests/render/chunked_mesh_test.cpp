@@ -46,7 +46,7 @@ TEST_F(ChunkedCity, EveryTriangleOfEitherLevelLiesWhollyInOneOfItsChunksPartBoxe
       EXPECT_GE(part.low.x, c.box.low.x);
       EXPECT_LE(part.high.z, c.box.high.z);
     }
-    for (const auto [first, count] : {std::pair{c.first, c.count}, std::pair{c.lod_first, c.lod_count}}) {
+    for (const auto& [first, count] : {std::pair{c.first, c.count}, std::pair{c.lod_first, c.lod_count}}) {
       for (std::uint32_t v = first; v + 2 < first + count; v += 3) {
         const SceneVertex* t = &chunks_->vertices[v];
         const bool in_one = std::any_of(c.parts.begin(), c.parts.end(), [&](const Aabb& part) {
