@@ -60,6 +60,18 @@ void main() {
 }
 )";
 
+// The same for what lies outside the shadow map, where every tap would read the border (lit): the
+// tap is a third of the scene pass's cost on llvmpipe.
+constexpr const char* kUnshadowedFragment = R"(#version 330 core
+in vec3 v_base;
+in vec3 v_sun;
+uniform float u_alpha;
+out vec4 o_colour;
+void main() {
+  o_colour = vec4(v_base + v_sun, u_alpha);
+}
+)";
+
 constexpr const char* kShadowVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 uniform mat4 u_model;
@@ -162,6 +174,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   glBindVertexArray(0);
 
   program_ = linkProgram(kVertex, kFragment);
+  unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
   fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
   glGenVertexArrays(1, &empty_vao_);
@@ -186,6 +199,7 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &scene_vao_);
   glDeleteBuffers(1, &scene_vbo_);
   glDeleteProgram(program_);
+  glDeleteProgram(unshadowed_program_);
   glDeleteProgram(shadow_program_);
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
@@ -324,7 +338,7 @@ void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projec
 }
 
 FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                               GLint model_location) {
+                               GLint model_location, const Frustum* shadowed) {
   const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
   // matters as much as the triangles. Nearest first, so that what stands behind fails the depth
@@ -345,11 +359,20 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
     visible.emplace_back(distanceToBox(eye, c.box), &c);
   }
   if (lod) std::sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Those within reach of the shadow map first (they are the nearest, mostly), then the rest
+  // with the program without the tap; each part still nearest first.
+  const auto far_part = shadowed == nullptr
+                            ? visible.end()
+                            : std::stable_partition(visible.begin(), visible.end(),
+                                                    [&](const auto& v) { return shadowed->intersects(v.second->box); });
+  std::size_t first_unshadowed = SIZE_MAX;
   FrameStats stats;
   stats.chunks_hidden = hidden;
   stats.chunks_drawn = static_cast<int>(visible.size());
   const ChunkSettings defaults;
-  for (const auto& [box_distance, chunk] : visible) {
+  for (auto v = visible.begin(); v != visible.end(); ++v) {
+    if (v == far_part) first_unshadowed = counts.size();
+    const auto& [box_distance, chunk] = *v;
     const Chunk& c = *chunk;
     const float distance = lod ? box_distance : 0.0f;
     const bool coarse = distance > static_cast<float>(defaults.lod_distance_m);
@@ -372,9 +395,18 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
   // nor for an imported mesh, whose winding nobody promised.
   const bool cull_back_faces = lod && one_sided_;
   if (cull_back_faces) glEnable(GL_CULL_FACE);
-  if (!counts.empty()) {
-    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(counts.size()));
-    stats.draw_calls = 1;
+  const std::size_t split = std::min(first_unshadowed, counts.size());
+  if (split > 0) {
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(split));
+    ++stats.draw_calls;
+  }
+  if (split < counts.size()) {
+    glUseProgram(unshadowed_program_);
+    glUniformMatrix4fv(glGetUniformLocation(unshadowed_program_, "u_model"), 1, GL_FALSE, identity.m.data());
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data() + split, counts.data() + split,
+                      static_cast<GLsizei>(counts.size() - split));
+    ++stats.draw_calls;
+    glUseProgram(program_);
   }
   if (cull_back_faces) glDisable(GL_CULL_FACE);
   return stats;
@@ -522,18 +554,20 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glUseProgram(program_);
-  const GLint model = glGetUniformLocation(program_, "u_model");
-  glUniformMatrix4fv(glGetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE, view_projection.m.data());
   // World to shadow-map texture space: the sun's clip space, −1..1 mapped to 0..1.
   const Mat4 light = translation({0.5f, 0.5f, 0.5f}) * scaling({0.5f, 0.5f, 0.5f}) * sun_vp;
-  glUniformMatrix4fv(glGetUniformLocation(program_, "u_light"), 1, GL_FALSE, light.m.data());
-  glUniform3f(glGetUniformLocation(program_, "u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
-  glUniform3f(glGetUniformLocation(program_, "u_sun"), kSun.x, kSun.y, kSun.z);
-  glUniform3f(glGetUniformLocation(program_, "u_sky"), kSky.x, kSky.y, kSky.z);
-  glUniform1f(glGetUniformLocation(program_, "u_fog_density"), s.fog ? kFogDensity : 0.0f);
-  glUniform1f(glGetUniformLocation(program_, "u_alpha"), 1.0f);
+  for (const GLuint p : {unshadowed_program_, program_}) {
+    glUseProgram(p);
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE, view_projection.m.data());
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_light"), 1, GL_FALSE, light.m.data());
+    glUniform3f(glGetUniformLocation(p, "u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
+    glUniform3f(glGetUniformLocation(p, "u_sun"), kSun.x, kSun.y, kSun.z);
+    glUniform3f(glGetUniformLocation(p, "u_sky"), kSky.x, kSky.y, kSky.z);
+    glUniform1f(glGetUniformLocation(p, "u_fog_density"), s.fog ? kFogDensity : 0.0f);
+    glUniform1f(glGetUniformLocation(p, "u_alpha"), 1.0f);
+  }
   glUniform1i(glGetUniformLocation(program_, "u_shadow"), 0);
+  const GLint model = glGetUniformLocation(program_, "u_model");
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
   if (!s.shadows) {
@@ -547,8 +581,12 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   drawCar(car, mode, model, stats);
   const bool occlusion = s.occlusion && !s.naive && !solids_.empty();
   if (occlusion) prepareOcclusion(culler_, view_projection, frustum, cam.eye);
+  // Chunks the shadow map cannot reach: those outside the sun's box (its sides; its depth, ±300 m
+  // along the sun, reaches past everything).
+  const Frustum shadowed(sun_vp);
+  const bool split = s.shadows && !s.naive;
   const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, occlusion ? &culler_ : nullptr, cam.eye,
-                                  s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model);
+                                  s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model, split ? &shadowed : nullptr);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_drawn = sc.chunks_drawn;

@@ -58,8 +58,9 @@ class Renderer {
   /// ByDistance without the facade detail (the mirror).
   enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
   /// `occlusion`, if any, has drawn the view's occluders (prepareOcclusion).
+  /// With `shadowed`, the chunks outside it are drawn with unshadowed_program_ (its uniforms set).
   FrameStats drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                       GLint model_location);
+                       GLint model_location, const Frustum* shadowed = nullptr);
   /// Draws into `culler` the track's solids that can hide chunks from `eye`: in the frustum, within
   /// the distance where chunks are still drawn at their base level (the coarse level is not held
   /// to the solids' shapes), not round the eye, and seen from above their open bottoms.
@@ -79,7 +80,7 @@ class Renderer {
   GLuint scene_vao_ = 0, scene_vbo_ = 0;
   Mesh body_, dash_, wheel_, glass_;
   std::vector<std::uint32_t> glass_order_;
-  GLuint program_ = 0, shadow_program_ = 0;
+  GLuint program_ = 0, unshadowed_program_ = 0, shadow_program_ = 0;
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
   int shadow_px_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
