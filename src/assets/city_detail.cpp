@@ -108,7 +108,7 @@ class DetailBuilder {
     const Vec3 bl = at(a, 0, z0), br = at(b, 0, z0), tr = at(b, 0, z1), tl = at(a, 0, z1);
     const Vec3 fbl = at(a, out, z0), fbr = at(b, out, z0), ftr = at(b, out, z1), ftl = at(a, out, z1);
     addQuad(mesh_, fbl, fbr, ftr, ftl, pane);
-    if (!framed) return;
+    if (!framed || !s_.frames) return;
     addQuad(mesh_, bl, br, fbr, fbl, frame);  // Sill.
     addQuad(mesh_, ftl, ftr, tr, tl, frame);  // Head.
     addQuad(mesh_, bl, fbl, ftl, tl, frame);

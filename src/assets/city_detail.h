@@ -18,6 +18,10 @@ struct CityDetailSettings {
   double ledge_out_m = 0.18;     ///< A floor ledge's overhang (m) and its thickness (m).
   double ledge_thick_m = 0.22;
   double parapet_m = 0.9;        ///< Height of the wall round a roof (m).
+  /// False: each framed window is its pane alone, where the frame would be, as a renderer draws
+  /// it from afar (beyond some 50 m its 15 cm of relief is under a pixel at 1280×720, and its
+  /// eight triangles would cost a software rasteriser their setup for nothing it can show).
+  bool frames = true;
 };
 
 /// Every building's detail; the same buildings give the same mesh.

@@ -267,7 +267,12 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
     const std::vector<Building> city = planCity(line, spec.city_settings);
     track.visual.append(cityShells(city));
     track.occluders = cityOccluders(city);
-    if (options.visual_detail) track.visual_detail = cityDetail(city);
+    if (options.visual_detail) {
+      track.visual_detail = cityDetail(city);
+      CityDetailSettings far;
+      far.frames = false;
+      track.visual_detail_far = cityDetail(city, far);
+    }
   }
   track.visual_casters = track.visual.triangleCount();
   track.visual.append(visualSurfaces(line, half, terrain.empty()));

@@ -128,26 +128,28 @@ std::vector<Aabb> partBoxes(const std::vector<SceneVertex>& vertices, std::size_
 }  // namespace
 
 ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings,
-                             std::size_t base_casters) {
+                             std::size_t base_casters, const TriangleMesh& detail_far) {
   const auto base_cells = byCell(base, settings.cell_m);
   const auto detail_cells = byCell(detail, settings.cell_m);
+  const auto far_cells = byCell(detail_far, settings.cell_m);
   std::vector<CellKey> keys;
-  for (const auto& [key, tris] : base_cells) keys.push_back(key);
-  for (const auto& [key, tris] : detail_cells) {
-    if (base_cells.count(key) == 0) keys.push_back(key);
+  for (const auto* cells : {&base_cells, &detail_cells, &far_cells}) {
+    for (const auto& [key, tris] : *cells) keys.push_back(key);
   }
   std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
   ChunkedMesh out;
-  out.triangles = base.triangles.size() + detail.triangles.size();
+  out.triangles = base.triangles.size() + detail.triangles.size();  // Full detail.
   std::vector<std::uint32_t> base_remap(base.vertices.size(), UINT32_MAX);
   const std::vector<std::uint32_t> none;
   // Three vertices a triangle at full detail, and the coarse level at most as many again as the base.
-  out.vertices.reserve(3 * (2 * base.triangles.size() + detail.triangles.size()));
+  out.vertices.reserve(3 * (2 * base.triangles.size() + detail.triangles.size() + detail_far.triangles.size()));
   for (const CellKey& key : keys) {
     Chunk chunk;
     const auto b = base_cells.find(key);
     const auto d = detail_cells.find(key);
+    const auto f = far_cells.find(key);
     const LocalMesh near = localMesh(base, b == base_cells.end() ? none : b->second, chunk.box, base_remap);
 
     std::vector<std::uint32_t> coarse(near.indices.size());
@@ -159,9 +161,12 @@ ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detai
                                      settings.lod_error));
     }
 
+    chunk.mid_first = static_cast<std::uint32_t>(out.vertices.size());
+    appendFlatFrom(detail_far, f == far_cells.end() ? none : f->second, chunk.box, out.vertices);
     chunk.first = static_cast<std::uint32_t>(out.vertices.size());
     appendFlat(near.vertices, near.indices, out.vertices);
     chunk.base_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.first;
+    chunk.mid_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.mid_first;
     // A cell's triangles keep their order in the mesh, so its casters come first.
     if (b != base_cells.end()) {
       const auto casters = std::count_if(b->second.begin(), b->second.end(), [&](std::uint32_t t) { return t < base_casters; });
@@ -172,7 +177,7 @@ ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detai
     chunk.lod_first = static_cast<std::uint32_t>(out.vertices.size());
     appendFlat(near.vertices, coarse, out.vertices);
     chunk.lod_count = static_cast<std::uint32_t>(out.vertices.size()) - chunk.lod_first;
-    chunk.parts = partBoxes(out.vertices, chunk.first, key, settings);
+    chunk.parts = partBoxes(out.vertices, chunk.mid_first, key, settings);
     out.chunks.push_back(chunk);
   }
   return out;

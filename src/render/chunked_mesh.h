@@ -29,7 +29,8 @@ void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::
 
 struct ChunkSettings {
   double cell_m = 80;           ///< Grid pitch (m); a triangle goes to its centroid's cell.
-  double detail_distance_m = 130;  ///< Within this from the eye to the chunk's box: the detail mesh too.
+  double near_detail_m = 50;    ///< Within this from the eye to the chunk's box: the detail mesh too.
+  double detail_distance_m = 130;  ///< Within this: the far detail mesh (panes without frames).
   double lod_distance_m = 320;  ///< Beyond this from the eye to the chunk's box: the coarse level.
   /// meshopt_simplify target: this share of the triangles, within this error (share of the
   /// chunk's size). Buildings' boxes cannot lose triangles; terrain and long walls can.
@@ -39,12 +40,16 @@ struct ChunkSettings {
   double part_m = 20;
 };
 
+/// A chunk's vertices lie back to back: [far detail][base: casters, the rest][detail][coarse], so
+/// that each level is one range.
 struct Chunk {
   Aabb box;
   std::uint32_t first = 0;  ///< Full detail: first vertex in ChunkedMesh::vertices.
   std::uint32_t count = 0;  ///< The base and then the detail.
   std::uint32_t base_count = 0;  ///< The base alone: the first `base_count` of `count`.
   std::uint32_t caster_count = 0;  ///< The base's shadow casters: the first `caster_count`.
+  std::uint32_t mid_first = 0;  ///< Middle distance: the far detail, then the base.
+  std::uint32_t mid_count = 0;
   std::uint32_t lod_first = 0;  ///< Coarse level.
   std::uint32_t lod_count = 0;
   /// Tighter boxes round the same triangles, by part_m squares of the cell: every triangle of
@@ -59,9 +64,10 @@ struct ChunkedMesh {
   std::size_t triangles = 0;  ///< Full detail (base and detail), all chunks.
 };
 
-/// `base` at both levels (simplified at the coarse one), `detail` at full detail only. The first
-/// `base_casters` triangles of `base` cast shadows (Track::visual_casters).
+/// `base` at every level (simplified at the coarse one), `detail` at full detail only and
+/// `detail_far` (Track::visual_detail_far) at the middle distance. The first `base_casters`
+/// triangles of `base` cast shadows (Track::visual_casters).
 ChunkedMesh buildChunkedMesh(const TriangleMesh& base, const TriangleMesh& detail, const ChunkSettings& settings,
-                             std::size_t base_casters = SIZE_MAX);
+                             std::size_t base_casters = SIZE_MAX, const TriangleMesh& detail_far = {});
 
 }  // namespace redline

@@ -163,7 +163,8 @@ bool hiddenChunk(const OcclusionCuller& occlusion, const Chunk& c) {
 
 Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMesh* body)
     : one_sided_(track.visual_one_sided) {
-  scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{}, track.visual_casters);
+  scene_ = buildChunkedMesh(track.visual, track.visual_detail, ChunkSettings{}, track.visual_casters,
+                            track.visual_detail_far);
   glGenVertexArrays(1, &scene_vao_);
   glBindVertexArray(scene_vao_);
   glGenBuffers(1, &scene_vbo_);
@@ -376,11 +377,19 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
     const Chunk& c = *chunk;
     const float distance = lod ? box_distance : 0.0f;
     const bool coarse = distance > static_cast<float>(defaults.lod_distance_m);
-    const bool detail = (level == SceneLevel::Full || level == SceneLevel::ByDistance) &&
-                        distance <= static_cast<float>(defaults.detail_distance_m);
-    const std::uint32_t first = coarse ? c.lod_first : c.first;
-    const std::uint32_t full = level == SceneLevel::ShadowCasters ? c.caster_count : detail ? c.count : c.base_count;
-    const std::uint32_t count = coarse ? c.lod_count : full;
+    const bool with_detail = level == SceneLevel::Full || level == SceneLevel::ByDistance;
+    const bool detail = with_detail && distance <= static_cast<float>(defaults.near_detail_m);
+    const bool far_detail = with_detail && !detail && distance <= static_cast<float>(defaults.detail_distance_m);
+    std::uint32_t first = c.first, count = c.base_count;
+    if (coarse) {
+      first = c.lod_first, count = c.lod_count;
+    } else if (level == SceneLevel::ShadowCasters) {
+      count = c.caster_count;
+    } else if (detail) {
+      count = c.count;
+    } else if (far_detail) {
+      first = c.mid_first, count = c.mid_count;
+    }
     if (count == 0) continue;
     counts.push_back(static_cast<GLsizei>(count));
     firsts.push_back(static_cast<GLint>(first));

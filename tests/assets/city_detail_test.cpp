@@ -101,6 +101,25 @@ TEST(CityDetail, AFourStoreyBlockHasAFramedWindowInEveryBayOfEveryFloor) {
   EXPECT_EQ(mesh.colours.size(), mesh.vertices.size());
 }
 
+TEST(CityDetail, FromAfarAWindowIsItsPaneAloneWhereTheFramedPaneStands) {
+  const Building b = lowBlock(Facade::Concrete);
+  CityDetailSettings far;
+  far.frames = false;
+  const TriangleMesh near_mesh = cityDetail({b});
+  const TriangleMesh far_mesh = cityDetail({b}, far);
+  ASSERT_LT(far_mesh.triangleCount(), near_mesh.triangleCount() / 2);
+  // Every far vertex is a near one: the panes (and ledges, parapet, plant) stay where they were,
+  // so nothing moves when a chunk changes level.
+  for (const Vec3& v : far_mesh.vertices) {
+    bool found = false;
+    for (const Vec3& w : near_mesh.vertices) found = found || (v.x == w.x && v.y == w.y && v.z == w.z);
+    ASSERT_TRUE(found) << v.x << ", " << v.y << ", " << v.z;
+  }
+  // Curtain glass has no frames to leave out.
+  const Building glass = lowBlock(Facade::CurtainGlass);
+  EXPECT_EQ(cityDetail({glass}, far).triangleCount(), cityDetail({glass}).triangleCount());
+}
+
 TEST(CityDetail, CurtainGlassHasUnframedPanesAndNoLedges) {
   const TriangleMesh mesh = cityDetail({lowBlock(Facade::CurtainGlass)});
   // Bays of 1.8 m: 11 and 6 a face, 34 a floor, 136 panes of two triangles; the parapet; the roof.

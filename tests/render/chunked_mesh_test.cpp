@@ -23,7 +23,8 @@ class ChunkedCity : public testing::Test {
                                   TrackBuildOptions{true})
                            .value());
     chunks_ = new ChunkedMesh(
-        buildChunkedMesh(track_->visual, track_->visual_detail, ChunkSettings{}, track_->visual_casters));
+        buildChunkedMesh(track_->visual, track_->visual_detail, ChunkSettings{}, track_->visual_casters,
+                         track_->visual_detail_far));
   }
   static void TearDownTestSuite() {
     delete chunks_;
@@ -46,7 +47,8 @@ TEST_F(ChunkedCity, EveryTriangleOfEitherLevelLiesWhollyInOneOfItsChunksPartBoxe
       EXPECT_GE(part.low.x, c.box.low.x);
       EXPECT_LE(part.high.z, c.box.high.z);
     }
-    for (const auto& [first, count] : {std::pair{c.first, c.count}, std::pair{c.lod_first, c.lod_count}}) {
+    for (const auto& [first, count] :
+         {std::pair{c.first, c.count}, std::pair{c.mid_first, c.mid_count}, std::pair{c.lod_first, c.lod_count}}) {
       for (std::uint32_t v = first; v + 2 < first + count; v += 3) {
         const SceneVertex* t = &chunks_->vertices[v];
         const bool in_one = std::any_of(c.parts.begin(), c.parts.end(), [&](const Aabb& part) {
@@ -58,6 +60,21 @@ TEST_F(ChunkedCity, EveryTriangleOfEitherLevelLiesWhollyInOneOfItsChunksPartBoxe
     }
   }
   EXPECT_GT(checked, 700000u);
+}
+
+TEST_F(ChunkedCity, TheMiddleLevelIsTheWholeBaseAfterThePanesWithoutFrames) {
+  std::size_t far = 0;
+  for (const Chunk& c : chunks_->chunks) {
+    ASSERT_GE(c.mid_count, c.base_count);
+    EXPECT_EQ(c.mid_first + c.mid_count, c.first + c.base_count) << "the base ends the middle level";
+    far += (c.mid_count - c.base_count) / 3;
+    for (std::uint32_t i = c.mid_first; i < c.mid_first + c.mid_count; ++i) ASSERT_TRUE(inside(c.box, chunks_->vertices[i]));
+  }
+  EXPECT_EQ(far, track_->visual_detail_far.triangleCount());
+  // A framed window is ten triangles near and two from afar (curtain glass, ledges, parapets and
+  // roof plant stay as they are).
+  EXPECT_LT(2 * far, track_->visual_detail.triangleCount());
+  EXPECT_GT(far, 10000u);
 }
 
 TEST_F(ChunkedCity, PartBoxesAreTighterThanTheChunksBoxes) {

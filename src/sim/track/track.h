@@ -27,6 +27,8 @@ struct Track {
   /// Drawn only near the eye, over `visual` (the city's facades); built only for a renderer
   /// (TrackBuildOptions), since nothing else looks at it.
   TriangleMesh visual_detail;
+  /// The same detail as seen from afar: the windows' panes without their frames.
+  TriangleMesh visual_detail_far;
   /// Every visual triangle is wound counter-clockwise seen from the side it is seen from (up, or
   /// towards the road; buildings outwards), as the procedural builder makes them: a renderer may
   /// cull back faces. False for an imported mesh.
