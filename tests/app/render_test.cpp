@@ -131,9 +131,10 @@ double jsonNumber(const std::string& json, const std::string& key) {
 TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
   // Among the city blocks of the lap's second half, the chunks behind the buildings are left out;
   // the frame must be the same, pixel for pixel, as the one drawn with every chunk in the frustum.
-  for (const char* at : {"3", "80"}) {
+  // The chase camera at two places, and the inside camera with the mirror (its own culler).
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80", "--warmup-s 80 --camera inside --mirror"}) {
     std::string why, json, json_all;
-    const std::string flags = std::string("--no-hud --warmup-s ") + at;
+    const std::string flags = std::string("--no-hud ") + view;
     const std::optional<Image> culled = render(tempPng("occlusion"), flags, why, &json);
     if (!culled && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
     ASSERT_TRUE(culled) << why;
@@ -145,7 +146,7 @@ TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
     ASSERT_EQ(culled->rgb.size(), all->rgb.size());
     std::size_t differ = 0;
     for (std::size_t i = 0; i < culled->rgb.size(); ++i) differ += culled->rgb[i] != all->rgb[i] ? 1 : 0;
-    EXPECT_EQ(differ, 0u) << "at " << at << " s";
+    EXPECT_EQ(differ, 0u) << view;
   }
 }
 
