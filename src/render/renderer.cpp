@@ -341,9 +341,10 @@ void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projec
 FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
                                GLint model_location, const Frustum* shadowed) {
   const bool lod = level != SceneLevel::Full;
-  // Every visible chunk in one multi-draw call: on a software rasteriser the per-call cost
-  // matters as much as the triangles. Nearest first, so that what stands behind fails the depth
-  // test before it is shaded (llvmpipe tests depth ahead of the fragment shader).
+  // Every visible chunk in one multi-draw call (two when `shadowed` splits them): on a software
+  // rasteriser the per-call cost matters as much as the triangles. Nearest first, so that what
+  // stands behind fails the depth test before it is shaded (llvmpipe tests depth ahead of the
+  // fragment shader).
   static thread_local std::vector<GLsizei> counts;
   static thread_local std::vector<GLint> firsts;
   static thread_local std::vector<std::pair<float, const Chunk*>> visible;
