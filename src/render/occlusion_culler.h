@@ -1,8 +1,9 @@
 #pragma once
 // Occlusion culling on the CPU, for a software rasteriser. From a street in the city most of the
 // chunks inside the view frustum stand behind the buildings beside the road: on Greeble City
-// about three chunks in four, with half the frustum's triangles and a third of the fragments that
-// llvmpipe rasterises only for them to fail the depth test (measured with occlusion queries).
+// about three chunks in four, with 42 to 64 % of the frustum's triangles and a third of the
+// fragments that llvmpipe rasterises only for them to fail the depth test (measured with
+// occlusion queries).
 //
 // The buildings' tiers (Track::occluders) are drawn into a coarse depth buffer, then each chunk's
 // box is tested against it. The buffer is conservative, so that culling never removes a pixel:
