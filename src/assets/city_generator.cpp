@@ -1,7 +1,9 @@
 #include "assets/city_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/split_mix.h"
 
@@ -114,7 +116,29 @@ TriangleMesh cityShells(const std::vector<Building>& buildings) {
   return mesh;
 }
 
-std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings) {
+namespace {
+
+// The lowest the drawn terrain comes under the footprint, or less: the terrain is flat between
+// its samples (two triangles a cell), so it is no lower than the lowest sample of the cells the
+// footprint's bounding box touches.
+double lowestGroundUnder(const Heightfield& terrain, const std::array<Vec3, 4>& footprint) {
+  double x0 = footprint[0].x, x1 = x0, y0 = footprint[0].y, y1 = y0;
+  for (const Vec3& p : footprint) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  const auto index = [&](double v) {
+    return std::clamp(static_cast<int>(std::floor((v + terrain.halfExtentM()) / terrain.cell_m)), 0, terrain.samples - 1);
+  };
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int j = index(y0); j <= std::min(index(y1) + 1, terrain.samples - 1); ++j) {
+    for (int i = index(x0); i <= std::min(index(x1) + 1, terrain.samples - 1); ++i) {
+      lowest = std::min(lowest, static_cast<double>(terrain.heights_m[static_cast<std::size_t>(j * terrain.samples + i)]));
+    }
+  }
+  return lowest;
+}
+
+}  // namespace
+
+std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings, const Heightfield* terrain) {
   std::vector<Occluder> out;
   for (const Building& b : buildings) {
     for (const FrameBox& t : b.tiers) {
@@ -125,6 +149,14 @@ std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings) {
       out.push_back({{b.frame.at(u0, v0, 0), b.frame.at(u1, v0, 0), b.frame.at(u1, v1, 0), b.frame.at(u0, v1, 0)},
                      b.tiers.front().z0,
                      t.z1});
+    }
+    if (terrain != nullptr && !terrain->empty()) {
+      const FrameBox& foot = b.tiers.front();
+      const std::array<Vec3, 4> corners{b.frame.at(foot.u - foot.half_u, foot.v - foot.half_v, 0),
+                                        b.frame.at(foot.u + foot.half_u, foot.v - foot.half_v, 0),
+                                        b.frame.at(foot.u + foot.half_u, foot.v + foot.half_v, 0),
+                                        b.frame.at(foot.u - foot.half_u, foot.v + foot.half_v, 0)};
+      if (lowestGroundUnder(*terrain, corners) < foot.z0) out.resize(out.size() - b.tiers.size());
     }
   }
   return out;

@@ -14,6 +14,7 @@
 #include "assets/mesh_builder.h"
 #include "sim/track/centerline.h"
 #include "sim/track/occluder.h"
+#include "sim/world/heightfield.h"
 #include "sim/world/triangle_mesh.h"
 
 namespace redline {
@@ -46,8 +47,10 @@ std::vector<Building> planCity(const Centerline& line, const CitySettings& setti
 /// A box per tier, walls and roof (ten triangles a tier).
 TriangleMesh cityShells(const std::vector<Building>& buildings);
 
-/// The same boxes as cityShells, as solids a renderer may cull behind (Track::occluders).
-std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings);
+/// The same boxes as cityShells, as solids a renderer may cull behind (Track::occluders). On a
+/// terrain, only those of buildings whose foot is nowhere above the ground under them: the shells
+/// have no floor, so one standing over a dip can be seen under and through.
+std::vector<Occluder> cityOccluders(const std::vector<Building>& buildings, const Heightfield* terrain = nullptr);
 
 /// The shells of planCity's buildings; `buildings` receives their count.
 TriangleMesh generateCity(const Centerline& line, const CitySettings& settings, int* buildings = nullptr);

@@ -266,7 +266,7 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   if (spec.city) {
     const std::vector<Building> city = planCity(line, spec.city_settings);
     track.visual.append(cityShells(city));
-    track.occluders = cityOccluders(city);
+    track.occluders = cityOccluders(city, &terrain);
     if (options.visual_detail) {
       track.visual_detail = cityDetail(city);
       CityDetailSettings far;

@@ -90,6 +90,29 @@ TEST(CityPlan, EveryOccluderIsSolidBuildingAndTheTrackCarriesOnePerTier) {
   EXPECT_GT(tiers, 100u);
 }
 
+TEST(CityPlan, OnATerrainABuildingOverADipIsNoOccluder) {
+  // Two blocks with their feet at 0 m on a terrain at 0 m, with a 3 m dip under the second:
+  // its shell has no floor, so from the street it can be seen under, and it must hide nothing.
+  Heightfield terrain;
+  terrain.samples = 41;
+  terrain.cell_m = 10;  // 400 m square round the origin.
+  terrain.heights_m.assign(41 * 41, 0.0f);
+  Building on_ground = lowBlock(Facade::Concrete);  // At (100, 50).
+  on_ground.tiers.push_back({0, 0, 5, 3, 14, 30});  // And a tower: every tier goes or none.
+  Building over_dip = lowBlock(Facade::Brick);
+  over_dip.frame = {-100, -50, 0.0};
+  const auto at = [](double x) { return static_cast<std::size_t>(std::lround((x + 200) / 10)); };
+  terrain.heights_m[at(-50) * 41 + at(-100)] = -3.0f;  // A sample right under it.
+  const std::vector<Occluder> flat = cityOccluders({on_ground, over_dip});
+  EXPECT_EQ(flat.size(), 3u);
+  const std::vector<Occluder> hilly = cityOccluders({on_ground, over_dip}, &terrain);
+  ASSERT_EQ(hilly.size(), 2u);
+  for (const Occluder& o : hilly) EXPECT_GT(o.footprint[0].x, 0.0) << "the block over the dip stayed";
+  // A rise under a building is no gap: the ground is above its foot there.
+  terrain.heights_m[at(-50) * 41 + at(-100)] = 4.0f;
+  EXPECT_EQ(cityOccluders({on_ground, over_dip}, &terrain).size(), 3u);
+}
+
 TEST(CityDetail, AFourStoreyBlockHasAFramedWindowInEveryBayOfEveryFloor) {
   const TriangleMesh mesh = cityDetail({lowBlock(Facade::Concrete)});
   // Bays of 3.2 m: 6 along each 20 m face, 3 along each 12 m face; 18 a floor, 72 in all, ten
