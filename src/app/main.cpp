@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--mirror", render.mirror, "With the rear-view mirror");
   render_cmd->add_option("--warmup-s", render.warmup_s, "Seconds of the AI's lap before the first frame (default 3)")
       ->check(CLI::Range(0.0, 3600.0));
+  render_cmd->add_flag("--smooth-sky", render.smooth_sky, "Run the smoothing pass over the open sky too");
   bool no_occlusion = false;
   render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
 

@@ -19,6 +19,7 @@ struct RenderOptions {
   bool antialias = true;      ///< --no-aa
   bool mirror = false;        ///< --mirror
   bool occlusion = true;      ///< --no-occlusion
+  bool smooth_sky = false;    ///< --smooth-sky: the smoothing pass over the whole screen.
   double warmup_s = 3.0;      ///< --warmup-s: the AI's lap driven (s) before the first frame.
 };
 

@@ -11,6 +11,9 @@ struct RenderSettings {
   /// Multisampling was the first choice, but on Mesa's llvmpipe 2× or 4× MSAA took a frame from
   /// 23 ms to 105 ms at 1280×720; the post pass costs 7 to 8.5 ms there.
   bool antialias = true;
+  /// The smoothing pass only below the skyline (skyline.h), the sky above cleared: the same
+  /// pixels. Off to check that or time it (`redline render --smooth-sky`).
+  bool sky_clear = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
   /// A rear-view mirror at the top of the screen: the scene again from the roof, looking back,
   /// without the facade detail (the report dropped it for frame rate; here it is an option).

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "render/gl_program.h"
@@ -97,17 +98,33 @@ void main() {
 }
 )";
 
+// The same pass over the screen below each band's skyline (skyline.h): quad `b` of the
+// triangles spans device x u_bands[b].x..y and device y −1..u_bands[b].z.
+constexpr const char* kFxaaBandVertex = R"(#version 330 core
+uniform vec3 u_bands[32];
+void main() {
+  vec3 b = u_bands[gl_VertexID / 6];
+  int k = gl_VertexID % 6;
+  float u = (k == 1 || k == 2 || k == 4) ? 1.0 : 0.0;
+  float v = (k == 2 || k == 4 || k == 5) ? 1.0 : 0.0;
+  gl_Position = vec4(mix(b.x, b.y, u), mix(-1.0, b.z, v), 0.0, 1.0);
+}
+)";
+
 constexpr const char* kFxaaFragment = R"(#version 330 core
 uniform sampler2D u_colour;
 out vec4 o_colour;
 const vec3 kLuma = vec3(0.299, 0.587, 0.114);
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
+  // The neighbours clamped to the edge: texelFetch off the texture reads black, which would
+  // darken the frame's border as an edge.
+  ivec2 last = textureSize(u_colour, 0) - 1;
   vec3 m = texelFetch(u_colour, p, 0).rgb;
-  vec3 n = texelFetch(u_colour, p + ivec2(0, 1), 0).rgb;
-  vec3 s = texelFetch(u_colour, p + ivec2(0, -1), 0).rgb;
-  vec3 e = texelFetch(u_colour, p + ivec2(1, 0), 0).rgb;
-  vec3 w = texelFetch(u_colour, p + ivec2(-1, 0), 0).rgb;
+  vec3 n = texelFetch(u_colour, ivec2(p.x, min(p.y + 1, last.y)), 0).rgb;
+  vec3 s = texelFetch(u_colour, ivec2(p.x, max(p.y - 1, 0)), 0).rgb;
+  vec3 e = texelFetch(u_colour, ivec2(min(p.x + 1, last.x), p.y), 0).rgb;
+  vec3 w = texelFetch(u_colour, ivec2(max(p.x - 1, 0), p.y), 0).rgb;
   float lm = dot(m, kLuma), ln = dot(n, kLuma), ls = dot(s, kLuma), le = dot(e, kLuma), lw = dot(w, kLuma);
   float lo = min(lm, min(min(ln, ls), min(le, lw)));
   float hi = max(lm, max(max(ln, ls), max(le, lw)));
@@ -152,6 +169,16 @@ float distanceToBox(Vec3f p, const Aabb& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// The world box round `local` placed by `pose`.
+Aabb worldBox(const Aabb& local, const Mat4& pose) {
+  Aabb out;
+  for (int k = 0; k < 8; ++k) {
+    out.add(transformPoint(pose, {(k & 1) ? local.high.x : local.low.x, (k & 2) ? local.high.y : local.low.y,
+                                  (k & 4) ? local.high.z : local.low.z}));
+  }
+  return out;
+}
+
 // The whole box first (one test for a chunk far behind a block), then its parts one by one.
 bool hiddenChunk(const OcclusionCuller& occlusion, const Chunk& c) {
   if (occlusion.hidden(c.box)) return true;
@@ -178,6 +205,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
   fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
+  fxaa_bands_program_ = linkProgram(kFxaaBandVertex, kFxaaFragment);
   glGenVertexArrays(1, &empty_vao_);
   setCar(car, body);
   for (const Occluder& o : track.occluders) {
@@ -205,6 +233,7 @@ Renderer::~Renderer() {
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
   glDeleteProgram(fxaa_program_);
+  glDeleteProgram(fxaa_bands_program_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteFramebuffers(1, &scene_fbo_);
   glDeleteTextures(1, &scene_colour_);
@@ -223,6 +252,14 @@ void Renderer::setCar(const CarSettings& car, const TriangleMesh* body) {
   release(dash_);
   release(wheel_);
   release(glass_);
+  // What the car can cover on the screen, in its own frame: its meshes' bounds, grown to take in
+  // the wheels (placed and spun from the snapshot, not in the meshes).
+  car_box_ = Aabb{};
+  for (const TriangleMesh* m : {&car_meshes_.body, &car_meshes_.dash, &car_meshes_.glass}) {
+    for (const Vec3& v : m->vertices) car_box_.add(toF(v));
+  }
+  car_box_.low = car_box_.low - Vec3f{0.6f, 0.6f, 0.6f};
+  car_box_.high = car_box_.high + Vec3f{0.6f, 0.6f, 0.6f};
   body_ = upload(car_meshes_.body);
   dash_ = upload(car_meshes_.dash);
   wheel_ = upload(car_meshes_.wheel);
@@ -339,7 +376,7 @@ void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projec
 }
 
 FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                               GLint model_location, const Frustum* shadowed) {
+                               GLint model_location, const Frustum* shadowed, Skyline* skyline) {
   const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call (two when `shadowed` splits them): on a software
   // rasteriser the per-call cost matters as much as the triangles. Nearest first, so that what
@@ -392,6 +429,9 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
       first = c.mid_first, count = c.mid_count;
     }
     if (count == 0) continue;
+    if (skyline != nullptr) {
+      for (const Aabb& part : c.parts) skyline->addBox(part);
+    }
     counts.push_back(static_cast<GLsizei>(count));
     firsts.push_back(static_cast<GLint>(first));
     stats.triangles_drawn += count / 3;
@@ -490,6 +530,7 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, bool o
   const int x = (width - w) / 2, y = height - h - height / 40;
   glEnable(GL_SCISSOR_TEST);
   constexpr int kFramePx = 3;  // A dark surround, as the mirror's housing.
+  skyline_.addRect(x - kFramePx, y - kFramePx, x + w + kFramePx, y + h + kFramePx);
   glScissor(x - kFramePx, y - kFramePx, w + 2 * kFramePx, h + 2 * kFramePx);
   glClearColor(0.08f, 0.08f, 0.09f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
@@ -595,8 +636,18 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // along the sun, reaches past everything).
   const Frustum shadowed(sun_vp);
   const bool split = s.shadows && !s.naive;
+  // The smoothing pass below the skyline only: everything drawn goes into it.
+  const bool sky_clear = s.antialias && s.sky_clear;
+  skyline_.begin(view_projection, width, height);
+  if (sky_clear) {
+    skyline_.addBox(worldBox(car_box_, rigid(car.orientation, toF(car.position))));
+    for (const GhostPose& g : ghosts) skyline_.addBox(worldBox(car_box_, rigid(g.orientation, toF(g.position))));
+  } else {
+    skyline_.addRect(0, 0, width, height);
+  }
   const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, occlusion ? &culler_ : nullptr, cam.eye,
-                                  s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model, split ? &shadowed : nullptr);
+                                  s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model, split ? &shadowed : nullptr,
+                                  sky_clear ? &skyline_ : nullptr);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_drawn = sc.chunks_drawn;
@@ -616,11 +667,29 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   if (s.antialias) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
-    glUseProgram(fxaa_program_);
     glBindTexture(GL_TEXTURE_2D, scene_colour_);
-    glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
     glBindVertexArray(empty_vao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (sky_clear) {
+      // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
+      // taps are sky the pass writes the sky colour back: the same pixels either way.
+      glClearColor(kSky.x, kSky.y, kSky.z, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      std::array<float, 3 * 32> bands{};
+      const int n = std::min(skyline_.bands(), 32);
+      for (int b = 0; b < n; ++b) {
+        bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
+        bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
+        bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
+      }
+      glUseProgram(fxaa_bands_program_);
+      glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
+      glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
+      glDrawArrays(GL_TRIANGLES, 0, 6 * n);
+    } else {
+      glUseProgram(fxaa_program_);
+      glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     ++stats.draw_calls;
     glEnable(GL_DEPTH_TEST);
   }

@@ -7,8 +7,8 @@
 //      level far, back faces culled), into a colour texture;
 //   3. glass: the car's glass triangles sorted back to front, blended, depth writes off; then
 //      the ghost cars, if any (ghost_car.h);
-//   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, where
-//      the HUD draws next.
+//   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, below
+//      the skyline (skyline.h; the sky above is cleared), where the HUD draws next.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
@@ -21,6 +21,7 @@
 #include "render/chunked_mesh.h"
 #include "render/ghost_car.h"
 #include "render/occlusion_culler.h"
+#include "render/skyline.h"
 #include "render/render_settings.h"
 #include "sim/track/track.h"
 
@@ -58,9 +59,9 @@ class Renderer {
   /// ByDistance without the facade detail (the mirror).
   enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
   /// `occlusion`, if any, has drawn the view's occluders (prepareOcclusion).
-  /// With `shadowed`, the chunks outside it are drawn with unshadowed_program_ (its uniforms set).
+  /// With `skyline`, every drawn chunk's part boxes go into it. With `shadowed`, the chunks outside it are drawn with unshadowed_program_ (its uniforms set).
   FrameStats drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                       GLint model_location, const Frustum* shadowed = nullptr);
+                       GLint model_location, const Frustum* shadowed = nullptr, Skyline* skyline = nullptr);
   /// Draws into `culler` the track's solids that can hide chunks from `eye`: in the frustum, within
   /// the distance where chunks are still drawn at their base level (the coarse level is not held
   /// to the solids' shapes), not round the eye, and seen from above their open bottoms.
@@ -84,7 +85,9 @@ class Renderer {
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
   int shadow_px_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
-  GLuint fxaa_program_ = 0, empty_vao_ = 0;
+  GLuint fxaa_program_ = 0, fxaa_bands_program_ = 0, empty_vao_ = 0;
+  Aabb car_box_;  ///< The car's meshes' bounds in its own frame, grown for the wheels.
+  Skyline skyline_;
   int target_w_ = 0, target_h_ = 0;
   bool one_sided_ = false;  ///< Track::visual_one_sided: the scene may cull back faces.
   struct Solid {

@@ -150,6 +150,24 @@ TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
   }
 }
 
+TEST(RenderOffscreen, TheSmoothingPassLeftOffTheOpenSkyChangesNoPixel) {
+  // The sky above the skyline is cleared instead of smoothed (render/skyline.h): the frame must be
+  // the one smoothed all over, border rows included.
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper"}) {
+    std::string why;
+    const std::string flags = std::string("--no-hud ") + view;
+    const std::optional<Image> skipped = render(tempPng("sky_cleared"), flags, why);
+    if (!skipped && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(skipped) << why;
+    const std::optional<Image> all = render(tempPng("sky_smoothed"), flags + " --smooth-sky", why);
+    ASSERT_TRUE(all) << why;
+    ASSERT_EQ(skipped->rgb.size(), all->rgb.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < skipped->rgb.size(); ++i) differ += skipped->rgb[i] != all->rgb[i] ? 1 : 0;
+    EXPECT_EQ(differ, 0u) << view;
+  }
+}
+
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "redline_render_test_model";
