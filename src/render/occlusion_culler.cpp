@@ -4,13 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "render/clipped_projection.h"
+
 namespace redline {
 
 namespace {
 
-// The near plane boxes are clipped at and tested boxes must be beyond (m of clip-space w). Far
-// nearer than any camera's near plane, so it only keeps the divide finite.
-constexpr double kNearW = 0.01;
 // Coarse pixels a box's outline must overlap a pixel's edge by before it counts as covering it,
 // against rounding in the projection.
 constexpr double kEdgePx = 1e-3;
@@ -59,9 +58,7 @@ std::array<double, 16> inverseTranspose(const Mat4& m) {
   return t;
 }
 
-struct Point {
-  double x, y;
-};
+using Point = ScreenPoint;
 
 double crossZ(Point o, Point a, Point b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
@@ -120,24 +117,8 @@ void OcclusionCuller::begin(const Mat4& view_projection) {
 }
 
 void OcclusionCuller::addBox(std::span<const Vec3f, 8> corners) {
-  // The outline: the box clipped at the near plane is the hull of its corners in front and of
-  // the points where the segments between corners cross the plane (clip space is affine in the
-  // world, so the crossings interpolate). Segments across the inside add points inside the hull.
-  std::array<Clip, 8> c;
-  for (std::size_t i = 0; i < 8; ++i) c[i] = clip(view_projection_, corners[i]);
-  std::vector<Point> outline;
-  const auto add = [&](double x, double y, double w) {
-    outline.push_back({(x / w * 0.5 + 0.5) * width_, (y / w * 0.5 + 0.5) * height_});
-  };
-  for (std::size_t i = 0; i < 8; ++i) {
-    if (c[i].w >= kNearW) add(c[i].x, c[i].y, c[i].w);
-    for (std::size_t j = i + 1; j < 8; ++j) {
-      if ((c[i].w - kNearW) * (c[j].w - kNearW) >= 0) continue;
-      const double t = (kNearW - c[i].w) / (c[j].w - c[i].w);
-      add(c[i].x + t * (c[j].x - c[i].x), c[i].y + t * (c[j].y - c[i].y), kNearW);
-    }
-  }
-  const std::vector<Point> hull = convexHull(outline);
+  // The outline: the hull of the box clipped at the near plane.
+  const std::vector<Point> hull = convexHull(clippedProjection(view_projection_, corners, width_, height_));
   if (hull.size() < 3) return;
 
   // The front faces' planes in device space. A world plane n·p = k, as (n, −k), is (M⁻¹)ᵀ(n, −k)
@@ -204,7 +185,7 @@ bool OcclusionCuller::hidden(const Aabb& box) const {
     const Vec3f p{(k & 1) ? box.high.x : box.low.x, (k & 2) ? box.high.y : box.low.y,
                   (k & 4) ? box.high.z : box.low.z};
     const Clip c = clip(view_projection_, p);
-    if (c.w < kNearW) return false;  // Round the eye: seen, whatever stands in front.
+    if (c.w < kClipNearW) return false;  // Round the eye: seen, whatever stands in front.
     const double x = (c.x / c.w * 0.5 + 0.5) * width_, y = (c.y / c.w * 0.5 + 0.5) * height_;
     x_low = std::min(x_low, x), x_high = std::max(x_high, x);
     y_low = std::min(y_low, y), y_high = std::max(y_high, y);
