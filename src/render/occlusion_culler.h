@@ -47,10 +47,6 @@ class OcclusionCuller {
   /// Boxes that covered at least one coarse pixel since begin().
   [[nodiscard]] int boxesDrawn() const { return boxes_drawn_; }
 
-  /// Per coarse pixel, the depth behind which everything is hidden (infinity where nothing is).
-  [[nodiscard]] float depthAt(int x, int y) const { return depth_[static_cast<std::size_t>(y * width_ + x)]; }
-  [[nodiscard]] int width() const { return width_; }
-  [[nodiscard]] int height() const { return height_; }
 
  private:
   int width_, height_;

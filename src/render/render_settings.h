@@ -31,7 +31,6 @@ struct FrameStats {
   std::size_t triangles_drawn = 0;  ///< Scene pass and shadow pass together.
   int draw_calls = 0;
   int ghosts_drawn = 0;              ///< Ghost cars drawn (ghost_car.h).
-  int chunks_drawn = 0;              ///< Opaque pass: chunks drawn from the camera.
   int chunks_hidden = 0;             ///< Opaque pass: chunks in the frustum left out as hidden.
 };
 

@@ -407,7 +407,6 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
   std::size_t first_unshadowed = SIZE_MAX;
   FrameStats stats;
   stats.chunks_hidden = hidden;
-  stats.chunks_drawn = static_cast<int>(visible.size());
   const ChunkSettings defaults;
   for (auto v = visible.begin(); v != visible.end(); ++v) {
     if (v == far_part) first_unshadowed = counts.size();
@@ -650,7 +649,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
                                   sky_clear ? &skyline_ : nullptr);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
-  stats.chunks_drawn = sc.chunks_drawn;
   stats.chunks_hidden = sc.chunks_hidden;
   if (mode != CameraMode::Bumper) {
     glEnable(GL_BLEND);
