@@ -10,19 +10,19 @@ struct Clip {
 
 }  // namespace
 
-std::vector<ScreenPoint> clippedProjection(const Mat4& m, std::span<const Vec3f> corners, int width, int height) {
-  std::vector<Clip> c;
-  c.reserve(corners.size());
-  for (const Vec3f& p : corners) {
+ClippedOutline clippedProjection(const Mat4& m, std::span<const Vec3f, 8> corners, int width, int height) {
+  std::array<Clip, 8> c;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Vec3f& p = corners[k];
     const auto row = [&](int r) {
       return static_cast<double>(m.at(r, 0)) * p.x + static_cast<double>(m.at(r, 1)) * p.y +
              static_cast<double>(m.at(r, 2)) * p.z + static_cast<double>(m.at(r, 3));
     };
-    c.push_back({row(0), row(1), row(3)});
+    c[k] = {row(0), row(1), row(3)};
   }
-  std::vector<ScreenPoint> out;
+  ClippedOutline out;
   const auto add = [&](double x, double y, double w) {
-    out.push_back({(x / w * 0.5 + 0.5) * width, (y / w * 0.5 + 0.5) * height});
+    out.points[out.size++] = {(x / w * 0.5 + 0.5) * width, (y / w * 0.5 + 0.5) * height};
   };
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (c[i].w >= kClipNearW) add(c[i].x, c[i].y, c[i].w);

@@ -3,8 +3,9 @@
 // just in front of the eye (clip-space w ≥ 0.01 m). Shared by the occlusion culler and the
 // skyline, which both need where a box covers the screen, including boxes reaching behind the eye.
 
+#include <array>
+#include <cstddef>
 #include <span>
-#include <vector>
 
 #include "render/mat4.h"
 
@@ -21,8 +22,14 @@ struct ScreenPoint {
 /// Points whose convex hull is the solid's projection: the corners in front of the near plane,
 /// and where the segments between corners cross it (clip space is affine in the world, so the
 /// crossings interpolate; segments across the inside add points inside the hull). Empty when
-/// the solid is wholly behind the plane.
-std::vector<ScreenPoint> clippedProjection(const Mat4& view_projection, std::span<const Vec3f> corners, int width,
-                                           int height);
+/// the solid is wholly behind the plane. Fixed capacity (8 corners, 28 segments), since it runs
+/// for every part box of every drawn chunk each frame.
+struct ClippedOutline {
+  std::array<ScreenPoint, 8 + 28> points;
+  std::size_t size = 0;
+  [[nodiscard]] const ScreenPoint* begin() const { return points.data(); }
+  [[nodiscard]] const ScreenPoint* end() const { return points.data() + size; }
+};
+ClippedOutline clippedProjection(const Mat4& view_projection, std::span<const Vec3f, 8> corners, int width, int height);
 
 }  // namespace redline

@@ -118,7 +118,8 @@ void OcclusionCuller::begin(const Mat4& view_projection) {
 
 void OcclusionCuller::addBox(std::span<const Vec3f, 8> corners) {
   // The outline: the hull of the box clipped at the near plane.
-  const std::vector<Point> hull = convexHull(clippedProjection(view_projection_, corners, width_, height_));
+  const ClippedOutline outline = clippedProjection(view_projection_, corners, width_, height_);
+  const std::vector<Point> hull = convexHull({outline.begin(), outline.end()});
   if (hull.size() < 3) return;
 
   // The front faces' planes in device space. A world plane n·p = k, as (n, −k), is (M⁻¹)ᵀ(n, −k)
