@@ -7,6 +7,7 @@
 #include <stb_image.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -83,6 +84,14 @@ double meanDiff(const Image& a, const Image& b, int x0, int y0, int x1, int y1) 
   return sum / (3.0 * (x1 - x0) * (y1 - y0));
 }
 
+/// Colour bytes that differ between two frames; every byte when their sizes differ.
+std::size_t bytesDiffering(const Image& a, const Image& b) {
+  if (a.rgb.size() != b.rgb.size()) return std::max(a.rgb.size(), b.rgb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) differ += a.rgb[i] != b.rgb[i] ? 1 : 0;
+  return differ;
+}
+
 TEST(RenderOffscreen, FrameIsNotBlankAndHudIsDrawn) {
   std::string why;
   const std::optional<Image> with = render(tempPng("hud"), "", why);
@@ -143,10 +152,7 @@ TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
     EXPECT_GT(jsonNumber(json, "chunks_hidden_median"), 10.0) << json;
     EXPECT_EQ(jsonNumber(json_all, "chunks_hidden_median"), 0.0) << json_all;
     EXPECT_LT(jsonNumber(json, "triangles_drawn_median"), jsonNumber(json_all, "triangles_drawn_median"));
-    ASSERT_EQ(culled->rgb.size(), all->rgb.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < culled->rgb.size(); ++i) differ += culled->rgb[i] != all->rgb[i] ? 1 : 0;
-    EXPECT_EQ(differ, 0u) << view;
+    EXPECT_EQ(bytesDiffering(*culled, *all), 0u) << view;
   }
 }
 
@@ -161,10 +167,7 @@ TEST(RenderOffscreen, TheSmoothingPassLeftOffTheOpenSkyChangesNoPixel) {
     ASSERT_TRUE(skipped) << why;
     const std::optional<Image> all = render(tempPng("sky_smoothed"), flags + " --smooth-sky", why);
     ASSERT_TRUE(all) << why;
-    ASSERT_EQ(skipped->rgb.size(), all->rgb.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < skipped->rgb.size(); ++i) differ += skipped->rgb[i] != all->rgb[i] ? 1 : 0;
-    EXPECT_EQ(differ, 0u) << view;
+    EXPECT_EQ(bytesDiffering(*skipped, *all), 0u) << view;
   }
 }
 
