@@ -44,7 +44,7 @@ redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.c
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
-  assets/car_model_test.cpp)
+  assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)

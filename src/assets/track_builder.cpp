@@ -8,6 +8,7 @@
 #include "assets/centerline_csv.h"
 #include "assets/city_detail.h"
 #include "assets/city_generator.h"
+#include "assets/ground_plane.h"
 #include "assets/heightmap.h"
 #include "assets/mesh_import.h"
 #include "sim/track/spline.h"
@@ -115,29 +116,15 @@ TriangleMesh visualSurfaces(const Centerline& line, double half_width, bool grou
   addStrip(mesh, line, -half_width, -inner, 0, 0, false, kerb);
   if (!ground) return mesh;
   // Ground: a plane under everything, a few centimetres down so it never shows through the road,
-  // in squares of kGroundCellM so that a renderer can cull it and draw it after what stands on it
-  // (one quad would cover every pixel below the horizon before the road and the city do).
-  const Extent extent = line.extent();
-  const double m = kGroundMarginM, z = extent.low.z - 0.05;
-  // On whole multiples of the cell, as the renderer's grid is, so that no square spans two chunks.
-  const double x0 = std::floor((extent.low.x - m) / kGroundCellM) * kGroundCellM;
-  const double y0 = std::floor((extent.low.y - m) / kGroundCellM) * kGroundCellM;
-  const int nx = static_cast<int>(std::ceil((extent.high.x + m - x0) / kGroundCellM));
-  const int ny = static_cast<int>(std::ceil((extent.high.y + m - y0) / kGroundCellM));
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  for (int j = 0; j <= ny; ++j) {
-    for (int i = 0; i <= nx; ++i) {
-      mesh.vertices.push_back({x0 + i * kGroundCellM, y0 + j * kGroundCellM, z});
-      mesh.colours.push_back(kGrass);
-    }
-  }
-  const auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nx + 1) + i); };
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  }
+  // in squares of the renderer's chunk size so that it can be culled and drawn after what stands
+  // on it (one quad would cover every pixel below the horizon before the road and the city do),
+  // and cut away under the asphalt, where nothing would ever see it (ground_plane.h).
+  GroundPlaneSettings plane;
+  plane.cell_m = kGroundCellM;
+  plane.margin_m = kGroundMarginM;
+  plane.z_m = line.extent().low.z - 0.05;
+  plane.hole_half_width_m = half_width - kKerbWidthM;
+  mesh.append(groundPlane(line, plane, kGrass));
   return mesh;
 }
 
