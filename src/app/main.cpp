@@ -100,6 +100,8 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--smooth-sky", render.smooth_sky, "Run the smoothing pass over the open sky too");
   bool no_occlusion = false;
   render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
+  render_cmd->add_option("--submit-parts", render.submit_parts, "Runs the scene is flushed to the rasteriser in (default 8)")
+      ->check(CLI::Range(1, 64));
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");

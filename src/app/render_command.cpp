@@ -72,6 +72,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.antialias = r.antialias;
   settings.mirror = r.mirror;
   settings.occlusion = r.occlusion;
+  settings.submit_parts = r.submit_parts;
   settings.sky_clear = !r.smooth_sky;
   std::vector<double> frame_ms;
   std::vector<double> triangles, hidden;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/common_options.h"
+#include "render/render_settings.h"
 
 namespace redline {
 
@@ -21,6 +22,7 @@ struct RenderOptions {
   bool occlusion = true;      ///< --no-occlusion
   bool smooth_sky = false;    ///< --smooth-sky: the smoothing pass over the whole screen.
   double warmup_s = 3.0;      ///< --warmup-s: the AI's lap driven (s) before the first frame.
+  int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

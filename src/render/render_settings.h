@@ -23,6 +23,12 @@ struct RenderSettings {
   bool occlusion = true;
   /// Everything at full detail with no culling (the comparison of `redline render --naive`).
   bool naive = false;
+  /// The scene pass is handed to the rasteriser in this many runs, each flushed once set up, so
+  /// that a software rasteriser's threads shade the first while this thread sets up the next
+  /// (`redline render --submit-parts`; 1 flushes once, at the end; `--naive` always does). On
+  /// llvmpipe at 1280×720 on two cores, 8 runs against 1 took the slow frames' time (p95) from
+  /// 23.5 to 21.4 ms and the median from 18.1 to 17.7 (medians of five alternating runs).
+  int submit_parts = 8;
   int shadow_map_px = 1024;     ///< Shadow map side (texels).
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
 };

@@ -376,7 +376,7 @@ void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projec
 }
 
 FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                               GLint model_location, const Frustum* shadowed, Skyline* skyline) {
+                               GLint model_location, const Frustum* shadowed, Skyline* skyline, int parts) {
   const bool lod = level != SceneLevel::Full;
   // Every visible chunk in one multi-draw call (two when `shadowed` splits them): on a software
   // rasteriser the per-call cost matters as much as the triangles. Nearest first, so that what
@@ -444,19 +444,33 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
   // nor for an imported mesh, whose winding nobody promised.
   const bool cull_back_faces = lod && one_sided_;
   if (cull_back_faces) glEnable(GL_CULL_FACE);
+  // The chunks in `parts` runs of about equal triangles, each handed to the rasteriser (glFlush)
+  // as soon as it is set up: llvmpipe shades nothing of a batch until it is flushed, so with one
+  // flush at the end its threads would wait for the whole scene's vertices and binning, and this
+  // thread then for them. A run also ends where the unshadowed chunks begin.
   const std::size_t split = std::min(first_unshadowed, counts.size());
-  if (split > 0) {
-    glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), static_cast<GLsizei>(split));
+  std::size_t total = 0;
+  for (const GLsizei n : counts) total += static_cast<std::size_t>(n);
+  const auto runs = static_cast<std::size_t>(std::max(parts, 1));
+  std::size_t from = 0, done = 0, run = 1;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    done += static_cast<std::size_t>(counts[i]);
+    const bool last = i + 1 == counts.size();
+    const bool run_ends = !last && done * runs >= total * run;
+    if (!last && !run_ends && i + 1 != split) continue;
+    if (from == split) {
+      glUseProgram(unshadowed_program_);
+      glUniformMatrix4fv(glGetUniformLocation(unshadowed_program_, "u_model"), 1, GL_FALSE, identity.m.data());
+    }
+    glMultiDrawArrays(GL_TRIANGLES, firsts.data() + from, counts.data() + from, static_cast<GLsizei>(i + 1 - from));
     ++stats.draw_calls;
+    if (run_ends) {
+      glFlush();
+      ++run;
+    }
+    from = i + 1;
   }
-  if (split < counts.size()) {
-    glUseProgram(unshadowed_program_);
-    glUniformMatrix4fv(glGetUniformLocation(unshadowed_program_, "u_model"), 1, GL_FALSE, identity.m.data());
-    glMultiDrawArrays(GL_TRIANGLES, firsts.data() + split, counts.data() + split,
-                      static_cast<GLsizei>(counts.size() - split));
-    ++stats.draw_calls;
-    glUseProgram(program_);
-  }
+  if (split < counts.size()) glUseProgram(program_);
   if (cull_back_faces) glDisable(GL_CULL_FACE);
   return stats;
 }
@@ -628,7 +642,13 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   }
 
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
+  // Handed on at once (as the scene's runs are, below), to be shaded while the culling runs.
   drawCar(car, mode, model, stats);
+  // Not for --naive: with its 1.6 million triangles this thread's setup is the bottleneck, and
+  // the rasteriser's threads working beside it only take its cores (10.9 fps in one run, 8.3
+  // in eight).
+  const int parts = s.naive ? 1 : s.submit_parts;
+  if (parts > 1) glFlush();
   const bool occlusion = s.occlusion && !s.naive && !solids_.empty();
   if (occlusion) prepareOcclusion(culler_, view_projection, frustum, cam.eye);
   // Chunks the shadow map cannot reach: those outside the sun's box (its sides; its depth, ±300 m
@@ -646,7 +666,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   }
   const FrameStats sc = drawScene(s.naive ? nullptr : &frustum, occlusion ? &culler_ : nullptr, cam.eye,
                                   s.naive ? SceneLevel::Full : SceneLevel::ByDistance, model, split ? &shadowed : nullptr,
-                                  sky_clear ? &skyline_ : nullptr);
+                                  sky_clear ? &skyline_ : nullptr, parts);
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;

@@ -60,8 +60,10 @@ class Renderer {
   enum class SceneLevel { Full, ByDistance, ShadowCasters, Base };
   /// `occlusion`, if any, has drawn the view's occluders (prepareOcclusion).
   /// With `skyline`, every drawn chunk's part boxes go into it. With `shadowed`, the chunks outside it are drawn with unshadowed_program_ (its uniforms set).
+  /// `parts`: how many runs the chunks are flushed to the rasteriser in (RenderSettings::submit_parts).
   FrameStats drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
-                       GLint model_location, const Frustum* shadowed = nullptr, Skyline* skyline = nullptr);
+                       GLint model_location, const Frustum* shadowed = nullptr, Skyline* skyline = nullptr,
+                       int parts = 1);
   /// Draws into `culler` the track's solids that can hide chunks from `eye`: in the frustum, within
   /// the distance where chunks are still drawn at their base level (the coarse level is not held
   /// to the solids' shapes), not round the eye, and seen from above their open bottoms.

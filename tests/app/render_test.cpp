@@ -171,6 +171,27 @@ TEST(RenderOffscreen, TheSmoothingPassLeftOffTheOpenSkyChangesNoPixel) {
   }
 }
 
+TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel) {
+  // The scene pass flushed to the rasteriser in runs (RenderSettings::submit_parts): the same
+  // chunks, in the same order, so the same frame as one flush at the end; 64 runs put a run's
+  // end between nearly every two chunks, and at the unshadowed chunks' start.
+  struct View {
+    const char* flags;
+    const char* runs;
+  };
+  for (const View view : {View{"--warmup-s 3", ""}, View{"--warmup-s 80", " --submit-parts 64"}}) {
+    std::string why, json, json_once;
+    const std::string flags = std::string("--no-hud ") + view.flags;
+    const std::optional<Image> runs = render(tempPng("runs"), flags + view.runs, why, &json);
+    if (!runs && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(runs) << why;
+    const std::optional<Image> once = render(tempPng("one_run"), flags + " --submit-parts 1", why, &json_once);
+    ASSERT_TRUE(once) << why;
+    EXPECT_EQ(jsonNumber(json, "triangles_drawn_median"), jsonNumber(json_once, "triangles_drawn_median"));
+    EXPECT_EQ(bytesDiffering(*runs, *once), 0u) << view.flags << view.runs;
+  }
+}
+
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "redline_render_test_model";
