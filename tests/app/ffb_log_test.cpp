@@ -16,15 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.h"
+
 namespace redline {
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("redline_ffb_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("ffb");
 }
 
 int redline(const std::string& args) {

@@ -14,6 +14,7 @@
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 #include "test_car.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -25,11 +26,7 @@ const Track& shortLoop() {
 }
 
 std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("redline_game_records_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test::scratchDir("game_records/" + name, true);
 }
 
 GameRecordsSetup setupIn(const std::filesystem::path& dir, const std::string& driver) {

@@ -21,6 +21,7 @@
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 #include "test_car.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -28,8 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratchDb(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("redline_lap_recorder_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test::scratchDir("lap_recorder");
   const fs::path db = dir / name;
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
   return db;

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.h"
+
 namespace redline {
 namespace {
 
@@ -70,7 +72,7 @@ std::optional<Image> render(const std::string& png, const std::string& flags, st
 }
 
 std::string tempPng(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string("redline_render_test_") + name + ".png")).string();
+  return (test::scratchDir("render") / (std::string(name) + ".png")).string();
 }
 
 /// Mean absolute difference of two images over a rectangle (0..255).
@@ -194,8 +196,7 @@ TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel)
 
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "redline_render_test_model";
-  fs::create_directories(dir);
+  const fs::path dir = test::scratchDir("render_model");
   std::ifstream in(std::string(REDLINE_DATA_DIR) + "/cars/audi_r8.toml");
   std::ofstream(dir / "car.toml") << in.rdbuf() << "\n[visual]\nmodel = \"body.obj\"\n";
   std::ofstream(dir / "body.obj") << "not a mesh\n";

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.h"
+
 namespace redline::test {
 
 struct CommandRun {
@@ -27,13 +29,8 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// A directory of this test process's own, under the system's temporary directory.
-inline std::filesystem::path scratch(const std::string& suite) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("redline_" + suite + "_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A directory of this test process's own (scratch_dir.h), gone when the process exits.
+inline std::filesystem::path scratch(const std::string& suite) { return scratchDir(suite); }
 
 /// `redline ARGS` with stdin closed and $XDG_DATA_HOME in `dir`; `env` ("NAME=value ...") is
 /// set for the command too.

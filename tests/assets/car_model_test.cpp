@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "assets/car_loader.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -16,8 +17,7 @@ namespace fs = std::filesystem;
 
 // A folder with the shipped car's file plus `visual` appended, and a one-triangle OBJ beside it.
 fs::path carWithModel(const std::string& name, const std::string& visual) {
-  const fs::path dir = fs::temp_directory_path() / ("redline_car_model_" + std::to_string(::getpid()) + "_" + name);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratchDir("car_model/" + name);
   std::ifstream in(std::string(REDLINE_DATA_DIR) + "/cars/audi_r8.toml");
   std::ostringstream text;
   text << in.rdbuf() << "\n[visual]\n" << visual << "\n";

@@ -12,6 +12,7 @@
 #include "assets/track_spec.h"
 #include "sim/race/race.h"
 #include "test_car.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -19,9 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("redline_mesh_test_" + std::to_string(::getpid())) / name;
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("mesh/" + name);
 }
 
 Track generated() {

@@ -9,6 +9,7 @@
 #include "assets/heightmap.h"
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -21,8 +22,7 @@ Track shipped(const std::string& name) {
 }
 
 fs::path writeRaw(const std::string& name, std::size_t bytes) {
-  const fs::path dir = fs::temp_directory_path() / ("redline_terrain_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test::scratchDir("terrain");
   std::ofstream(dir / name, std::ios::binary) << std::string(bytes, '\x80');
   return dir / name;
 }

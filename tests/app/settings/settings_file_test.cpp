@@ -1,4 +1,5 @@
 #include "app/settings/settings_file.h"
+#include "scratch_dir.h"
 
 #include <unistd.h>
 
@@ -15,10 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("redline_settings_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::scratchDir("settings/" + name, true);
 }
 
 std::string slurp(const fs::path& p) {

@@ -2,6 +2,7 @@
 // expected, never a crash.
 
 #include "assets/records/ghost_file.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -44,11 +45,7 @@ Ghost sampleGhost() {
   return g;
 }
 
-std::filesystem::path scratchDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("redline_ghost_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratchDir() { return test::scratchDir("ghost"); }
 
 TEST(GhostFile, RoundTripsThroughTheFile) {
   const Ghost g = sampleGhost();

@@ -1,4 +1,5 @@
 #include "assets/records/lap_store.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -15,11 +16,8 @@ namespace fs = std::filesystem;
 class LapStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("redline_lap_store_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test::scratchDir(std::string("lap_store/") + ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+                            true);
   }
   void TearDown() override { fs::remove_all(dir_); }
 

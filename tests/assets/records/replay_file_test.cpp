@@ -1,4 +1,5 @@
 #include "assets/records/replay_file.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -155,9 +156,7 @@ TEST(ReplayFile, ACountLargerThanTheFileIsRefusedBeforeAllocating) {
 }
 
 TEST(ReplayFile, WritesAtomicallyAndReadsBack) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("redline_replay_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::scratchDir("replay");
   const std::filesystem::path file = dir / "run.rlr";
   std::ofstream(file) << "what was here before";
   ASSERT_TRUE(writeReplayFile(file, sampleReplay()).ok());
