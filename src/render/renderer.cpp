@@ -378,8 +378,9 @@ void Renderer::prepareOcclusion(OcclusionCuller& culler, const Mat4& view_projec
 FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlusion, Vec3f eye, SceneLevel level,
                                GLint model_location, const Frustum* shadowed, Skyline* skyline, int parts) {
   const bool lod = level != SceneLevel::Full;
-  // Every visible chunk in one multi-draw call (two when `shadowed` splits them): on a software
-  // rasteriser the per-call cost matters as much as the triangles. Nearest first, so that what
+  // The visible chunks in a few multi-draw calls (one a run, below, and one more where `shadowed`
+  // splits them), not one call a chunk: on a software rasteriser the per-call cost matters as
+  // much as the triangles. Nearest first, so that what
   // stands behind fails the depth test before it is shaded (llvmpipe tests depth ahead of the
   // fragment shader).
   static thread_local std::vector<GLsizei> counts;
