@@ -15,15 +15,12 @@
 #include "assets/track_spec.h"
 #include "test_car.h"
 #include "scratch_dir.h"
+#include "test_track.h"
 
 namespace redline {
 namespace {
 
-const Track& shortLoop() {
-  static const Track track =
-      buildTrack(loadTrackSpec(std::string(REDLINE_TEST_DATA_DIR) + "/tracks/short_loop.toml").value()).value();
-  return track;
-}
+using test::shortLoop;
 
 std::filesystem::path freshDir(const std::string& name) {
   return test::scratchDir("game_records/" + name, true);

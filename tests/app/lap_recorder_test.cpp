@@ -22,6 +22,7 @@
 #include "assets/track_spec.h"
 #include "test_car.h"
 #include "scratch_dir.h"
+#include "test_track.h"
 
 namespace redline {
 namespace {
@@ -47,12 +48,7 @@ RunIdentity run(const std::string& driver) {
 
 LapRecord lapRecord(int n, double t) { return LapRecord{n, t, {t / 3, t / 3, t / 3}}; }
 
-const Track& shortLoop() {
-  static const Track track =
-      buildTrack(loadTrackSpec(std::string(REDLINE_TEST_DATA_DIR) + "/tracks/short_loop.toml").value())
-          .value();
-  return track;
-}
+using test::shortLoop;
 
 }  // namespace
 

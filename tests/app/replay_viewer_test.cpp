@@ -11,15 +11,12 @@
 #include "assets/track_spec.h"
 #include "sim/race/race.h"
 #include "test_car.h"
+#include "test_track.h"
 
 namespace redline {
 namespace {
 
-const Track& shortLoop() {
-  static const Track track =
-      buildTrack(loadTrackSpec(std::string(REDLINE_TEST_DATA_DIR) + "/tracks/short_loop.toml").value()).value();
-  return track;
-}
+using test::shortLoop;
 
 ReplayScene sceneOf(Replay replay) {
   return ReplayScene{std::move(replay), test::shippedR8(), VehicleModel::Sim, shortLoop()};
