@@ -91,15 +91,10 @@ void main() {}
 // pixel stands out from its neighbours' mean (a lone stair-step pixel). FXAA's search along the
 // edge and its two to four filtered taps at computed offsets are left out: on llvmpipe each such
 // tap is a gather per pixel, and they tripled the pass's cost (13 ms a frame at 1280×720).
-constexpr const char* kFxaaVertex = R"(#version 330 core
-void main() {
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-// The same pass over the screen below each band's skyline (skyline.h): quad `b` of the
-// triangles spans device x u_bands[b].x..y and device y −1..u_bands[b].z.
+//
+// It runs below each band's skyline (skyline.h): quad `b` of the triangles spans device x
+// u_bands[b].x..y and device y −1..u_bands[b].z (every band the screen's full height for
+// `--smooth-sky`).
 constexpr const char* kFxaaBandVertex = R"(#version 330 core
 uniform vec3 u_bands[32];
 void main() {
@@ -204,7 +199,6 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   program_ = linkProgram(kVertex, kFragment);
   unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
-  fxaa_program_ = linkProgram(kFxaaVertex, kFxaaFragment);
   fxaa_bands_program_ = linkProgram(kFxaaBandVertex, kFxaaFragment);
   glGenVertexArrays(1, &empty_vao_);
   setCar(car, body);
@@ -232,7 +226,6 @@ Renderer::~Renderer() {
   glDeleteProgram(shadow_program_);
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
-  glDeleteProgram(fxaa_program_);
   glDeleteProgram(fxaa_bands_program_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteFramebuffers(1, &scene_fbo_);
@@ -380,9 +373,8 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
   const bool lod = level != SceneLevel::Full;
   // The visible chunks in a few multi-draw calls (one a run, below, and one more where `shadowed`
   // splits them), not one call a chunk: on a software rasteriser the per-call cost matters as
-  // much as the triangles. Nearest first, so that what
-  // stands behind fails the depth test before it is shaded (llvmpipe tests depth ahead of the
-  // fragment shader).
+  // much as the triangles. Nearest first, so that what stands behind fails the depth test before
+  // it is shaded (llvmpipe tests depth ahead of the fragment shader).
   static thread_local std::vector<GLsizei> counts;
   static thread_local std::vector<GLint> firsts;
   static thread_local std::vector<std::pair<float, const Chunk*>> visible;
@@ -690,25 +682,22 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindVertexArray(empty_vao_);
     if (sky_clear) {
       // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
-      // taps are sky the pass writes the sky colour back: the same pixels either way.
+      // taps are sky the pass writes the sky colour back: the same pixels either way. Without
+      // sky_clear every band is the screen's full height (skyline_.addRect above).
       glClearColor(kSky.x, kSky.y, kSky.z, 1);
       glClear(GL_COLOR_BUFFER_BIT);
-      std::array<float, 3 * 32> bands{};
-      const int n = std::min(skyline_.bands(), 32);
-      for (int b = 0; b < n; ++b) {
-        bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
-        bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
-        bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
-      }
-      glUseProgram(fxaa_bands_program_);
-      glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
-      glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
-      glDrawArrays(GL_TRIANGLES, 0, 6 * n);
-    } else {
-      glUseProgram(fxaa_program_);
-      glUniform1i(glGetUniformLocation(fxaa_program_, "u_colour"), 0);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
     }
+    std::array<float, 3 * 32> bands{};
+    const int n = std::min(skyline_.bands(), 32);
+    for (int b = 0; b < n; ++b) {
+      bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
+      bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
+      bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
+    }
+    glUseProgram(fxaa_bands_program_);
+    glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
+    glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
+    glDrawArrays(GL_TRIANGLES, 0, 6 * n);
     ++stats.draw_calls;
     glEnable(GL_DEPTH_TEST);
   }

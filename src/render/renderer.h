@@ -87,7 +87,7 @@ class Renderer {
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
   int shadow_px_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
-  GLuint fxaa_program_ = 0, fxaa_bands_program_ = 0, empty_vao_ = 0;
+  GLuint fxaa_bands_program_ = 0, empty_vao_ = 0;
   Aabb car_box_;  ///< The car's meshes' bounds in its own frame, grown for the wheels.
   Skyline skyline_;
   int target_w_ = 0, target_h_ = 0;
