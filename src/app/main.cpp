@@ -102,6 +102,9 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
   render_cmd->add_option("--submit-parts", render.submit_parts, "Runs the scene is flushed to the rasteriser in (default 8)")
       ->check(CLI::Range(1, 64));
+  bool no_thread_placement = false;
+  render_cmd->add_flag("--no-thread-placement", no_thread_placement,
+                       "Leave llvmpipe's threads where the scheduler puts them");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");
@@ -169,6 +172,7 @@ int main(int argc, char** argv) {
       render.shadows = !no_shadows;
       render.antialias = !no_aa;
       render.occlusion = !no_occlusion;
+      render.place_threads = !no_thread_placement;
       return runRenderCommand(render, common);
     }
     if (replay_cmd->parsed()) {

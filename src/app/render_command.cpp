@@ -73,6 +73,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.mirror = r.mirror;
   settings.occlusion = r.occlusion;
   settings.submit_parts = r.submit_parts;
+  settings.place_threads = r.place_threads;
   settings.sky_clear = !r.smooth_sky;
   std::vector<double> frame_ms;
   std::vector<double> triangles, hidden;
@@ -120,6 +121,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   j["camera"] = cameraModeName(*camera);
   j["naive"] = r.naive;
+  j["threads_placed"] = renderer.threadsPlaced();
   if (options.json) {
     std::cout << j.dump() << '\n';
   } else {

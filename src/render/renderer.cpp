@@ -196,6 +196,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   setAttributes();
   glBindVertexArray(0);
 
+  placement_ = RasterPlacement::forThisProcess(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
   program_ = linkProgram(kVertex, kFragment);
   unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
@@ -569,6 +570,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   const Mat4 view_projection = cam.projection * cam.view;
   const Frustum frustum(view_projection);
   FrameStats stats;
+  RasterPlacement* const place = s.place_threads ? placement_.get() : nullptr;
+  if (!s.place_threads && placement_) placement_->release();
 
   // Shadow map: a square of the ground ahead of the car seen from the sun. The centre is snapped
   // to whole texels in the sun's view so that the shadows' edges do not crawl as the car moves.
@@ -637,6 +640,9 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
   // Handed on at once (as the scene's runs are, below), to be shaded while the culling runs.
   drawCar(car, mode, model, stats);
+  // From here to the smoothing pass this thread sets up the scene while the rasteriser shades
+  // what it has been handed (the car's draw above waited for the shadow map).
+  if (place != nullptr) place->issuing();
   // Not for --naive: with its 1.6 million triangles this thread's setup is the bottleneck, and
   // the rasteriser's threads working beside it only take its cores (10.9 fps in one run, 8.3
   // in eight).
@@ -694,6 +700,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
       bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
       bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
     }
+    if (place != nullptr) place->waiting();  // The pass's draw waits for the scene.
     glUseProgram(fxaa_bands_program_);
     glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
     glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
@@ -704,6 +711,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
+  if (place != nullptr) place->waiting();  // What follows (the HUD, the swap) ends in a wait.
   return stats;
 }
 

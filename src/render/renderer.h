@@ -13,6 +13,7 @@
 
 #include <epoxy/gl.h>
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "render/chunked_mesh.h"
 #include "render/ghost_car.h"
 #include "render/occlusion_culler.h"
+#include "render/raster_placement.h"
 #include "render/skyline.h"
 #include "render/render_settings.h"
 #include "sim/track/track.h"
@@ -45,6 +47,9 @@ class Renderer {
 
   /// Triangles in the whole scene at full detail: static geometry plus one car.
   [[nodiscard]] std::size_t sceneTriangles() const;
+
+  /// Whether the last frame held llvmpipe's threads to CPUs (raster_placement.h).
+  [[nodiscard]] bool threadsPlaced() const { return placement_ != nullptr && placement_->placed(); }
 
  private:
   struct Mesh {
@@ -78,6 +83,8 @@ class Renderer {
                   FrameStats& stats);
 
   CarSettings car_;
+  /// Null where the rasteriser is not llvmpipe or the plan does not apply.
+  std::unique_ptr<RasterPlacement> placement_;
   CarMeshes car_meshes_;
   ChunkedMesh scene_;
   GLuint scene_vao_ = 0, scene_vbo_ = 0;

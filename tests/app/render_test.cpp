@@ -194,6 +194,22 @@ TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel)
   }
 }
 
+TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
+  // raster_placement.h: the threads move between CPUs during the frame; what they draw may not.
+  // Where the plan applies (llvmpipe, one thread per CPU) the JSON says so; the flag turns it off.
+  std::string why, json, json_off;
+  const std::optional<Image> placed = render(tempPng("placed"), "--no-hud --warmup-s 80", why, &json);
+  if (!placed && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(placed) << why;
+  const std::optional<Image> free = render(tempPng("free"), "--no-hud --warmup-s 80 --no-thread-placement", why, &json_off);
+  ASSERT_TRUE(free) << why;
+  EXPECT_NE(json_off.find("\"threads_placed\":false"), std::string::npos) << json_off;
+  EXPECT_TRUE(json.find("\"threads_placed\":true") != std::string::npos ||
+              json.find("\"threads_placed\":false") != std::string::npos)
+      << json;
+  EXPECT_EQ(bytesDiffering(*placed, *free), 0u);
+}
+
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
   namespace fs = std::filesystem;
   const fs::path dir = test::scratchDir("render_model");
