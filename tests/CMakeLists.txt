@@ -48,7 +48,7 @@ redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/raster_placement_test.cpp)
-redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp)
+redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp app/huge_pages_test.cpp)
 add_dependencies(app_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
 # be made), a tuning change reaching the sim at the next tick, play with a settings file, and

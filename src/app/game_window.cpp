@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/car_selection.h"
+#include "app/process_clock.h"
 #include "assets/data_paths.h"
 #include "app/game_competition.h"
 #include "app/game_session.h"
@@ -108,7 +109,8 @@ SessionChoice choiceFor(const CommonOptions& options) {
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
                                  std::string& why_no_window) {
-  const auto started = Clock::now();
+  // From the first line of main(), both processes where it ran itself again (huge_pages.h).
+  const auto started = processStart();
   Result<std::unique_ptr<Stage>> loaded = loadStage(options, game.competition);
   if (!loaded) {
     std::cerr << "redline: " << loaded.error().message() << '\n';

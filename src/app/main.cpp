@@ -7,8 +7,10 @@
 #include "app/bench_command.h"
 #include "app/common_options.h"
 #include "app/drive_command.h"
+#include "app/huge_pages.h"
 #include "app/leaderboard_command.h"
 #include "app/play_command.h"
+#include "app/process_clock.h"
 #include "app/render_command.h"
 #include "app/replay_command.h"
 #include "app/test_command.h"
@@ -58,6 +60,7 @@ void addCommonFlags(CLI::App& app, CommonOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  markProcessStart();
   CLI::App app{"Redline: a racing game and driving simulator on Bullet Physics", "redline"};
   app.set_version_flag("--version", std::string("redline ") + kRedlineVersion);
   app.require_subcommand(0, 1);
@@ -173,6 +176,7 @@ int main(int argc, char** argv) {
       render.antialias = !no_aa;
       render.occlusion = !no_occlusion;
       render.place_threads = !no_thread_placement;
+      reexecWithHugePages(argv);  // The scene's meshes: see huge_pages.h.
       return runRenderCommand(render, common);
     }
     if (replay_cmd->parsed()) {
@@ -208,6 +212,7 @@ int main(int argc, char** argv) {
         }
       }
     }
+    reexecWithHugePages(argv);
     return runPlayCommand(play, common);
   } catch (const std::exception& e) {
     // Our bug, not the user's: say so plainly rather than crash.

@@ -9,6 +9,7 @@
 #include "app/car_selection.h"
 #include "app/game_session.h"
 #include "app/gl_window.h"
+#include "app/huge_pages.h"
 #include "app/screenshot.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
@@ -122,6 +123,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["camera"] = cameraModeName(*camera);
   j["naive"] = r.naive;
   j["threads_placed"] = renderer.threadsPlaced();
+  j["malloc_huge_pages"] = mallocHugePages();
   if (options.json) {
     std::cout << j.dump() << '\n';
   } else {

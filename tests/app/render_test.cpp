@@ -33,14 +33,14 @@ struct Image {
 };
 
 /// Runs `redline render` into `png`; empty with `why` set when it could not render. With `json`,
-/// the command's --json output goes there.
+/// the command's --json output goes there; `env`: variables set for the command ("A=1 B=2").
 std::optional<Image> render(const std::string& png, const std::string& flags, std::string& why,
-                            std::string* json = nullptr) {
+                            std::string* json = nullptr, const std::string& env = "") {
   const std::string log = png + ".log";
   // Leak checking is off for this one command (ASan's other checks and UBSan stay on): Mesa's
   // llvmpipe driver, loaded by EGL with dlopen, keeps two 56-byte blocks for the life of the
   // process, and LeakSanitizer cannot name the library they come from to suppress only them.
-  const std::string cmd = "SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " +
+  const std::string cmd = "SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + env + " " +
                           std::string(REDLINE_BINARY) + " render --out " + png +
                           " --frames 3 --width 480 --height 270 " + flags +
                           (json != nullptr ? " --json > " + png + ".json" : std::string(" > /dev/null")) + " 2> " + log;
@@ -208,6 +208,24 @@ TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
               json.find("\"threads_placed\":false") != std::string::npos)
       << json;
   EXPECT_EQ(bytesDiffering(*placed, *free), 0u);
+}
+
+TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
+  // huge_pages.h: where the kernel offers transparent huge pages (and not under AddressSanitizer)
+  // `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES that names the
+  // tunable already is left alone. The frame is the same either way, and the JSON says which ran.
+  std::string why, json, json_off;
+  const std::optional<Image> asked = render(tempPng("huge"), "--no-hud", why, &json);
+  if (!asked && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(asked) << why;
+  const std::optional<Image> off =
+      render(tempPng("huge_off"), "--no-hud", why, &json_off, "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  ASSERT_TRUE(off) << why;
+  EXPECT_NE(json_off.find("\"malloc_huge_pages\":false"), std::string::npos) << json_off;
+  EXPECT_TRUE(json.find("\"malloc_huge_pages\":true") != std::string::npos ||
+              json.find("\"malloc_huge_pages\":false") != std::string::npos)
+      << json;
+  EXPECT_EQ(bytesDiffering(*asked, *off), 0u);
 }
 
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
