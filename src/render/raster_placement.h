@@ -6,15 +6,17 @@
 // threads for two CPUs, and Linux placed them badly. llvmpipe's thread 0 starts each flushed
 // batch while the others wait for it at a barrier. It was woken onto the issuing thread's CPU and
 // queued there behind it, while the other CPU sat idle: sched_switch traces of `redline render`
-// showed no rasteriser thread running through the 1.4 ms of the scene's set-up, though each of
+// showed no rasteriser thread running through the 1.6 ms of the scene's set-up, though each of
 // its eight runs had been flushed, and a CPU idle for 4.6 ms of a 17 ms frame.
 //
 // The plan here: the issuing thread keeps the first CPU, and thread k the CPU after it. The
 // last thread, which has no CPU of its own, is the one that moves. While the issuing thread
 // waits for the rasteriser, the last thread takes the issuing thread's CPU. While the issuing
 // thread sets up work, the last thread moves beside the others. Only that one thread moves, so
-// a switch is one system call. Measured at 1280×720 on two cores, six alternating runs: 62.4
-// fps median against 55.2, p95 18.5 ms against 22.1, the idle CPU time down to 1.8 ms a frame.
+// a switch is one system call. `redline render` at 1280×720 on two cores, three sets of eight
+// alternating runs against `--no-thread-placement`: 58.2, 57.0 and 57.1 fps median against 53.3,
+// 52.5 and 53.0; p95 19.5 to 19.6 ms against 21.7 to 22.6. A trace put the idle CPU time at 1.8 ms
+// a frame.
 //
 // Linux only (sched_setaffinity). Elsewhere, or where the rasteriser is not llvmpipe, or its
 // thread count is not the process's CPU count (LP_NUM_THREADS set), or an affinity call fails,
