@@ -55,6 +55,9 @@ bool mallocHugePages() {
 void reexecWithHugePages(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__)
   if (kSanitizedAllocator) return;
+  // Under valgrind the new image would run outside it (valgrind does not follow execv by default).
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload != nullptr && std::strstr(preload, "vgpreload") != nullptr) return;
   const std::optional<std::string> tunables = tunablesWithHugePages(std::getenv("GLIBC_TUNABLES"));
   if (!tunables) return;
   std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");

@@ -15,7 +15,8 @@
 //
 // Nothing is done where the kernel offers no transparent huge pages, where GLIBC_TUNABLES already
 // names the tunable (the user's choice, or this having run: no loop), under AddressSanitizer
-// (its allocator is not glibc's), or where execv fails (the run goes on as it was).
+// (its allocator is not glibc's) or valgrind (which would not follow), or where execv fails (the
+// run goes on as it was).
 
 #include <optional>
 #include <string>
