@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 #define STB_IMAGE_IMPLEMENTATION  // This test is the one user of stb_image's reader.
+#include <sched.h>
 #include <stb_image.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "app/huge_pages.h"
 #include "scratch_dir.h"
 
 namespace redline {
@@ -194,38 +198,74 @@ TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel)
   }
 }
 
+/// The same view rendered twice, the second with `flags_off` added and `env_off` set; the frames
+/// must be the same byte for byte. `skipped` where no GL context can be made.
+struct RenderedPair {
+  std::string json, json_off, why;
+  bool skipped = false;
+};
+RenderedPair renderWithAndWithout(const char* name, const std::string& flags, const std::string& flags_off,
+                                  const std::string& env_off) {
+  RenderedPair r;
+  const std::optional<Image> on = render(tempPng(name), flags, r.why, &r.json);
+  if (!on && r.why.find("cannot render") != std::string::npos) {
+    r.skipped = true;
+    return r;
+  }
+  EXPECT_TRUE(on) << r.why;
+  const std::optional<Image> off = render(tempPng((std::string(name) + "_off").c_str()), flags + flags_off, r.why,
+                                          &r.json_off, env_off);
+  EXPECT_TRUE(off) << r.why;
+  if (on && off) {
+    EXPECT_EQ(bytesDiffering(*on, *off), 0u) << name;
+  }
+  return r;
+}
+
+bool hasKey(const std::string& json, const std::string& key, bool value) {
+  return json.find("\"" + key + "\":" + (value ? "true" : "false")) != std::string::npos;
+}
+
 TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
   // raster_placement.h: the threads move between CPUs during the frame; what they draw may not.
-  // Where the plan applies (llvmpipe, one thread per CPU) the JSON says so; the flag turns it off.
-  std::string why, json, json_off;
-  const std::optional<Image> placed = render(tempPng("placed"), "--no-hud --warmup-s 80", why, &json);
-  if (!placed && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-  ASSERT_TRUE(placed) << why;
-  const std::optional<Image> free = render(tempPng("free"), "--no-hud --warmup-s 80 --no-thread-placement", why, &json_off);
-  ASSERT_TRUE(free) << why;
-  EXPECT_NE(json_off.find("\"threads_placed\":false"), std::string::npos) << json_off;
-  EXPECT_TRUE(json.find("\"threads_placed\":true") != std::string::npos ||
-              json.find("\"threads_placed\":false") != std::string::npos)
-      << json;
-  EXPECT_EQ(bytesDiffering(*placed, *free), 0u);
+  const RenderedPair r = renderWithAndWithout("placed", "--no-hud --warmup-s 80", " --no-thread-placement", "");
+  if (r.skipped) GTEST_SKIP() << r.why;
+  EXPECT_TRUE(hasKey(r.json_off, "threads_placed", false)) << r.json_off;
+  // Held wherever the plan surely applies: llvmpipe with its default one thread per CPU, the CPUs
+  // online all this process may use (so Mesa's count and the plan's agree), and at least two.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const bool affinity = sched_getaffinity(0, sizeof set, &set) == 0;
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  const bool applies = r.json.find("llvmpipe") != std::string::npos && std::getenv("LP_NUM_THREADS") == nullptr &&
+                       affinity && CPU_COUNT(&set) == online && online >= 2;
+  if (applies) {
+    EXPECT_TRUE(hasKey(r.json, "threads_placed", true)) << r.json;
+  }
 }
 
 TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
-  // huge_pages.h: where the kernel offers transparent huge pages (and not under AddressSanitizer)
-  // `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES that names the
-  // tunable already is left alone. The frame is the same either way, and the JSON says which ran.
-  std::string why, json, json_off;
-  const std::optional<Image> asked = render(tempPng("huge"), "--no-hud", why, &json);
-  if (!asked && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-  ASSERT_TRUE(asked) << why;
-  const std::optional<Image> off =
-      render(tempPng("huge_off"), "--no-hud", why, &json_off, "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
-  ASSERT_TRUE(off) << why;
-  EXPECT_NE(json_off.find("\"malloc_huge_pages\":false"), std::string::npos) << json_off;
-  EXPECT_TRUE(json.find("\"malloc_huge_pages\":true") != std::string::npos ||
-              json.find("\"malloc_huge_pages\":false") != std::string::npos)
-      << json;
-  EXPECT_EQ(bytesDiffering(*asked, *off), 0u);
+  // huge_pages.h: `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES
+  // that names the tunable already is left alone. The frame is the same either way.
+  const RenderedPair r = renderWithAndWithout("huge", "--no-hud", "", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  if (r.skipped) GTEST_SKIP() << r.why;
+  EXPECT_TRUE(hasKey(r.json_off, "malloc_huge_pages", false)) << r.json_off;
+  // Asked for wherever it applies: this test is built as the program is (sanitizers and all).
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  const std::string enabled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const char* preload = std::getenv("LD_PRELOAD");
+#if defined(__SANITIZE_ADDRESS__)
+  const bool sanitized = true;
+#else
+  const bool sanitized = false;
+#endif
+  // A tunable set here already is inherited as it is; otherwise the program asks where it may.
+  const bool expected = tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr
+                            ? mallocHugePages()
+                            : !sanitized && transparentHugePagesOffered(enabled) &&
+                                  (preload == nullptr || std::strstr(preload, "vgpreload") == nullptr);
+  EXPECT_TRUE(hasKey(r.json, "malloc_huge_pages", expected)) << r.json;
 }
 
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
