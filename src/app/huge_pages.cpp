@@ -58,19 +58,19 @@ void reexecWithHugePages(char** argv) {
   // Under valgrind the new image would run outside it (valgrind does not follow execv by default).
   const char* preload = std::getenv("LD_PRELOAD");
   if (preload != nullptr && std::strstr(preload, "vgpreload") != nullptr) return;
-  const std::optional<std::string> tunables = tunablesWithHugePages(std::getenv("GLIBC_TUNABLES"));
+  const char* before = std::getenv("GLIBC_TUNABLES");
+  const std::optional<std::string> tunables = tunablesWithHugePages(before);
   if (!tunables) return;
   std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
   const std::string enabled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!transparentHugePagesOffered(enabled)) return;
-  const char* before = std::getenv("GLIBC_TUNABLES");
-  const std::string kept = before != nullptr ? before : "";
+  const std::optional<std::string> kept = before != nullptr ? std::optional<std::string>(before) : std::nullopt;
   setenv("GLIBC_TUNABLES", tunables->c_str(), 1);
   carryProcessStart();
   execv("/proc/self/exe", argv);
   // Still here: the run goes on as it was, with the environment as it was.
-  if (before != nullptr) {
-    setenv("GLIBC_TUNABLES", kept.c_str(), 1);
+  if (kept) {
+    setenv("GLIBC_TUNABLES", kept->c_str(), 1);
   } else {
     unsetenv("GLIBC_TUNABLES");
   }

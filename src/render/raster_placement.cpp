@@ -118,9 +118,11 @@ bool RasterPlacement::hold(pid_t tid, int cpu) {
 
 void RasterPlacement::enter(Phase phase) {
   if (failed_ || phase == phase_) return;
+  // From the scheduler's placement every thread is held; from the other phase only those that
+  // move (the last one).
   const bool first = phase_ == Phase::Released;
   const std::vector<int>& to = phase == Phase::Issuing ? plan_.while_issuing : plan_.while_waiting;
-  const std::vector<int>& from = phase_ == Phase::Issuing ? plan_.while_issuing : plan_.while_waiting;
+  const std::vector<int>& from = phase == Phase::Issuing ? plan_.while_waiting : plan_.while_issuing;
   if (first && !hold(issuer_, plan_.issuer_cpu)) return;
   phase_ = phase;
   for (std::size_t k = 0; k < threads_.size(); ++k) {
