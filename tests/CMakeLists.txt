@@ -47,7 +47,7 @@ redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp
-  render/raster_placement_test.cpp)
+  render/raster_placement_test.cpp render/smoothing_filter_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp app/huge_pages_test.cpp)
 add_dependencies(app_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can

@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
   bool no_thread_placement = false;
   render_cmd->add_flag("--no-thread-placement", no_thread_placement,
                        "Leave llvmpipe's threads where the scheduler puts them");
+  render_cmd->add_flag("--shader-smoothing", render.shader_smoothing,
+                       "Run the smoothing pass as a shader on a software rasteriser too");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");

@@ -76,6 +76,8 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.submit_parts = r.submit_parts;
   settings.place_threads = r.place_threads;
   settings.sky_clear = !r.smooth_sky;
+  settings.cpu_smoothing = !r.shader_smoothing;
+  bool smoothed_on_cpu = false;
   std::vector<double> frame_ms;
   std::vector<double> triangles, hidden;
   std::vector<std::uint8_t> pixels;
@@ -104,6 +106,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     triangles.push_back(static_cast<double>(stats.triangles_drawn));
     hidden.push_back(stats.chunks_hidden);
+    smoothed_on_cpu = stats.smoothed_on_cpu;
   }
   if (!writePng(r.out, width, height, pixels)) {
     std::cerr << "redline: key '--out': cannot write '" << r.out << "'\n";
@@ -124,6 +127,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["naive"] = r.naive;
   j["threads_placed"] = renderer.threadsPlaced();
   j["malloc_huge_pages"] = mallocHugePages();
+  j["smoothing_on_cpu"] = smoothed_on_cpu;
   if (options.json) {
     std::cout << j.dump() << '\n';
   } else {

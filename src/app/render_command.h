@@ -24,6 +24,7 @@ struct RenderOptions {
   double warmup_s = 3.0;      ///< --warmup-s: the AI's lap driven (s) before the first frame.
   int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
   bool place_threads = true;  ///< --no-thread-placement: RenderSettings::place_threads off.
+  bool shader_smoothing = false;  ///< --shader-smoothing: RenderSettings::cpu_smoothing off.
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

@@ -14,6 +14,11 @@ struct RenderSettings {
   /// The smoothing pass only below the skyline (skyline.h), the sky above cleared: the same
   /// pixels. Off to check that or time it (`redline render --smooth-sky`).
   bool sky_clear = true;
+  /// On a software rasteriser (llvmpipe), the smoothing pass on the CPU over the scene read back
+  /// (smoothing_filter.h), then copied to the screen: the same pixels to within rounding, at a
+  /// fraction of the shader's cost there. Off: the shader everywhere (`redline render
+  /// --shader-smoothing`). A GPU always runs the shader.
+  bool cpu_smoothing = true;
   bool fog = true;              ///< Distance haze towards the sky colour.
   /// A rear-view mirror at the top of the screen: the scene again from the roof, looking back,
   /// without the facade detail (the report dropped it for frame rate; here it is an option).
@@ -41,6 +46,7 @@ struct FrameStats {
   int draw_calls = 0;
   int ghosts_drawn = 0;              ///< Ghost cars drawn (ghost_car.h).
   int chunks_hidden = 0;             ///< Opaque pass: chunks in the frustum left out as hidden.
+  bool smoothed_on_cpu = false;      ///< The smoothing pass ran on the CPU (smoothing_filter.h).
 };
 
 }  // namespace redline

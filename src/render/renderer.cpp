@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string_view>
+#include <thread>
 
 #include "render/gl_program.h"
 
@@ -135,6 +137,20 @@ void main() {
 }
 )";
 
+// The smoothing pass's result, made on the CPU, copied pixel for pixel to the screen below the
+// skyline (drawn as kFxaaBandVertex's bands).
+constexpr const char* kCopyFragment = R"(#version 330 core
+uniform sampler2D u_colour;
+out vec4 o_colour;
+void main() { o_colour = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0); }
+)";
+
+// Mesa's CPU rasterisers: llvmpipe, softpipe, and the old swrast ("Software Rasterizer").
+bool softwareRasteriser(std::string_view gl_renderer) {
+  return gl_renderer.find("llvmpipe") != std::string_view::npos || gl_renderer.find("softpipe") != std::string_view::npos ||
+         gl_renderer.find("Software Rasterizer") != std::string_view::npos;
+}
+
 constexpr Vec3f kSky{0.62f, 0.75f, 0.90f};
 // Towards the sun: high in the south-west sky, so shadows fall short and to one side.
 const Vec3f kSun = normalize(Vec3f{0.35f, -0.45f, 0.82f});
@@ -196,7 +212,14 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   setAttributes();
   glBindVertexArray(0);
 
-  placement_ = RasterPlacement::forThisProcess(reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  const char* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (gl_renderer != nullptr && softwareRasteriser(gl_renderer)) {
+    // Before the placement below holds this thread to one CPU: the filter's threads inherit it.
+    const unsigned cpus = std::thread::hardware_concurrency();
+    cpu_smoothing_ = std::make_unique<SmoothingFilter>(static_cast<int>(std::clamp(cpus, 1u, 8u)));
+    copy_program_ = linkProgram(kFxaaBandVertex, kCopyFragment);
+  }
+  placement_ = RasterPlacement::forThisProcess(gl_renderer != nullptr ? gl_renderer : "");
   program_ = linkProgram(kVertex, kFragment);
   unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
@@ -228,6 +251,8 @@ Renderer::~Renderer() {
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
   glDeleteProgram(fxaa_bands_program_);
+  glDeleteProgram(copy_program_);
+  glDeleteTextures(1, &smoothed_tex_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteFramebuffers(1, &scene_fbo_);
   glDeleteTextures(1, &scene_colour_);
@@ -684,28 +709,12 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   if (s.antialias) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
-    glBindTexture(GL_TEXTURE_2D, scene_colour_);
     glBindVertexArray(empty_vao_);
-    if (sky_clear) {
-      // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
-      // taps are sky the pass writes the sky colour back: the same pixels either way. Without
-      // sky_clear every band is the screen's full height (skyline_.addRect above).
-      glClearColor(kSky.x, kSky.y, kSky.z, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
+    if (s.cpu_smoothing && cpu_smoothing_ != nullptr) {
+      smoothOnCpu(width, height, sky_clear, place, stats);
+    } else {
+      smoothByShader(width, height, sky_clear, place, stats);
     }
-    std::array<float, 3 * 32> bands{};
-    const int n = std::min(skyline_.bands(), 32);
-    for (int b = 0; b < n; ++b) {
-      bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
-      bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
-      bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
-    }
-    if (place != nullptr) place->waiting();  // The pass's draw waits for the scene.
-    glUseProgram(fxaa_bands_program_);
-    glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
-    glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
-    glDrawArrays(GL_TRIANGLES, 0, 6 * n);
-    ++stats.draw_calls;
     glEnable(GL_DEPTH_TEST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -713,6 +722,80 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glUseProgram(0);
   if (place != nullptr) place->waiting();  // What follows (the HUD, the swap) ends in a wait.
   return stats;
+}
+
+int Renderer::bandUniforms(int width, int height, std::array<float, 3 * 32>& bands) const {
+  const int n = std::min(skyline_.bands(), 32);
+  for (int b = 0; b < n; ++b) {
+    bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
+    bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
+    bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
+  }
+  return n;
+}
+
+void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats) {
+  glBindTexture(GL_TEXTURE_2D, scene_colour_);
+  if (sky_clear) {
+    // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
+    // taps are sky the pass writes the sky colour back: the same pixels either way. Without
+    // sky_clear every band is the screen's full height (skyline_.addRect in draw()).
+    glClearColor(kSky.x, kSky.y, kSky.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  std::array<float, 3 * 32> bands{};
+  const int n = bandUniforms(width, height, bands);
+  if (place != nullptr) place->waiting();  // The pass's draw waits for the scene.
+  glUseProgram(fxaa_bands_program_);
+  glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
+  glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
+  glDrawArrays(GL_TRIANGLES, 0, 6 * n);
+  ++stats.draw_calls;
+}
+
+void Renderer::smoothOnCpu(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats) {
+  const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  read_back_.resize(pixels);
+  smoothed_.resize(pixels);
+  bands_.clear();
+  int top = 0;
+  for (int b = 0; b < skyline_.bands(); ++b) {
+    bands_.push_back({skyline_.bandX0(b), skyline_.bandX1(b), skyline_.top(b)});
+    top = std::max(top, skyline_.top(b));
+  }
+  top = std::min(top, height);
+  if (sky_clear) {  // As smoothByShader: the sky cleared, the pass's result copied below the skyline.
+    glClearColor(kSky.x, kSky.y, kSky.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  if (top == 0) return;
+  if (place != nullptr) place->waiting();  // Reading the scene back waits for it.
+  // The rows the filter reads: those below the highest skyline, and one more for its taps.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width, std::min(height, top + 1), GL_RGBA, GL_UNSIGNED_BYTE, read_back_.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
+                            (std::uint32_t{toByte(kSky.z)} << 16);
+  cpu_smoothing_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky);
+  if (smoothed_tex_ == 0) glGenTextures(1, &smoothed_tex_);
+  glBindTexture(GL_TEXTURE_2D, smoothed_tex_);
+  if (smoothed_w_ != width || smoothed_h_ != height) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    smoothed_w_ = width, smoothed_h_ = height;
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, top, GL_RGBA, GL_UNSIGNED_BYTE, smoothed_.data());
+  std::array<float, 3 * 32> bands{};
+  const int n = bandUniforms(width, height, bands);
+  glUseProgram(copy_program_);
+  glUniform1i(glGetUniformLocation(copy_program_, "u_colour"), 0);
+  glUniform3fv(glGetUniformLocation(copy_program_, "u_bands"), n, bands.data());
+  glDrawArrays(GL_TRIANGLES, 0, 6 * n);
+  ++stats.draw_calls;
+  stats.smoothed_on_cpu = true;
 }
 
 }  // namespace redline

@@ -8,11 +8,14 @@
 //   3. glass: the car's glass triangles sorted back to front, blended, depth writes off; then
 //      the ghost cars, if any (ghost_car.h);
 //   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, below
-//      the skyline (skyline.h; the sky above is cleared), where the HUD draws next.
+//      the skyline (skyline.h; the sky above is cleared), where the HUD draws next. On a
+//      software rasteriser the same blend runs on the CPU over the texture read back
+//      (smoothing_filter.h), and the result is copied to the framebuffer.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
 
+#include <array>
 #include <memory>
 #include <span>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "render/occlusion_culler.h"
 #include "render/raster_placement.h"
 #include "render/skyline.h"
+#include "render/smoothing_filter.h"
 #include "render/render_settings.h"
 #include "sim/track/track.h"
 
@@ -50,6 +54,10 @@ class Renderer {
 
   /// Whether the last frame held llvmpipe's threads to CPUs (raster_placement.h).
   [[nodiscard]] bool threadsPlaced() const { return placement_ != nullptr && placement_->placed(); }
+
+  /// Whether the smoothing pass runs on the CPU where RenderSettings::cpu_smoothing asks for it:
+  /// GL_RENDERER names a software rasteriser.
+  [[nodiscard]] bool smoothsOnCpu() const { return cpu_smoothing_ != nullptr; }
 
  private:
   struct Mesh {
@@ -78,6 +86,12 @@ class Renderer {
   void drawGlass(const VehicleState& car, Vec3f eye, GLint model_location, FrameStats& stats);
   /// The mirror into its strip of the current framebuffer, with program_ bound.
   void drawMirror(const VehicleState& car, int width, int height, bool occlusion, FrameStats& stats);
+  /// The smoothing pass from scene_colour_ into the bound framebuffer, below the skyline: by the
+  /// shader, or on the CPU (cpu_smoothing_) and then copied.
+  void smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
+  void smoothOnCpu(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
+  /// The skyline's bands as kFxaaBandVertex's u_bands; returns how many.
+  int bandUniforms(int width, int height, std::array<float, 3 * 32>& bands) const;
   // In ghost_car.cpp.
   void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
                   FrameStats& stats);
@@ -95,6 +109,12 @@ class Renderer {
   int shadow_px_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_ = 0, scene_depth_ = 0;
   GLuint fxaa_bands_program_ = 0, empty_vao_ = 0;
+  /// Null unless GL_RENDERER names a software rasteriser.
+  std::unique_ptr<SmoothingFilter> cpu_smoothing_;
+  std::vector<std::uint32_t> read_back_, smoothed_;  ///< RGBA8, row 0 at the bottom.
+  std::vector<SmoothingBand> bands_;
+  GLuint smoothed_tex_ = 0, copy_program_ = 0;
+  int smoothed_w_ = 0, smoothed_h_ = 0;
   Aabb car_box_;  ///< The car's meshes' bounds in its own frame, grown for the wheels.
   Skyline skyline_;
   int target_w_ = 0, target_h_ = 0;

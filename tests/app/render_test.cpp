@@ -268,6 +268,30 @@ TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
   EXPECT_TRUE(hasKey(r.json, "malloc_huge_pages", expected)) << r.json;
 }
 
+TEST(RenderOffscreen, TheSmoothingPassOnTheCpuGivesTheShadersFrame) {
+  // render/smoothing_filter.h: on llvmpipe the pass runs on the CPU over the scene read back, and
+  // its result is copied to the screen. Its sums are the shader's, so the frame may differ from the
+  // shader's only where float rounding tips a threshold: a few pixels, by a few levels; a frame
+  // read back upside down, or with red and blue swapped, would differ nearly everywhere.
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper --smooth-sky"}) {
+    std::string why, json, json_shader;
+    const std::string flags = std::string("--no-hud ") + view;
+    const std::optional<Image> cpu = render(tempPng("smooth_cpu"), flags, why, &json);
+    if (!cpu && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(cpu) << why;
+    const std::optional<Image> shader = render(tempPng("smooth_shader"), flags + " --shader-smoothing", why, &json_shader);
+    ASSERT_TRUE(shader) << why;
+    EXPECT_TRUE(hasKey(json_shader, "smoothing_on_cpu", false)) << json_shader;
+    const bool software = json.find("llvmpipe") != std::string::npos || json.find("softpipe") != std::string::npos;
+    EXPECT_TRUE(hasKey(json, "smoothing_on_cpu", software)) << json;
+    ASSERT_EQ(cpu->rgb.size(), shader->rgb.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < cpu->rgb.size(); ++i) worst = std::max(worst, std::abs(cpu->rgb[i] - shader->rgb[i]));
+    EXPECT_LE(bytesDiffering(*cpu, *shader), cpu->rgb.size() / 2000) << view;  // 0.05 %
+    EXPECT_LE(worst, 8) << view;
+  }
+}
+
 TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
   namespace fs = std::filesystem;
   const fs::path dir = test::scratchDir("render_model");

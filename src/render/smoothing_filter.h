@@ -1,0 +1,77 @@
+#pragma once
+// The smoothing pass (renderer.cpp's kFxaaFragment) on the CPU, for a software rasteriser.
+//
+// On Mesa's llvmpipe the pass was a third of the frame's CPU time: each of its five taps is a
+// gather of eight texels through the sampler's generic code, run once per pixel. Here the same
+// sums run over the image read back into memory: each pixel's luma once (the shader took five),
+// the taps as plain loads along the rows, and a block of eight pixels whose luma range is under
+// the edge threshold (most of the frame) copied as it is. The image is handed back to the
+// rasteriser, which copies it to the screen. The output matches the shader's to within float
+// rounding: a few pixels a frame, by a few levels of 255 (render_test).
+//
+// A GPU does the pass faster than the read-back and upload alone; renderer.cpp uses this only
+// where GL_RENDERER names a software rasteriser.
+
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <vector>
+
+namespace redline {
+
+/// Columns [x0, x1) are smoothed in rows [0, top); above top they are sky.
+struct SmoothingBand {
+  int x0 = 0, x1 = 0, top = 0;
+};
+
+/// An image as glReadPixels gives it: RGBA8 pixels (in memory R, G, B, A; read as a
+/// little-endian uint32, R in the low byte), row 0 at the bottom.
+struct ImageView {
+  const std::uint32_t* pixels = nullptr;
+  int width = 0, height = 0;
+};
+
+class SmoothingFilter {
+ public:
+  enum class Kernel { Best, Scalar };  ///< Best: AVX2 where the CPU has it. Scalar: for tests.
+
+  /// Splits each image's rows among `threads` threads: this one and threads − 1 of its own.
+  /// Make it before pinning the calling thread to a CPU: its threads inherit the caller's CPUs.
+  explicit SmoothingFilter(int threads, Kernel kernel = Kernel::Best);
+  ~SmoothingFilter();
+  SmoothingFilter(const SmoothingFilter&) = delete;
+  SmoothingFilter& operator=(const SmoothingFilter&) = delete;
+
+  /// Writes the rows of `out` (in.width × in.height) below the highest band's top: the smoothed
+  /// image within the bands, `sky` elsewhere; the rows above are left as they were. Rows of
+  /// `in` above the highest top + 1 are not read.
+  void run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands, std::uint32_t sky);
+
+  [[nodiscard]] int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  /// Whether the AVX2 kernel runs (false for Kernel::Scalar or where the CPU lacks it).
+  [[nodiscard]] bool vectorised() const { return vectorised_; }
+
+ private:
+  struct Job {
+    ImageView in;
+    std::uint32_t* out = nullptr;
+    std::span<const SmoothingBand> bands;
+    std::uint32_t sky = 0;
+  };
+  void rows(const Job& job, int y0, int y1, std::vector<float>& luma) const;
+  void work(std::size_t index);
+
+  bool vectorised_ = false;
+  std::vector<std::thread> workers_;
+  std::vector<std::vector<float>> luma_;  ///< Per thread: three rows of luma, a ring.
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  Job job_;
+  std::uint64_t generation_ = 0;  ///< Counts run() calls: a worker starts on a new value.
+  int pending_ = 0;               ///< Workers yet to finish this generation.
+  bool stop_ = false;
+};
+
+}  // namespace redline
