@@ -137,8 +137,13 @@ void main() {
 }
 )";
 
-// The smoothing pass's result, made on the CPU, copied pixel for pixel to the screen below the
-// skyline (drawn as kFxaaBandVertex's bands).
+// The smoothing pass's result, made on the CPU, copied pixel for pixel to the screen where it
+// changed anything: rectangles given in device coordinates.
+constexpr const char* kCopyVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_position;
+void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
+)";
+
 constexpr const char* kCopyFragment = R"(#version 330 core
 uniform sampler2D u_colour;
 out vec4 o_colour;
@@ -217,7 +222,14 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
     // Before the placement below holds this thread to one CPU: the filter's threads inherit it.
     const unsigned cpus = std::thread::hardware_concurrency();
     cpu_smoothing_ = std::make_unique<SmoothingFilter>(static_cast<int>(std::clamp(cpus, 1u, 8u)));
-    copy_program_ = linkProgram(kFxaaBandVertex, kCopyFragment);
+    copy_program_ = linkProgram(kCopyVertex, kCopyFragment);
+    glGenVertexArrays(1, &copy_vao_);
+    glBindVertexArray(copy_vao_);
+    glGenBuffers(1, &copy_vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, copy_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
   }
   placement_ = RasterPlacement::forThisProcess(gl_renderer != nullptr ? gl_renderer : "");
   program_ = linkProgram(kVertex, kFragment);
@@ -252,6 +264,8 @@ Renderer::~Renderer() {
   glDeleteTextures(1, &shadow_tex_);
   glDeleteProgram(fxaa_bands_program_);
   glDeleteProgram(copy_program_);
+  glDeleteVertexArrays(1, &copy_vao_);
+  glDeleteBuffers(1, &copy_vbo_);
   glDeleteTextures(1, &smoothed_tex_);
   glDeleteVertexArrays(1, &empty_vao_);
   glDeleteFramebuffers(1, &scene_fbo_);
@@ -633,7 +647,11 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
 
-  glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
+  // Smoothed on the CPU, the scene goes to the screen itself: the pass then rewrites only what it
+  // changes there (smoothOnCpu). Smoothed by the shader, it goes to a texture for the pass to read.
+  const bool cpu_smooth = s.antialias && s.cpu_smoothing && cpu_smoothing_ != nullptr;
+  const GLuint scene_target = s.antialias && !cpu_smooth ? scene_fbo_ : 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, scene_target);
   glViewport(0, 0, width, height);
   glClearColor(kSky.x, kSky.y, kSky.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -659,7 +677,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     // No shadow pass: a map cleared to the far plane lights everything.
     glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
     glClear(GL_DEPTH_BUFFER_BIT);
-    glBindFramebuffer(GL_FRAMEBUFFER, s.antialias ? scene_fbo_ : 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_target);
   }
 
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
@@ -710,8 +728,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(empty_vao_);
-    if (s.cpu_smoothing && cpu_smoothing_ != nullptr) {
-      smoothOnCpu(width, height, sky_clear, place, stats);
+    if (cpu_smooth) {
+      smoothOnCpu(width, height, place, stats);
     } else {
       smoothByShader(width, height, sky_clear, place, stats);
     }
@@ -753,10 +771,12 @@ void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlace
   ++stats.draw_calls;
 }
 
-void Renderer::smoothOnCpu(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats) {
+void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameStats& stats) {
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const int spans = SmoothingFilter::changedSpans(width);
   read_back_.resize(pixels);
   smoothed_.resize(pixels);
+  changed_.resize(static_cast<std::size_t>(spans) * static_cast<std::size_t>(height));
   bands_.clear();
   int top = 0;
   for (int b = 0; b < skyline_.bands(); ++b) {
@@ -764,20 +784,47 @@ void Renderer::smoothOnCpu(int width, int height, bool sky_clear, RasterPlacemen
     top = std::max(top, skyline_.top(b));
   }
   top = std::min(top, height);
-  if (sky_clear) {  // As smoothByShader: the sky cleared, the pass's result copied below the skyline.
-    glClearColor(kSky.x, kSky.y, kSky.z, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
+  stats.smoothed_on_cpu = true;
   if (top == 0) return;
   if (place != nullptr) place->waiting();  // Reading the scene back waits for it.
   // The rows the filter reads: those below the highest skyline, and one more for its taps.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, width, std::min(height, top + 1), GL_RGBA, GL_UNSIGNED_BYTE, read_back_.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
                             (std::uint32_t{toByte(kSky.z)} << 16);
-  cpu_smoothing_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky);
+  cpu_smoothing_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky, changed_);
+
+  // What changed, in blocks of kBlockRows rows by a flag's span, each row of blocks in runs: on a
+  // software rasteriser the copy costs by the pixel, and at the default view about 5 % of the
+  // pixels change, in 28 % of such blocks (against 70 % of the screen below the skyline).
+  constexpr int kBlockRows = 16;
+  copy_rects_.clear();
+  const auto toX = [&](int x) { return 2.0f * static_cast<float>(x) / static_cast<float>(width) - 1.0f; };
+  const auto toY = [&](int y) { return 2.0f * static_cast<float>(y) / static_cast<float>(height) - 1.0f; };
+  std::vector<std::uint8_t>& row_changed = row_changed_;
+  for (int y0 = 0; y0 < top; y0 += kBlockRows) {
+    const int y1 = std::min(y0 + kBlockRows, top);
+    row_changed.assign(static_cast<std::size_t>(spans), 0);
+    for (int y = y0; y < y1; ++y) {
+      const std::uint8_t* flags = changed_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(spans);
+      for (int k = 0; k < spans; ++k) row_changed[static_cast<std::size_t>(k)] |= flags[k];
+    }
+    for (int k = 0; k < spans;) {
+      if (row_changed[static_cast<std::size_t>(k)] == 0) {
+        ++k;
+        continue;
+      }
+      int end = k;
+      while (end < spans && row_changed[static_cast<std::size_t>(end)] != 0) ++end;
+      const float x0 = toX(k * SmoothingFilter::kChangedSpanPx);
+      const float x1 = toX(std::min(end * SmoothingFilter::kChangedSpanPx, width));
+      const float ya = toY(y0), yb = toY(y1);
+      copy_rects_.insert(copy_rects_.end(), {x0, ya, x1, ya, x1, yb, x0, ya, x1, yb, x0, yb});
+      k = end;
+    }
+  }
+  if (copy_rects_.empty()) return;
   if (smoothed_tex_ == 0) glGenTextures(1, &smoothed_tex_);
   glBindTexture(GL_TEXTURE_2D, smoothed_tex_);
   if (smoothed_w_ != width || smoothed_h_ != height) {
@@ -788,14 +835,14 @@ void Renderer::smoothOnCpu(int width, int height, bool sky_clear, RasterPlacemen
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, top, GL_RGBA, GL_UNSIGNED_BYTE, smoothed_.data());
-  std::array<float, 3 * 32> bands{};
-  const int n = bandUniforms(width, height, bands);
   glUseProgram(copy_program_);
   glUniform1i(glGetUniformLocation(copy_program_, "u_colour"), 0);
-  glUniform3fv(glGetUniformLocation(copy_program_, "u_bands"), n, bands.data());
-  glDrawArrays(GL_TRIANGLES, 0, 6 * n);
+  glBindVertexArray(copy_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, copy_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(copy_rects_.size() * sizeof(float)), copy_rects_.data(),
+               GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(copy_rects_.size() / 2));
   ++stats.draw_calls;
-  stats.smoothed_on_cpu = true;
 }
 
 }  // namespace redline

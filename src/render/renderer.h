@@ -9,8 +9,9 @@
 //      the ghost cars, if any (ghost_car.h);
 //   4. smoothing: an FXAA-like edge blend from that texture into the window's framebuffer, below
 //      the skyline (skyline.h; the sky above is cleared), where the HUD draws next. On a
-//      software rasteriser the same blend runs on the CPU over the texture read back
-//      (smoothing_filter.h), and the result is copied to the framebuffer.
+//      software rasteriser the scene is drawn to the window's framebuffer instead, the same
+//      blend runs on the CPU over it read back (smoothing_filter.h), and what it changed is
+//      copied back.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
@@ -89,7 +90,7 @@ class Renderer {
   /// The smoothing pass from scene_colour_ into the bound framebuffer, below the skyline: by the
   /// shader, or on the CPU (cpu_smoothing_) and then copied.
   void smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
-  void smoothOnCpu(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
+  void smoothOnCpu(int width, int height, RasterPlacement* place, FrameStats& stats);
   /// The skyline's bands as kFxaaBandVertex's u_bands; returns how many.
   int bandUniforms(int width, int height, std::array<float, 3 * 32>& bands) const;
   // In ghost_car.cpp.
@@ -112,8 +113,10 @@ class Renderer {
   /// Null unless GL_RENDERER names a software rasteriser.
   std::unique_ptr<SmoothingFilter> cpu_smoothing_;
   std::vector<std::uint32_t> read_back_, smoothed_;  ///< RGBA8, row 0 at the bottom.
+  std::vector<std::uint8_t> changed_, row_changed_;   ///< SmoothingFilter::run's flags; a block row's.
   std::vector<SmoothingBand> bands_;
-  GLuint smoothed_tex_ = 0, copy_program_ = 0;
+  std::vector<float> copy_rects_;  ///< Two triangles a rectangle, device x and y.
+  GLuint smoothed_tex_ = 0, copy_program_ = 0, copy_vao_ = 0, copy_vbo_ = 0;
   int smoothed_w_ = 0, smoothed_h_ = 0;
   Aabb car_box_;  ///< The car's meshes' bounds in its own frame, grown for the wheels.
   Skyline skyline_;

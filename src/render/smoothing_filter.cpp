@@ -185,13 +185,13 @@ SmoothingFilter::~SmoothingFilter() {
 }
 
 void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands,
-                          std::uint32_t sky) {
-  if (in.width <= 0 || in.height <= 0 || out.size() < static_cast<std::size_t>(in.width) * static_cast<std::size_t>(in.height)) {
-    return;
-  }
+                          std::uint32_t sky, std::span<std::uint8_t> changed) {
+  const auto pixels = static_cast<std::size_t>(in.width) * static_cast<std::size_t>(in.height);
+  const auto flags = static_cast<std::size_t>(changedSpans(in.width)) * static_cast<std::size_t>(in.height);
+  if (in.width <= 0 || in.height <= 0 || out.size() < pixels || (!changed.empty() && changed.size() < flags)) return;
   {
     const std::lock_guard lock(mutex_);
-    job_ = Job{in, out.data(), bands, sky};
+    job_ = Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data()};
     ++generation_;
     pending_ = static_cast<int>(workers_.size());
   }
@@ -244,12 +244,24 @@ void SmoothingFilter::rows(const Job& job, int y0, int y1, std::vector<float>& l
     }
     return row;
   };
+  // Row y's flags: which spans of its output differ from its input.
+  const auto flagChanges = [&](int y) {
+    if (job.changed == nullptr) return;
+    const std::uint32_t* in = job.in.pixels + static_cast<std::size_t>(y) * wz;
+    const std::uint32_t* out = job.out + static_cast<std::size_t>(y) * wz;
+    std::uint8_t* flags = job.changed + static_cast<std::size_t>(y) * static_cast<std::size_t>(changedSpans(w));
+    for (int x0 = 0, span = 0; x0 < w; x0 += kChangedSpanPx, ++span) {
+      const int x1 = std::min(x0 + kChangedSpanPx, w);
+      flags[span] = std::equal(out + x0, out + x1, in + x0) ? 0 : 1;
+    }
+  };
   for (int y = y0; y < y1; ++y) {
     std::uint32_t* out = job.out + static_cast<std::size_t>(y) * wz;
     bool any = false;
     for (const SmoothingBand& b : job.bands) any = any || (y < b.top && b.x0 < b.x1);
     if (!any) {
       std::fill(out, out + w, job.sky);
+      flagChanges(y);
       continue;
     }
     const int yu = std::min(y + 1, h - 1), yd = std::max(y - 1, 0);
@@ -278,6 +290,7 @@ void SmoothingFilter::rows(const Job& job, int y0, int y1, std::vector<float>& l
       covered = std::max(covered, x1);
     }
     if (covered < w) std::fill(out + covered, out + w, job.sky);
+    flagChanges(y);
   }
 }
 

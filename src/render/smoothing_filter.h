@@ -44,10 +44,18 @@ class SmoothingFilter {
   SmoothingFilter(const SmoothingFilter&) = delete;
   SmoothingFilter& operator=(const SmoothingFilter&) = delete;
 
+  /// Columns per flag of run()'s `changed`.
+  static constexpr int kChangedSpanPx = 16;
+  /// Flags a row of `width` pixels has in run()'s `changed`.
+  static constexpr int changedSpans(int width) { return (width + kChangedSpanPx - 1) / kChangedSpanPx; }
+
   /// Writes the rows of `out` (in.width × in.height) below the highest band's top: the smoothed
   /// image within the bands, `sky` elsewhere; the rows above are left as they were. Rows of
-  /// `in` above the highest top + 1 are not read.
-  void run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands, std::uint32_t sky);
+  /// `in` above the highest top + 1 are not read. With `changed` (changedSpans(width) flags a
+  /// row, row 0 first), each span of kChangedSpanPx columns of those rows is flagged 1 where a
+  /// pixel of `out` differs from `in`'s, 0 where none does.
+  void run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands, std::uint32_t sky,
+           std::span<std::uint8_t> changed = {});
 
   [[nodiscard]] int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// Whether the AVX2 kernel runs (false for Kernel::Scalar or where the CPU lacks it).
@@ -59,6 +67,7 @@ class SmoothingFilter {
     std::uint32_t* out = nullptr;
     std::span<const SmoothingBand> bands;
     std::uint32_t sky = 0;
+    std::uint8_t* changed = nullptr;  ///< Null: no flags asked for.
   };
   void rows(const Job& job, int y0, int y1, std::vector<float>& luma) const;
   void work(std::size_t index);

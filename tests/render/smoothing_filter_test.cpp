@@ -60,6 +60,30 @@ TEST(SmoothingFilter, AHardVerticalEdgeIsBlendedAQuarterEachWay) {
   }
 }
 
+TEST(SmoothingFilter, TheChangedFlagsMarkTheSpansWherePixelsMoved) {
+  // The edge of the test above, between columns 19 and 20 of 40: the span of columns 16..31 in
+  // every row moved, the others did not. Rows 0..3 only (the band's top): row 4 keeps its marker.
+  constexpr int kWidth = 40, kSpans = SmoothingFilter::changedSpans(kWidth);
+  static_assert(kSpans == 3);
+  Picture in(kWidth, 6, kBlack);
+  for (int y = 0; y < 6; ++y) {
+    for (int x = 20; x < kWidth; ++x) in.at(x, y) = kWhite;
+  }
+  SmoothingFilter filter(2);
+  std::vector<std::uint32_t> out(in.pixels.size());
+  std::vector<std::uint8_t> changed(static_cast<std::size_t>(kSpans * 6), 7);
+  filter.run(in.view(), out, std::vector<SmoothingBand>{{0, kWidth, 4}}, kSky, changed);
+  for (int y = 0; y < 6; ++y) {
+    for (int span = 0; span < kSpans; ++span) {
+      const int expected = y >= 4 ? 7 : span == 1 ? 1 : 0;
+      EXPECT_EQ(changed[static_cast<std::size_t>(y * kSpans + span)], expected) << "row " << y << " span " << span;
+    }
+  }
+  // The sky written where the scene is not sky is a change too: columns 32..39 left out of the band.
+  filter.run(in.view(), out, std::vector<SmoothingBand>{{0, 32, 4}}, kSky, changed);
+  EXPECT_EQ(changed[2], 1);
+}
+
 TEST(SmoothingFilter, ALowContrastStepIsLeftAlone) {
   // Levels 100 and 104: a luma range of 0.016, under the edge threshold (0.0312).
   Picture in(24, 6, grey(100));
