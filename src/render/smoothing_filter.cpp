@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -172,7 +173,13 @@ SmoothingFilter::SmoothingFilter(int threads, Kernel kernel)
     : vectorised_(kernel == Kernel::Best && cpuHasAvx2()) {
   const int n = std::max(threads, 1);
   luma_.resize(static_cast<std::size_t>(n));
-  for (int i = 1; i < n; ++i) workers_.emplace_back([this, i] { work(static_cast<std::size_t>(i)); });
+  for (int i = 1; i < n; ++i) {
+    try {
+      workers_.emplace_back([this, i] { work(static_cast<std::size_t>(i)); });
+    } catch (const std::system_error&) {
+      break;  // No more threads to be had: the rows are shared among those there are.
+    }
+  }
 }
 
 SmoothingFilter::~SmoothingFilter() {
