@@ -350,8 +350,13 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
     if (shadow_fbo_ == 0) glGenFramebuffers(1, &shadow_fbo_);
     if (shadow_tex_ == 0) glGenTextures(1, &shadow_tex_);
     glBindTexture(GL_TEXTURE_2D, shadow_tex_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, s.shadow_map_px, s.shadow_map_px, 0,
-                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    // 16 bits: the sun's projection is orthographic, so depth is linear, and its 600 m in 65,536
+    // steps is 9 mm. Half the bytes of 24 bits (stored in 32) to clear and to gather from: ten
+    // alternating rounds at 1280×720 on llvmpipe, 2.7 % faster at the median, 8 of 10 rounds
+    // faster. 372 pixels changed, under the car's tail, where 24 bits and the same polygon
+    // offset (in depth steps) had left streaks of the car shadowing itself.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, s.shadow_map_px, s.shadow_map_px, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
     // One texel per tap. Linear filtering on a compare texture would give a 2×2 percentage-closer
     // filter in the same tap, but llvmpipe then fetches four texels a pixel: 10 ms more CPU time a
     // frame at 1280×720. The smoothing pass softens the shadows' edges instead.
