@@ -792,13 +792,21 @@ void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameS
   stats.smoothed_on_cpu = true;
   if (top == 0) return;
   if (place != nullptr) place->waiting();  // Reading the scene back waits for it.
-  // The rows the filter reads: those below the highest skyline, and one more for its taps.
+  // The rows the filter reads (those below the highest skyline, and one more for its taps), read
+  // back in pieces while the filter's other threads smooth those already in: the read-back
+  // converts the window's BGRX to RGBA pixel by pixel, on this thread alone (0.95 ms a frame at
+  // 1280×720, more than the filter on two threads).
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width, std::min(height, top + 1), GL_RGBA, GL_UNSIGNED_BYTE, read_back_.data());
+  constexpr int kPieceRows = 96;
   const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
                             (std::uint32_t{toByte(kSky.z)} << 16);
-  cpu_smoothing_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky, changed_);
+  cpu_smoothing_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky, changed_, [&](int from) {
+    const int to = std::min({from + kPieceRows, top + 1, height});
+    glReadPixels(0, from, width, to - from, GL_RGBA, GL_UNSIGNED_BYTE,
+                 read_back_.data() + static_cast<std::size_t>(from) * static_cast<std::size_t>(width));
+    return to;
+  });
 
   // What changed, in blocks of kBlockRows rows by a flag's span, each row of blocks in runs: on a
   // software rasteriser the copy costs by the pixel, and at the default view about 5 % of the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <system_error>
 
 #if defined(__x86_64__)
@@ -162,10 +163,6 @@ void smoothRunAvx2(const Rows& r, std::uint32_t* out, int x0, int x1, int width)
 
 #endif
 
-// Share `k` of `parts` of [from, to).
-int splitAt(int from, int to, int k, int parts) {
-  return from + static_cast<int>(static_cast<long long>(to - from) * k / parts);
-}
 
 }  // namespace
 
@@ -192,18 +189,36 @@ SmoothingFilter::~SmoothingFilter() {
 }
 
 void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands,
-                          std::uint32_t sky, std::span<std::uint8_t> changed) {
+                          std::uint32_t sky, std::span<std::uint8_t> changed, const RowSource& source) {
   const auto pixels = static_cast<std::size_t>(in.width) * static_cast<std::size_t>(in.height);
   const auto flags = static_cast<std::size_t>(changedSpans(in.width)) * static_cast<std::size_t>(in.height);
   if (in.width <= 0 || in.height <= 0 || out.size() < pixels || (!changed.empty() && changed.size() < flags)) return;
+  int top = 0;
+  for (const SmoothingBand& b : bands) top = std::max(top, b.top);
+  top = std::clamp(top, 0, in.height);
   {
     const std::lock_guard lock(mutex_);
-    job_ = Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data()};
+    job_ = Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data(), top};
+    next_chunk_.store(0);
+    readable_ = source ? 0 : in.height;
     ++generation_;
     pending_ = static_cast<int>(workers_.size());
   }
   start_.notify_all();
-  work(0);
+  if (source) {
+    // This thread reads the rows in while the others smooth those already in, then joins them.
+    const int needed = std::min(top + 1, in.height);
+    for (int have = 0; have < needed;) {
+      const int now = source(have);
+      have = now > have ? std::min(now, in.height) : in.height;  // No progress: take what is there.
+      {
+        const std::lock_guard lock(mutex_);
+        readable_ = have;
+      }
+      readable_changed_.notify_all();
+    }
+  }
+  share(job_, 0);
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
 }
@@ -212,23 +227,31 @@ void SmoothingFilter::work(std::size_t index) {
   std::uint64_t seen = 0;
   for (;;) {
     Job job;
-    if (index == 0) {
-      job = job_;  // The caller's share, on its own thread: job_ was set by it just now.
-    } else {
+    {
       std::unique_lock lock(mutex_);
       start_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
       job = job_;
     }
-    int top = 0;
-    for (const SmoothingBand& b : job.bands) top = std::max(top, b.top);
-    top = std::clamp(top, 0, job.in.height);
-    const auto k = static_cast<int>(index), parts = threads();
-    rows(job, splitAt(0, top, k, parts), splitAt(0, top, k + 1, parts), luma_[index]);
-    if (index == 0) return;
+    share(job, index);
     const std::lock_guard lock(mutex_);
     if (--pending_ == 0) done_.notify_one();
+  }
+}
+
+void SmoothingFilter::share(const Job& job, std::size_t index) {
+  // Chunks of rows, taken in turn by whichever thread is free; a chunk waits for its rows (and
+  // the one above, for the taps) to be readable.
+  const int chunks = (job.top + kChunkRows - 1) / kChunkRows;
+  for (int c = next_chunk_.fetch_add(1); c < chunks; c = next_chunk_.fetch_add(1)) {
+    const int y0 = c * kChunkRows, y1 = std::min(y0 + kChunkRows, job.top);
+    const int needed = std::min(y1 + 1, job.in.height);
+    {
+      std::unique_lock lock(mutex_);
+      readable_changed_.wait(lock, [&] { return readable_ >= needed; });
+    }
+    rows(job, y0, y1, luma_[index]);
   }
 }
 

@@ -12,7 +12,9 @@
 // A GPU does the pass faster than the read-back and upload alone; renderer.cpp uses this only
 // where GL_RENDERER names a software rasteriser.
 
+#include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <cstdint>
 #include <mutex>
 #include <span>
@@ -49,13 +51,19 @@ class SmoothingFilter {
   /// Flags a row of `width` pixels has in run()'s `changed`.
   static constexpr int changedSpans(int width) { return (width + kChangedSpanPx - 1) / kChangedSpanPx; }
 
+  /// Makes rows [from, n) of run()'s input readable and returns n (> from); called on run()'s
+  /// thread, in order, until every row the filter reads is in. (A return not past `from` is
+  /// taken as the rest being there already.)
+  using RowSource = std::function<int(int from)>;
+
   /// Writes the rows of `out` (in.width × in.height) below the highest band's top: the smoothed
   /// image within the bands, `sky` elsewhere; the rows above are left as they were. Rows of
   /// `in` above the highest top + 1 are not read. With `changed` (changedSpans(width) flags a
   /// row, row 0 first), each span of kChangedSpanPx columns of those rows is flagged 1 where a
-  /// pixel of `out` differs from `in`'s, 0 where none does.
+  /// pixel of `out` differs from `in`'s, 0 where none does. With `source`, the input's rows
+  /// arrive while the filter runs: the other threads smooth the rows in while this one reads more.
   void run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands, std::uint32_t sky,
-           std::span<std::uint8_t> changed = {});
+           std::span<std::uint8_t> changed = {}, const RowSource& source = {});
 
   [[nodiscard]] int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// Whether the AVX2 kernel runs (false for Kernel::Scalar or where the CPU lacks it).
@@ -68,16 +76,22 @@ class SmoothingFilter {
     std::span<const SmoothingBand> bands;
     std::uint32_t sky = 0;
     std::uint8_t* changed = nullptr;  ///< Null: no flags asked for.
+    int top = 0;                      ///< The highest band's top, within the image.
   };
+  static constexpr int kChunkRows = 16;  ///< Rows a thread takes at a time.
   void rows(const Job& job, int y0, int y1, std::vector<float>& luma) const;
+  /// A thread's part of a run: chunks of rows until none is left. `index`: its luma ring.
+  void share(const Job& job, std::size_t index);
   void work(std::size_t index);
 
   bool vectorised_ = false;
   std::vector<std::thread> workers_;
   std::vector<std::vector<float>> luma_;  ///< Per thread: three rows of luma, a ring.
   std::mutex mutex_;
-  std::condition_variable start_, done_;
+  std::condition_variable start_, done_, readable_changed_;
   Job job_;
+  std::atomic<int> next_chunk_{0};  ///< The next chunk of rows to be taken.
+  int readable_ = 0;                ///< Input rows readable so far (guarded by mutex_).
   std::uint64_t generation_ = 0;  ///< Counts run() calls: a worker starts on a new value.
   int pending_ = 0;               ///< Workers yet to finish this generation.
   bool stop_ = false;

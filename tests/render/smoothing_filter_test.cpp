@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace redline {
@@ -139,6 +142,34 @@ TEST(SmoothingFilter, EveryKernelAndThreadCountGivesTheSameBytes) {
   SmoothingFilter scalar(1, SmoothingFilter::Kernel::Scalar);
   EXPECT_FALSE(scalar.vectorised());
   EXPECT_EQ(SmoothingFilter(4).threads(), 4);
+}
+
+TEST(SmoothingFilter, RowsReadInWhileItRunsGiveTheSameBytes) {
+  // The renderer reads the frame back in pieces while the other threads smooth what is in. Rows
+  // not yet delivered hold garbage, so a chunk smoothed before its rows (and the row above) came
+  // would differ. Pieces of 5 rows up to the highest top + 1 (row 41), asked for in order.
+  std::mt19937 rng(11);
+  Picture full(70, 60, kBlack);
+  for (std::uint32_t& p : full.pixels) p = static_cast<std::uint32_t>(rng()) | 0xff000000u;
+  const std::vector<SmoothingBand> bands{{0, 30, 41}, {30, 70, 23}};
+  const auto expected = smooth(full, bands, 3);
+  Picture partial(70, 60, 0xff00ff00u);
+  std::vector<int> asked;
+  SmoothingFilter filter(3);
+  std::vector<std::uint32_t> out(full.pixels.size(), kUntouched);
+  filter.run(partial.view(), out, bands, kSky, {}, [&](int from) {
+    // Slow, as a read-back is: the other threads are waiting for rows, not finding them there.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    asked.push_back(from);
+    const int to = std::min(from + 5, 60);
+    std::copy(full.pixels.begin() + from * 70, full.pixels.begin() + to * 70, partial.pixels.begin() + from * 70);
+    return to;
+  });
+  EXPECT_EQ(out, expected);
+  EXPECT_EQ(asked, (std::vector<int>{0, 5, 10, 15, 20, 25, 30, 35, 40}));
+  // A source that stops making progress does not hang the run: the rows are taken as they are.
+  filter.run(full.view(), out, bands, kSky, {}, [](int from) { return from; });
+  EXPECT_EQ(out, expected);
 }
 
 TEST(SmoothingFilter, RunsAgainAndAgainOnItsThreads) {
