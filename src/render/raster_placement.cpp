@@ -29,8 +29,11 @@ std::optional<int> rasterIndex(std::string_view comm) {
   return index;
 }
 
-#ifdef __linux__
+
+}  // namespace
+
 std::vector<int> allowedCpus() {
+#ifdef __linux__
   cpu_set_t set;
   CPU_ZERO(&set);
   std::vector<int> cpus;
@@ -39,10 +42,10 @@ std::vector<int> allowedCpus() {
     if (CPU_ISSET(c, &set)) cpus.push_back(c);
   }
   return cpus;
-}
+#else
+  return {};
 #endif
-
-}  // namespace
+}
 
 std::vector<RasterThread> findRasterThreads(const std::string& task_dir) {
   std::vector<RasterThread> found;

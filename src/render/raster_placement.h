@@ -43,6 +43,9 @@ struct RasterThread {
 /// threads, and names other than "llvmpipe-" and digits, are left out.
 std::vector<RasterThread> findRasterThreads(const std::string& task_dir);
 
+/// The CPUs the calling thread may run on (sched_getaffinity); empty where that is unknown.
+std::vector<int> allowedCpus();
+
 /// Which CPU each thread is held to, in each phase of a frame.
 struct PlacementPlan {
   int issuer_cpu = 0;           ///< The thread issuing GL calls, always.

@@ -219,9 +219,11 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
 
   const char* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   if (gl_renderer != nullptr && softwareRasteriser(gl_renderer)) {
-    // Before the placement below holds this thread to one CPU: the filter's threads inherit it.
-    const unsigned cpus = std::thread::hardware_concurrency();
-    cpu_smoothing_ = std::make_unique<SmoothingFilter>(static_cast<int>(std::clamp(cpus, 1u, 8u)));
+    // One thread for each CPU this process may use, made before the placement below holds this
+    // thread to one of them: the filter's threads inherit the CPUs of the thread that makes them.
+    const std::size_t allowed = allowedCpus().size();
+    const std::size_t cpus = allowed > 0 ? allowed : std::thread::hardware_concurrency();
+    cpu_smoothing_ = std::make_unique<SmoothingFilter>(static_cast<int>(std::clamp<std::size_t>(cpus, 1, 8)));
     copy_program_ = linkProgram(kCopyVertex, kCopyFragment);
     glGenVertexArrays(1, &copy_vao_);
     glBindVertexArray(copy_vao_);
@@ -747,16 +749,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   return stats;
 }
 
-int Renderer::bandUniforms(int width, int height, std::array<float, 3 * 32>& bands) const {
-  const int n = std::min(skyline_.bands(), 32);
-  for (int b = 0; b < n; ++b) {
-    bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
-    bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
-    bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
-  }
-  return n;
-}
-
 void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats) {
   glBindTexture(GL_TEXTURE_2D, scene_colour_);
   if (sky_clear) {
@@ -767,7 +759,12 @@ void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlace
     glClear(GL_COLOR_BUFFER_BIT);
   }
   std::array<float, 3 * 32> bands{};
-  const int n = bandUniforms(width, height, bands);
+  const int n = std::min(skyline_.bands(), 32);
+  for (int b = 0; b < n; ++b) {
+    bands[static_cast<std::size_t>(3 * b)] = 2.0f * static_cast<float>(skyline_.bandX0(b)) / static_cast<float>(width) - 1.0f;
+    bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
+    bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
+  }
   if (place != nullptr) place->waiting();  // The pass's draw waits for the scene.
   glUseProgram(fxaa_bands_program_);
   glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
@@ -815,21 +812,20 @@ void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameS
   copy_rects_.clear();
   const auto toX = [&](int x) { return 2.0f * static_cast<float>(x) / static_cast<float>(width) - 1.0f; };
   const auto toY = [&](int y) { return 2.0f * static_cast<float>(y) / static_cast<float>(height) - 1.0f; };
-  std::vector<std::uint8_t>& row_changed = row_changed_;
   for (int y0 = 0; y0 < top; y0 += kBlockRows) {
     const int y1 = std::min(y0 + kBlockRows, top);
-    row_changed.assign(static_cast<std::size_t>(spans), 0);
+    row_changed_.assign(static_cast<std::size_t>(spans), 0);
     for (int y = y0; y < y1; ++y) {
       const std::uint8_t* flags = changed_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(spans);
-      for (int k = 0; k < spans; ++k) row_changed[static_cast<std::size_t>(k)] |= flags[k];
+      for (int k = 0; k < spans; ++k) row_changed_[static_cast<std::size_t>(k)] |= flags[k];
     }
     for (int k = 0; k < spans;) {
-      if (row_changed[static_cast<std::size_t>(k)] == 0) {
+      if (row_changed_[static_cast<std::size_t>(k)] == 0) {
         ++k;
         continue;
       }
       int end = k;
-      while (end < spans && row_changed[static_cast<std::size_t>(end)] != 0) ++end;
+      while (end < spans && row_changed_[static_cast<std::size_t>(end)] != 0) ++end;
       const float x0 = toX(k * SmoothingFilter::kChangedSpanPx);
       const float x1 = toX(std::min(end * SmoothingFilter::kChangedSpanPx, width));
       const float ya = toY(y0), yb = toY(y1);

@@ -91,8 +91,6 @@ class Renderer {
   /// shader, or on the CPU (cpu_smoothing_) and then copied.
   void smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
   void smoothOnCpu(int width, int height, RasterPlacement* place, FrameStats& stats);
-  /// The skyline's bands as kFxaaBandVertex's u_bands; returns how many.
-  int bandUniforms(int width, int height, std::array<float, 3 * 32>& bands) const;
   // In ghost_car.cpp.
   void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
                   FrameStats& stats);

@@ -163,7 +163,6 @@ void smoothRunAvx2(const Rows& r, std::uint32_t* out, int x0, int x1, int width)
 
 #endif
 
-
 }  // namespace
 
 SmoothingFilter::SmoothingFilter(int threads, Kernel kernel)
