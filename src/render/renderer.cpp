@@ -377,7 +377,9 @@ void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
     glReadBuffer(GL_NONE);
     shadow_px_ = s.shadow_map_px;
   }
-  if (s.antialias && (target_w_ != width || target_h_ != height)) {
+  // The scene's texture, for the smoothing shader to read; the CPU's pass reads the window.
+  const bool shader_smooths = s.antialias && !(s.cpu_smoothing && cpu_smoothing_ != nullptr);
+  if (shader_smooths && (target_w_ != width || target_h_ != height)) {
     if (scene_fbo_ == 0) glGenFramebuffers(1, &scene_fbo_);
     if (scene_colour_ == 0) glGenTextures(1, &scene_colour_);
     if (scene_depth_ == 0) glGenRenderbuffers(1, &scene_depth_);
@@ -780,12 +782,8 @@ void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameS
   smoothed_.resize(pixels);
   changed_.resize(static_cast<std::size_t>(spans) * static_cast<std::size_t>(height));
   bands_.clear();
-  int top = 0;
-  for (int b = 0; b < skyline_.bands(); ++b) {
-    bands_.push_back({skyline_.bandX0(b), skyline_.bandX1(b), skyline_.top(b)});
-    top = std::max(top, skyline_.top(b));
-  }
-  top = std::min(top, height);
+  for (int b = 0; b < skyline_.bands(); ++b) bands_.push_back({skyline_.bandX0(b), skyline_.bandX1(b), skyline_.top(b)});
+  const int top = SmoothingFilter::rowsWritten(bands_, width, height);
   stats.smoothed_on_cpu = true;
   if (top == 0) return;
   if (place != nullptr) place->waiting();  // Reading the scene back waits for it.

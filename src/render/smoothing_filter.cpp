@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <system_error>
 
 #if defined(__x86_64__)
@@ -187,14 +186,20 @@ SmoothingFilter::~SmoothingFilter() {
   for (std::thread& t : workers_) t.join();
 }
 
+int SmoothingFilter::rowsWritten(std::span<const SmoothingBand> bands, int width, int height) {
+  int top = 0;
+  for (const SmoothingBand& b : bands) {
+    if (std::min(b.x1, width) > std::max(b.x0, 0)) top = std::max(top, b.top);
+  }
+  return std::clamp(top, 0, std::max(height, 0));
+}
+
 void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands,
                           std::uint32_t sky, std::span<std::uint8_t> changed, const RowSource& source) {
   const auto pixels = static_cast<std::size_t>(in.width) * static_cast<std::size_t>(in.height);
   const auto flags = static_cast<std::size_t>(changedSpans(in.width)) * static_cast<std::size_t>(in.height);
   if (in.width <= 0 || in.height <= 0 || out.size() < pixels || (!changed.empty() && changed.size() < flags)) return;
-  int top = 0;
-  for (const SmoothingBand& b : bands) top = std::max(top, b.top);
-  top = std::clamp(top, 0, in.height);
+  const int top = rowsWritten(bands, in.width, in.height);
   {
     const std::lock_guard lock(mutex_);
     job_ = Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data(), top};
@@ -284,15 +289,9 @@ void SmoothingFilter::rows(const Job& job, int y0, int y1, std::vector<float>& l
       flags[span] = std::equal(out + x0, out + x1, in + x0) ? 0 : 1;
     }
   };
+  // Every row here is below some band's top (rowsWritten), so each needs its taps' lumas.
   for (int y = y0; y < y1; ++y) {
     std::uint32_t* out = job.out + static_cast<std::size_t>(y) * wz;
-    bool any = false;
-    for (const SmoothingBand& b : job.bands) any = any || (y < b.top && b.x0 < b.x1);
-    if (!any) {
-      std::fill(out, out + w, job.sky);
-      flagChanges(y);
-      continue;
-    }
     const int yu = std::min(y + 1, h - 1), yd = std::max(y - 1, 0);
     Rows r{};
     r.lup = lumaRow(yu);

@@ -5,17 +5,17 @@
 // gather of eight texels through the sampler's generic code, run once per pixel. Here the same
 // sums run over the image read back into memory: each pixel's luma once (the shader took five),
 // the taps as plain loads along the rows, and a block of eight pixels whose luma range is under
-// the edge threshold (most of the frame) copied as it is. The image is handed back to the
-// rasteriser, which copies it to the screen. The output matches the shader's to within float
-// rounding: a few pixels a frame, by a few levels of 255 (render_test).
+// the edge threshold (most of the frame) copied as it is. Flags say which spans of each row it
+// changed, so that the renderer copies only those back to the screen. The output is the shader's
+// to within float rounding (3 pixels of 921,600 in a test frame, by up to 3 levels of 255).
 //
 // A GPU does the pass faster than the read-back and upload alone; renderer.cpp uses this only
 // where GL_RENDERER names a software rasteriser.
 
 #include <atomic>
 #include <condition_variable>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <span>
 #include <thread>
@@ -39,7 +39,7 @@ class SmoothingFilter {
  public:
   enum class Kernel { Best, Scalar };  ///< Best: AVX2 where the CPU has it. Scalar: for tests.
 
-  /// Splits each image's rows among `threads` threads: this one and threads − 1 of its own.
+  /// Shares each image's rows, in chunks, among `threads` threads: this one and threads − 1 of its own.
   /// Make it before pinning the calling thread to a CPU: its threads inherit the caller's CPUs.
   explicit SmoothingFilter(int threads, Kernel kernel = Kernel::Best);
   ~SmoothingFilter();
@@ -50,6 +50,9 @@ class SmoothingFilter {
   static constexpr int kChangedSpanPx = 16;
   /// Flags a row of `width` pixels has in run()'s `changed`.
   static constexpr int changedSpans(int width) { return (width + kChangedSpanPx - 1) / kChangedSpanPx; }
+  /// The rows run() writes, [0, top): below the highest top of the bands with any columns in an
+  /// image `width`×`height`. It reads one row more (the taps above the last), where there is one.
+  static int rowsWritten(std::span<const SmoothingBand> bands, int width, int height);
 
   /// Makes rows [from, n) of run()'s input readable and returns n (> from); called on run()'s
   /// thread, in order, until every row the filter reads is in. (A return not past `from` is
@@ -76,7 +79,7 @@ class SmoothingFilter {
     std::span<const SmoothingBand> bands;
     std::uint32_t sky = 0;
     std::uint8_t* changed = nullptr;  ///< Null: no flags asked for.
-    int top = 0;                      ///< The highest band's top, within the image.
+    int top = 0;                      ///< rowsWritten().
   };
   static constexpr int kChunkRows = 16;  ///< Rows a thread takes at a time.
   void rows(const Job& job, int y0, int y1, std::vector<float>& luma) const;

@@ -143,22 +143,48 @@ double jsonNumber(const std::string& json, const std::string& key) {
   return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
 }
 
+/// A view rendered twice: with `flags`, then with `flags_b` and `env_b` set. `skipped` where no GL
+/// context can be made (the tests then skip with `why`); otherwise both frames are there.
+struct RenderedPair {
+  std::optional<Image> a, b;
+  std::string json, json_b, why;
+  bool skipped = false;
+};
+RenderedPair renderPair(const char* name, const std::string& flags, const std::string& flags_b,
+                        const std::string& env_b = "") {
+  RenderedPair r;
+  r.a = render(tempPng(name), flags, r.why, &r.json);
+  if (!r.a && r.why.find("cannot render") != std::string::npos) {
+    r.skipped = true;
+    return r;
+  }
+  EXPECT_TRUE(r.a) << r.why;
+  r.b = render(tempPng((std::string(name) + "_b").c_str()), flags_b, r.why, &r.json_b, env_b);
+  EXPECT_TRUE(r.b) << r.why;
+  return r;
+}
+
+/// renderPair, and the two frames the same byte for byte.
+RenderedPair renderWithAndWithout(const char* name, const std::string& flags, const std::string& flags_b,
+                                  const std::string& env_b = "") {
+  RenderedPair r = renderPair(name, flags, flags_b, env_b);
+  if (r.a && r.b) {
+    EXPECT_EQ(bytesDiffering(*r.a, *r.b), 0u) << flags_b << " " << env_b;
+  }
+  return r;
+}
+
 TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
   // Among the city blocks of the lap's second half, the chunks behind the buildings are left out;
   // the frame must be the same, pixel for pixel, as the one drawn with every chunk in the frustum.
   // The chase camera at two places, and the inside camera with the mirror (its own culler).
   for (const char* view : {"--warmup-s 3", "--warmup-s 80", "--warmup-s 80 --camera inside --mirror"}) {
-    std::string why, json, json_all;
     const std::string flags = std::string("--no-hud ") + view;
-    const std::optional<Image> culled = render(tempPng("occlusion"), flags, why, &json);
-    if (!culled && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-    ASSERT_TRUE(culled) << why;
-    const std::optional<Image> all = render(tempPng("no_occlusion"), flags + " --no-occlusion", why, &json_all);
-    ASSERT_TRUE(all) << why;
-    EXPECT_GT(jsonNumber(json, "chunks_hidden_median"), 10.0) << json;
-    EXPECT_EQ(jsonNumber(json_all, "chunks_hidden_median"), 0.0) << json_all;
-    EXPECT_LT(jsonNumber(json, "triangles_drawn_median"), jsonNumber(json_all, "triangles_drawn_median"));
-    EXPECT_EQ(bytesDiffering(*culled, *all), 0u) << view;
+    const RenderedPair r = renderWithAndWithout("occlusion", flags, flags + " --no-occlusion");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    EXPECT_GT(jsonNumber(r.json, "chunks_hidden_median"), 10.0) << r.json;
+    EXPECT_EQ(jsonNumber(r.json_b, "chunks_hidden_median"), 0.0) << r.json_b;
+    EXPECT_LT(jsonNumber(r.json, "triangles_drawn_median"), jsonNumber(r.json_b, "triangles_drawn_median"));
   }
 }
 
@@ -166,14 +192,9 @@ TEST(RenderOffscreen, TheSmoothingPassLeftOffTheOpenSkyChangesNoPixel) {
   // The sky above the skyline is cleared instead of smoothed (render/skyline.h): the frame must be
   // the one smoothed all over, border rows included.
   for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper"}) {
-    std::string why;
     const std::string flags = std::string("--no-hud ") + view;
-    const std::optional<Image> skipped = render(tempPng("sky_cleared"), flags, why);
-    if (!skipped && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-    ASSERT_TRUE(skipped) << why;
-    const std::optional<Image> all = render(tempPng("sky_smoothed"), flags + " --smooth-sky", why);
-    ASSERT_TRUE(all) << why;
-    EXPECT_EQ(bytesDiffering(*skipped, *all), 0u) << view;
+    const RenderedPair r = renderWithAndWithout("sky_cleared", flags, flags + " --smooth-sky");
+    if (r.skipped) GTEST_SKIP() << r.why;
   }
 }
 
@@ -186,40 +207,11 @@ TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel)
     const char* runs;
   };
   for (const View view : {View{"--warmup-s 3", ""}, View{"--warmup-s 80", " --submit-parts 64"}}) {
-    std::string why, json, json_once;
     const std::string flags = std::string("--no-hud ") + view.flags;
-    const std::optional<Image> runs = render(tempPng("runs"), flags + view.runs, why, &json);
-    if (!runs && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-    ASSERT_TRUE(runs) << why;
-    const std::optional<Image> once = render(tempPng("one_run"), flags + " --submit-parts 1", why, &json_once);
-    ASSERT_TRUE(once) << why;
-    EXPECT_EQ(jsonNumber(json, "triangles_drawn_median"), jsonNumber(json_once, "triangles_drawn_median"));
-    EXPECT_EQ(bytesDiffering(*runs, *once), 0u) << view.flags << view.runs;
+    const RenderedPair r = renderWithAndWithout("runs", flags + view.runs, flags + " --submit-parts 1");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    EXPECT_EQ(jsonNumber(r.json, "triangles_drawn_median"), jsonNumber(r.json_b, "triangles_drawn_median"));
   }
-}
-
-/// The same view rendered twice, the second with `flags_off` added and `env_off` set; the frames
-/// must be the same byte for byte. `skipped` where no GL context can be made.
-struct RenderedPair {
-  std::string json, json_off, why;
-  bool skipped = false;
-};
-RenderedPair renderWithAndWithout(const char* name, const std::string& flags, const std::string& flags_off,
-                                  const std::string& env_off) {
-  RenderedPair r;
-  const std::optional<Image> on = render(tempPng(name), flags, r.why, &r.json);
-  if (!on && r.why.find("cannot render") != std::string::npos) {
-    r.skipped = true;
-    return r;
-  }
-  EXPECT_TRUE(on) << r.why;
-  const std::optional<Image> off = render(tempPng((std::string(name) + "_off").c_str()), flags + flags_off, r.why,
-                                          &r.json_off, env_off);
-  EXPECT_TRUE(off) << r.why;
-  if (on && off) {
-    EXPECT_EQ(bytesDiffering(*on, *off), 0u) << name;
-  }
-  return r;
 }
 
 bool hasKey(const std::string& json, const std::string& key, bool value) {
@@ -228,9 +220,9 @@ bool hasKey(const std::string& json, const std::string& key, bool value) {
 
 TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
   // raster_placement.h: the threads move between CPUs during the frame; what they draw may not.
-  const RenderedPair r = renderWithAndWithout("placed", "--no-hud --warmup-s 80", " --no-thread-placement", "");
+  const RenderedPair r = renderWithAndWithout("placed", "--no-hud --warmup-s 80", "--no-hud --warmup-s 80 --no-thread-placement");
   if (r.skipped) GTEST_SKIP() << r.why;
-  EXPECT_TRUE(hasKey(r.json_off, "threads_placed", false)) << r.json_off;
+  EXPECT_TRUE(hasKey(r.json_b, "threads_placed", false)) << r.json_b;
   // Held wherever the plan surely applies: llvmpipe with its default one thread per CPU, the CPUs
   // online all this process may use (so Mesa's count and the plan's agree), and at least two.
   cpu_set_t set;
@@ -247,9 +239,9 @@ TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
 TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
   // huge_pages.h: `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES
   // that names the tunable already is left alone. The frame is the same either way.
-  const RenderedPair r = renderWithAndWithout("huge", "--no-hud", "", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  const RenderedPair r = renderWithAndWithout("huge", "--no-hud", "--no-hud", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
   if (r.skipped) GTEST_SKIP() << r.why;
-  EXPECT_TRUE(hasKey(r.json_off, "malloc_huge_pages", false)) << r.json_off;
+  EXPECT_TRUE(hasKey(r.json_b, "malloc_huge_pages", false)) << r.json_b;
   // Asked for wherever it applies: this test is built as the program is (sanitizers and all).
   std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
   const std::string enabled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -276,19 +268,16 @@ TEST(RenderOffscreen, TheSmoothingPassOnTheCpuGivesTheShadersFrame) {
   // 0.1 % of the bytes at most in these views. A frame copied back upside down, shifted, or
   // with red and blue swapped would differ in most of them.
   for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper --smooth-sky"}) {
-    std::string why, json, json_shader;
     const std::string flags = std::string("--no-hud ") + view;
-    const std::optional<Image> cpu = render(tempPng("smooth_cpu"), flags, why, &json);
-    if (!cpu && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
-    ASSERT_TRUE(cpu) << why;
-    const std::optional<Image> shader = render(tempPng("smooth_shader"), flags + " --shader-smoothing", why, &json_shader);
-    ASSERT_TRUE(shader) << why;
-    EXPECT_TRUE(hasKey(json_shader, "smoothing_on_cpu", false)) << json_shader;
-    const bool software = json.find("llvmpipe") != std::string::npos || json.find("softpipe") != std::string::npos;
-    EXPECT_TRUE(hasKey(json, "smoothing_on_cpu", software)) << json;
-    ASSERT_EQ(cpu->rgb.size(), shader->rgb.size());
-    EXPECT_LE(bytesDiffering(*cpu, *shader), cpu->rgb.size() / 100) << view;  // 1 %
-    EXPECT_LT(meanDiff(*cpu, *shader, 0, 0, cpu->width, cpu->height), 0.1) << view;
+    const RenderedPair r = renderPair("smooth_cpu", flags, flags + " --shader-smoothing");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    ASSERT_TRUE(r.a && r.b) << r.why;
+    EXPECT_TRUE(hasKey(r.json_b, "smoothing_on_cpu", false)) << r.json_b;
+    const bool software = r.json.find("llvmpipe") != std::string::npos || r.json.find("softpipe") != std::string::npos;
+    EXPECT_TRUE(hasKey(r.json, "smoothing_on_cpu", software)) << r.json;
+    ASSERT_EQ(r.a->rgb.size(), r.b->rgb.size());
+    EXPECT_LE(bytesDiffering(*r.a, *r.b), r.a->rgb.size() / 100) << view;  // 1 %
+    EXPECT_LT(meanDiff(*r.a, *r.b, 0, 0, r.a->width, r.a->height), 0.1) << view;
   }
 }
 

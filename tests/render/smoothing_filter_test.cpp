@@ -114,6 +114,13 @@ TEST(SmoothingFilter, AboveEachBandsTopIsSkyAndAboveTheHighestTheRowsAreLeft) {
   }
 }
 
+TEST(SmoothingFilter, TheRowsWrittenEndAtTheHighestTopOfABandWithColumns) {
+  // A band with no columns in the image, however high, writes nothing.
+  EXPECT_EQ(SmoothingFilter::rowsWritten(std::vector<SmoothingBand>{{0, 10, 4}, {10, 10, 9}, {30, 40, 8}}, 30, 20), 4);
+  EXPECT_EQ(SmoothingFilter::rowsWritten(std::vector<SmoothingBand>{{0, 30, 50}}, 30, 20), 20);
+  EXPECT_EQ(SmoothingFilter::rowsWritten({}, 30, 20), 0);
+}
+
 TEST(SmoothingFilter, TheRowsAboveTheHighestTopAreNotRead) {
   // Row 5 (the highest top's row, read by the top row's taps) and below are read; row 6 and
   // above may hold anything, even what was never written.
