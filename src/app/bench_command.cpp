@@ -66,7 +66,7 @@ int runBenchCommand(const BenchOptions& bench, const CommonOptions& options) {
   j["sim_seconds_per_round"] = bench.seconds;
   j["checksum"] = sink;  // Printed so the optimiser cannot drop the work.
   if (options.json) {
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cout << "bench\n" << toText(j);
   }

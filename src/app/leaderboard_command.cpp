@@ -70,7 +70,7 @@ int runLeaderboardCommand(const LeaderboardOptions& board, const CommonOptions& 
     Json list = Json::array();
     for (const LeaderboardEntry& e : entries) list.push_back(entryJson(e));
     j["entries"] = list;
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     printTable(spec.value().name, entries);
   }

@@ -10,6 +10,7 @@
 #include "app/game_session.h"
 #include "app/gl_window.h"
 #include "app/huge_pages.h"
+#include "app/result_json.h"
 #include "app/screenshot.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
@@ -129,7 +130,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["malloc_huge_pages"] = mallocHugePages();
   j["smoothing_on_cpu"] = smoothed_on_cpu;
   if (options.json) {
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cout << "rendered " << r.frames << " frames " << width << "x" << height << " on " << j["gl_renderer"].get<std::string>()
               << ": " << j["fps_median"].get<double>() << " fps median, " << j["frame_ms_p95"].get<double>()

@@ -84,6 +84,8 @@ Json toJson(const DriftResult& r, const std::string& car, const std::string& mod
   return j;
 }
 
+std::string jsonLine(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 std::string toText(const Json& j) {
   std::ostringstream out;
   for (const auto& [key, value] : j.items()) {
@@ -94,7 +96,7 @@ std::string toText(const Json& j) {
         if (e.contains("from")) {
           out << e["from"] << "->" << e["to"] << " @" << e["kmh"] << "km/h  ";
         } else {
-          out << e.dump() << ' ';
+          out << jsonLine(e) << ' ';
         }
       }
     } else if (value.is_string()) {
@@ -102,7 +104,7 @@ std::string toText(const Json& j) {
     } else if (value.is_null()) {
       out << "not reached";
     } else {
-      out << value.dump();
+      out << jsonLine(value);
     }
     out << '\n';
   }

@@ -21,6 +21,11 @@ Json toJson(const SkidpadResult& r, const std::string& car, const std::string& m
 Json toJson(const TopSpeedResult& r, const std::string& car, const std::string& model);
 Json toJson(const DriftResult& r, const std::string& car, const std::string& model);
 
+/// The one line of JSON a command prints. Strings that are not valid UTF-8 (a driver name from
+/// an old database, a path with Latin-1 bytes) come out with U+FFFD in place of the bad bytes
+/// rather than an exception from the serialiser.
+std::string jsonLine(const Json& j);
+
 /// One "key  value" line per entry of a flat JSON object (nested arrays summarised).
 std::string toText(const Json& j);
 

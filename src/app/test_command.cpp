@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/car_selection.h"
+#include "app/result_json.h"
 
 namespace redline {
 
@@ -34,7 +35,7 @@ int runTestCommand(const std::string& name, const CommonOptions& options) {
   }
   const Json result = runTestScenario(name, car.value(), model.value());
   if (options.json) {
-    std::cout << result.dump() << '\n';
+    std::cout << jsonLine(result) << '\n';
   } else if (name == "all") {
     for (const auto& [test, body] : result.items()) std::cout << test << '\n' << toText(body);
   } else {

@@ -24,7 +24,7 @@ int runTrackInfo(const std::string& name, const CommonOptions& options) {
   j["visual_triangles"] = t.visual.triangleCount();
   j["sectors"] = t.sectors;
   if (options.json) {
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cout << "track\n" << toText(j);
   }
@@ -44,7 +44,7 @@ int runTrackBuild(const std::string& spec, const std::string& out_dir, const Com
     j["name"] = track.value().name;
     j["out"] = out_dir;
     j["files"] = {"collision.dae", "visual.obj", "centerline.csv", "track.toml"};
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cerr << "redline: wrote collision.dae, visual.obj, centerline.csv and track.toml to "
               << out_dir << '\n';

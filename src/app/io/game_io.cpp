@@ -163,7 +163,7 @@ std::string GameIo::jsonFields() const {
                                     {"feedback_device", feedback_->deviceName()},
                                     {"audio", audio_->playing()},
                                     {"devices", deviceNames().size()}};
-  const std::string text = j.dump();
+  const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);  // Device names are not always UTF-8.
   return text.substr(1, text.size() - 2);  // Without the braces: play adds these to its own.
 }
 
