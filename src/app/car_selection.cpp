@@ -5,7 +5,7 @@
 
 #include "assets/car_loader.h"
 #include "assets/car_model.h"
-#include "assets/records/atomic_write.h"
+#include "assets/io/regular_file.h"
 #include "assets/records/content_hash.h"
 #include "assets/data_paths.h"
 #include "assets/track_builder.h"

@@ -12,7 +12,8 @@
 #include "app/lap_recorder.h"
 #include "app/race_json.h"
 #include "app/records_path.h"
-#include "assets/records/atomic_write.h"
+#include "app/result_json.h"
+#include "assets/io/regular_file.h"
 #include "assets/records/content_hash.h"
 #include "assets/records/driver_name.h"
 #include "assets/records/lap_store.h"
@@ -147,7 +148,7 @@ int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
 
   const Json j = raceJson(r, model_name);
   if (options.json) {
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cout << "drive\n" << toText(j);
   }

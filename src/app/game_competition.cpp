@@ -9,7 +9,7 @@
 #include "app/lap_recorder.h"
 #include "app/records_path.h"
 #include "app/settings/settings_file.h"
-#include "assets/records/atomic_write.h"
+#include "assets/io/regular_file.h"
 #include "assets/records/content_hash.h"
 #include "assets/records/driver_name.h"
 #include "assets/records/replay_file.h"

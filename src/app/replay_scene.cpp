@@ -2,7 +2,7 @@
 
 #include "app/car_selection.h"
 #include "assets/car_loader.h"
-#include "assets/records/atomic_write.h"
+#include "assets/io/regular_file.h"
 #include "assets/records/content_hash.h"
 #include "assets/records/replay_file.h"
 #include "core/state_hash.h"

@@ -1,10 +1,8 @@
 #include "assets/car_loader.h"
 
-#include <fstream>
-#include <system_error>
-#include <sstream>
 #include <toml++/toml.h>
 
+#include "assets/io/regular_file.h"
 #include "assets/toml_table_reader.h"
 #include "sim/vehicle/raycast_geometry.h"
 
@@ -13,29 +11,42 @@ namespace {
 
 using R = TomlTableReader;
 
+// The envelope of what Redline simulates as a car: from a 50 kg kart to a 60 t truck. A value
+// outside it is a typo or a hostile file, not a vehicle: a drag coefficient of 1e6 took the sim
+// to 7e26 km/h, springs of 4e9 N/m ring at ~1 kHz, above what a 240 Hz tick can integrate.
+// Each bound sits well past the most extreme real vehicle of its kind, named beside it.
+constexpr double kMinCarMassKg = 50;            // a racing kart without its driver is ~75 kg
+constexpr double kMaxCarMassKg = 60000;         // a 6-axle 44 t lorry, with margin
+constexpr double kMaxPowerHp = 5000;            // the Koenigsegg Gemera, 1700 hp; top-fuel dragsters ~11000, not road cars
+constexpr double kMaxEngineRpm = 25000;         // a 2006 F1 V8 revved to 20000
+constexpr double kMaxEngineTorqueNm = 20000;    // a lorry's diesel, 3500 N·m at the crank
+constexpr double kMaxFrictionMu = 5;            // a racing slick on a warm surface, ~1.8
+constexpr double kMaxSpringNPerM = 1e7;         // an F1 car's wheel rate, ~3e5 N/m
+constexpr double kMaxDamperNsPerM = 1e6;        // a lorry's damper, ~5e4 N·s/m
+
 void readSpec(R t, CarSpec& s) {
-  s.length_m = t.number("length_m", Bounds::positive(), "m");
-  s.width_m = t.number("width_m", Bounds::positive(), "m");
-  s.height_m = t.number("height_m", Bounds::positive(), "m");
-  s.power_hp = t.number("power_hp", Bounds::positive(), "hp");
-  s.power_rpm = t.number("power_rpm", Bounds::positive(), "rev/min");
-  s.peak_torque_Nm = t.number("peak_torque_Nm", Bounds::positive(), "N·m");
-  s.peak_torque_rpm = t.number("peak_torque_rpm", Bounds::positive(), "rev/min");
+  s.length_m = t.number("length_m", Bounds::openClosed(0, 30), "m");
+  s.width_m = t.number("width_m", Bounds::openClosed(0, 5), "m");
+  s.height_m = t.number("height_m", Bounds::openClosed(0, 5), "m");
+  s.power_hp = t.number("power_hp", Bounds::openClosed(0, kMaxPowerHp), "hp");
+  s.power_rpm = t.number("power_rpm", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
+  s.peak_torque_Nm = t.number("peak_torque_Nm", Bounds::openClosed(0, kMaxEngineTorqueNm), "N·m");
+  s.peak_torque_rpm = t.number("peak_torque_rpm", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
   t.finish();
 }
 
 void readChassis(R t, ChassisSettings& c) {
-  c.mass_kg = t.number("mass_kg", Bounds::positive(), "kg");
-  c.driver_mass_kg = t.number("driver_mass_kg", Bounds::nonNegative(), "kg");
+  c.mass_kg = t.number("mass_kg", Bounds::closed(kMinCarMassKg, kMaxCarMassKg), "kg");
+  c.driver_mass_kg = t.number("driver_mass_kg", Bounds::closed(0, 500), "kg");
   c.front_weight_fraction = t.number("front_weight_fraction", Bounds::open(0, 1), "-");
-  c.wheelbase_m = t.number("wheelbase_m", Bounds::positive(), "m");
-  c.track_front_m = t.number("track_front_m", Bounds::positive(), "m");
-  c.track_rear_m = t.number("track_rear_m", Bounds::positive(), "m");
-  c.body_length_m = t.number("body_length_m", Bounds::positive(), "m");
-  c.body_width_m = t.number("body_width_m", Bounds::positive(), "m");
-  c.body_height_m = t.number("body_height_m", Bounds::positive(), "m");
-  c.ground_clearance_m = t.number("ground_clearance_m", Bounds::positive(), "m");
-  c.cg_height_m = t.number("cg_height_m", Bounds::positive(), "m");
+  c.wheelbase_m = t.number("wheelbase_m", Bounds::openClosed(0, 20), "m");
+  c.track_front_m = t.number("track_front_m", Bounds::openClosed(0, 5), "m");
+  c.track_rear_m = t.number("track_rear_m", Bounds::openClosed(0, 5), "m");
+  c.body_length_m = t.number("body_length_m", Bounds::openClosed(0, 30), "m");
+  c.body_width_m = t.number("body_width_m", Bounds::openClosed(0, 5), "m");
+  c.body_height_m = t.number("body_height_m", Bounds::openClosed(0, 5), "m");
+  c.ground_clearance_m = t.number("ground_clearance_m", Bounds::openClosed(0, 2), "m");
+  c.cg_height_m = t.number("cg_height_m", Bounds::openClosed(0, 5), "m");
   if (c.ground_clearance_m >= c.body_height_m) {
     t.fail("ground_clearance_m", "a clearance below body_height_m");
   }
@@ -44,11 +55,11 @@ void readChassis(R t, ChassisSettings& c) {
 }
 
 void readWheel(R t, WheelSettings& w) {
-  w.rolling_radius_m = t.number("rolling_radius_m", Bounds::positive(), "m");
-  w.tire_width_m = t.number("tire_width_m", Bounds::positive(), "m");
-  w.rim_diameter_m = t.number("rim_diameter_m", Bounds::positive(), "m");
-  w.rim_width_m = t.number("rim_width_m", Bounds::positive(), "m");
-  w.inertia_kg_m2 = t.number("inertia_kg_m2", Bounds::positive(), "kg·m²");
+  w.rolling_radius_m = t.number("rolling_radius_m", Bounds::openClosed(0, 2), "m");
+  w.tire_width_m = t.number("tire_width_m", Bounds::openClosed(0, 2), "m");
+  w.rim_diameter_m = t.number("rim_diameter_m", Bounds::openClosed(0, 3), "m");
+  w.rim_width_m = t.number("rim_width_m", Bounds::openClosed(0, 2), "m");
+  w.inertia_kg_m2 = t.number("inertia_kg_m2", Bounds::openClosed(0, 1000), "kg·m²");
   if (w.rim_diameter_m >= 2.0 * w.rolling_radius_m) {
     t.fail("rim_diameter_m", "a rim smaller than the tire (rim_diameter_m < 2 x rolling_radius_m)");
   }
@@ -56,9 +67,9 @@ void readWheel(R t, WheelSettings& w) {
 }
 
 void readDiff(R t, LimitedSlipSettings& d) {
-  d.preload_Nm = t.number("preload_Nm", Bounds::nonNegative(), "N·m");
-  d.lock_drive = t.number("lock_drive", Bounds::nonNegative(), "-, locking torque / input torque");
-  d.lock_coast = t.number("lock_coast", Bounds::nonNegative(), "-, locking torque / input torque");
+  d.preload_Nm = t.number("preload_Nm", Bounds::closed(0, 1e5), "N·m");
+  d.lock_drive = t.number("lock_drive", Bounds::closed(0, 100), "-, locking torque / input torque");
+  d.lock_coast = t.number("lock_coast", Bounds::closed(0, 100), "-, locking torque / input torque");
   t.finish();
 }
 
@@ -66,7 +77,7 @@ void readDrivetrain(R t, DrivetrainSettings& d) {
   const std::string layout = t.string("layout", {"awd", "rwd", "fwd"});
   d.front_drive_fraction = t.number("front_drive_fraction", Bounds::closed(0, 1), "-");
   d.centre_viscous_Nm_s_per_rad =
-      t.number("centre_viscous_Nm_s_per_rad", Bounds::nonNegative(), "N·m·s/rad");
+      t.number("centre_viscous_Nm_s_per_rad", Bounds::closed(0, 1e5), "N·m·s/rad");
   readDiff(t.table("front_diff"), d.front_diff);
   readDiff(t.table("rear_diff"), d.rear_diff);
   if (layout == "awd") {
@@ -85,24 +96,24 @@ void readDrivetrain(R t, DrivetrainSettings& d) {
 }
 
 void readEngine(R t, EngineSettings& e) {
-  e.idle_rpm = t.number("idle_rpm", Bounds::positive(), "rev/min");
-  e.limiter_rpm = t.number("limiter_rpm", Bounds::positive(), "rev/min");
+  e.idle_rpm = t.number("idle_rpm", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
+  e.limiter_rpm = t.number("limiter_rpm", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
   if (e.limiter_rpm <= e.idle_rpm) t.fail("limiter_rpm", "a limiter above idle_rpm");
   const std::string source = t.string("torque_source", {"equation1", "table"});
   e.torque_source = source == "table" ? TorqueSource::Table : TorqueSource::Equation1;
-  e.inertia_kg_m2 = t.number("inertia_kg_m2", Bounds::positive(), "kg·m²");
-  e.friction_Nm = t.number("friction_Nm", Bounds::nonNegative(), "N·m");
-  e.friction_per_krpm_Nm = t.number("friction_per_krpm_Nm", Bounds::nonNegative(), "N·m per 1000 rpm");
+  e.inertia_kg_m2 = t.number("inertia_kg_m2", Bounds::openClosed(0, 100), "kg·m²");
+  e.friction_Nm = t.number("friction_Nm", Bounds::closed(0, kMaxEngineTorqueNm), "N·m");
+  e.friction_per_krpm_Nm = t.number("friction_per_krpm_Nm", Bounds::closed(0, kMaxEngineTorqueNm), "N·m per 1000 rpm");
 
   R poly = t.table("equation1");
-  e.polynomial.a2 = poly.number("a2", Bounds(), "N·m/rpm²");
-  e.polynomial.a1 = poly.number("a1", Bounds(), "N·m/rpm");
-  e.polynomial.a0 = poly.number("a0", Bounds(), "N·m");
+  e.polynomial.a2 = poly.number("a2", Bounds::closed(-1, 1), "N·m/rpm²");
+  e.polynomial.a1 = poly.number("a1", Bounds::closed(-100, 100), "N·m/rpm");
+  e.polynomial.a0 = poly.number("a0", Bounds::closed(-kMaxEngineTorqueNm, kMaxEngineTorqueNm), "N·m");
   poly.finish();
 
   R curve = t.table("torque_curve");
-  const std::vector<double> rpm = curve.numbers("rpm", 2, Bounds::nonNegative(), "rev/min");
-  const std::vector<double> torque = curve.numbers("torque_Nm", 2, Bounds::nonNegative(), "N·m");
+  const std::vector<double> rpm = curve.numbers("rpm", 2, Bounds::closed(0, kMaxEngineRpm), "rev/min");
+  const std::vector<double> torque = curve.numbers("torque_Nm", 2, Bounds::closed(0, kMaxEngineTorqueNm), "N·m");
   if (rpm.size() != torque.size()) {
     curve.fail("torque_Nm", "as many torque values as rpm values (" + std::to_string(rpm.size()) + ")",
                std::to_string(torque.size()));
@@ -127,7 +138,7 @@ void readEngine(R t, EngineSettings& e) {
 void readGearbox(R t, GearboxSettings& g, double limiter_rpm) {
   const std::string mode = t.string("mode", {"automatic", "manual"});
   g.mode = mode == "manual" ? ShiftMode::Manual : ShiftMode::Automatic;
-  g.forward_ratios = t.numbers("ratios", 1, Bounds::positive(), "-");
+  g.forward_ratios = t.numbers("ratios", 1, Bounds::openClosed(0, 50), "-");
   for (std::size_t i = 1; i < g.forward_ratios.size(); ++i) {
     if (g.forward_ratios[i] >= g.forward_ratios[i - 1]) {
       t.fail("ratios", "gear ratios that decrease from 1st to top",
@@ -135,13 +146,13 @@ void readGearbox(R t, GearboxSettings& g, double limiter_rpm) {
       break;
     }
   }
-  g.final_drive = t.number("final_drive", Bounds::positive(), "-");
-  g.reverse_ratio = t.number("reverse_ratio", Bounds::positive(), "-");
+  g.final_drive = t.number("final_drive", Bounds::openClosed(0, 50), "-");
+  g.reverse_ratio = t.number("reverse_ratio", Bounds::openClosed(0, 50), "-");
   g.efficiency = t.number("efficiency", Bounds::openClosed(0, 1), "-");
   g.shift_time_s = t.number("shift_time_s", Bounds::closed(0, 5), "s");
-  g.upshift_rpm = t.number("upshift_rpm", Bounds::positive(), "rev/min");
+  g.upshift_rpm = t.number("upshift_rpm", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
   if (g.upshift_rpm >= limiter_rpm) t.fail("upshift_rpm", "an upshift point below engine.limiter_rpm");
-  g.downshift_rpm_per_ratio = t.number("downshift_rpm_per_ratio", Bounds::nonNegative(), "rev/min");
+  g.downshift_rpm_per_ratio = t.number("downshift_rpm_per_ratio", Bounds::closed(0, kMaxEngineRpm), "rev/min");
   // After an upshift from gear i the engine turns upshift·rᵢ₊₁/rᵢ and the next downshift waits
   // for d·rᵢ₊₁: d < upshift/rᵢ for every gear, or the automatic hunts up and down.
   if (!g.forward_ratios.empty() &&
@@ -151,32 +162,32 @@ void readGearbox(R t, GearboxSettings& g, double limiter_rpm) {
                std::to_string(static_cast<int>(g.upshift_rpm / g.forward_ratios.front())) +
                " rev/min (or the automatic shifts up and down without end)");
   }
-  g.top_gear_rpm_cap = t.number("top_gear_rpm_cap", Bounds::positive(), "rev/min");
+  g.top_gear_rpm_cap = t.number("top_gear_rpm_cap", Bounds::openClosed(0, kMaxEngineRpm), "rev/min");
   g.direction_change_max_speed_mps =
-      t.number("direction_change_max_speed_mps", Bounds::nonNegative(), "m/s");
+      t.number("direction_change_max_speed_mps", Bounds::closed(0, 100), "m/s");
   t.finish();
 }
 
 void readAero(R t, AeroSettings& a) {
-  a.drag_coefficient = t.number("drag_coefficient", Bounds::nonNegative(), "-");
-  a.downforce_coefficient = t.number("downforce_coefficient", Bounds::nonNegative(), "-");
-  a.frontal_area_m2 = t.number("frontal_area_m2", Bounds::positive(), "m²");
-  a.air_density_kg_m3 = t.number("air_density_kg_m3", Bounds::positive(), "kg/m³");
+  a.drag_coefficient = t.number("drag_coefficient", Bounds::closed(0, 3), "-");
+  a.downforce_coefficient = t.number("downforce_coefficient", Bounds::closed(0, 10), "-");
+  a.frontal_area_m2 = t.number("frontal_area_m2", Bounds::openClosed(0, 20), "m²");
+  a.air_density_kg_m3 = t.number("air_density_kg_m3", Bounds::openClosed(0, 2), "kg/m³");
   t.finish();
 }
 
 void readAxleSuspension(R t, ClassicAxleSuspension& s) {
-  s.stiffness_per_kg = t.number("stiffness_per_kg", Bounds::positive(), "1/s², N/m per kg");
-  s.compression_per_kg = t.number("compression_per_kg", Bounds::nonNegative(), "1/s");
-  s.relaxation_per_kg = t.number("relaxation_per_kg", Bounds::nonNegative(), "1/s");
+  s.stiffness_per_kg = t.number("stiffness_per_kg", Bounds::openClosed(0, 1000), "1/s², N/m per kg");
+  s.compression_per_kg = t.number("compression_per_kg", Bounds::closed(0, 100), "1/s");
+  s.relaxation_per_kg = t.number("relaxation_per_kg", Bounds::closed(0, 100), "1/s");
   t.finish();
 }
 
 void readFriction(R t, FrictionStepSettings& f) {
-  f.grip_mu = t.number("grip_mu", Bounds::positive(), "-");
-  f.slide_mu = t.number("slide_mu", Bounds::positive(), "-");
-  f.drop_above_g = t.number("drop_above_g", Bounds::positive(), "g");
-  f.restore_below_g = t.number("restore_below_g", Bounds::positive(), "g");
+  f.grip_mu = t.number("grip_mu", Bounds::openClosed(0, kMaxFrictionMu), "-");
+  f.slide_mu = t.number("slide_mu", Bounds::openClosed(0, kMaxFrictionMu), "-");
+  f.drop_above_g = t.number("drop_above_g", Bounds::openClosed(0, 10), "g");
+  f.restore_below_g = t.number("restore_below_g", Bounds::openClosed(0, 10), "g");
   if (f.slide_mu > f.grip_mu) t.fail("slide_mu", "a sliding value <= grip_mu");
   if (f.restore_below_g > f.drop_above_g) t.fail("restore_below_g", "a bound <= drop_above_g");
   t.finish();
@@ -184,20 +195,20 @@ void readFriction(R t, FrictionStepSettings& f) {
 
 void readClassic(R t, CarSettings& car) {
   ClassicSettings& c = car.classic;
-  c.lateral_accel_filter_s = t.number("lateral_accel_filter_s", Bounds::positive(), "s");
+  c.lateral_accel_filter_s = t.number("lateral_accel_filter_s", Bounds::openClosed(0, 10), "s");
   c.shift_time_s = t.number("shift_time_s", Bounds::closed(0, 5), "s");
 
   R s = t.table("suspension");
   ClassicSuspension& susp = c.suspension;
-  susp.rest_length_min_m = s.number("rest_length_min_m", Bounds::positive(), "m");
-  susp.rest_length_max_m = s.number("rest_length_max_m", Bounds::positive(), "m");
+  susp.rest_length_min_m = s.number("rest_length_min_m", Bounds::openClosed(0, 2), "m");
+  susp.rest_length_max_m = s.number("rest_length_max_m", Bounds::openClosed(0, 2), "m");
   if (susp.rest_length_max_m <= susp.rest_length_min_m) {
     s.fail("rest_length_max_m", "an upper bound above rest_length_min_m");
   }
   susp.rest_length_m = s.number(
       "rest_length_m", Bounds::closed(susp.rest_length_min_m, susp.rest_length_max_m), "m");
-  susp.max_travel_m = s.number("max_travel_m", Bounds::positive(), "m");
-  susp.max_force_N = s.number("max_force_N", Bounds::positive(), "N");
+  susp.max_travel_m = s.number("max_travel_m", Bounds::openClosed(0, 2), "m");
+  susp.max_force_N = s.number("max_force_N", Bounds::openClosed(0, 1e7), "N");
   susp.roll_influence = s.number("roll_influence", Bounds::closed(0, 1), "-");
   readAxleSuspension(s.table("front"), susp.front);
   readAxleSuspension(s.table("rear"), susp.rear);
@@ -209,9 +220,9 @@ void readClassic(R t, CarSettings& car) {
   friction.finish();
 
   R ar = t.table("anti_rollover");
-  c.anti_rollover.cg_lowering_m = ar.number("cg_lowering_m", Bounds::nonNegative(), "m");
-  c.anti_rollover.physics_radius_front_m = ar.number("physics_radius_front_m", Bounds::positive(), "m");
-  c.anti_rollover.physics_radius_rear_m = ar.number("physics_radius_rear_m", Bounds::positive(), "m");
+  c.anti_rollover.cg_lowering_m = ar.number("cg_lowering_m", Bounds::closed(0, 5), "m");
+  c.anti_rollover.physics_radius_front_m = ar.number("physics_radius_front_m", Bounds::openClosed(0, 2), "m");
+  c.anti_rollover.physics_radius_rear_m = ar.number("physics_radius_rear_m", Bounds::openClosed(0, 2), "m");
   if (c.anti_rollover.physics_radius_front_m > car.front_wheel.rolling_radius_m) {
     ar.fail("physics_radius_front_m", "a radius <= wheels.front.rolling_radius_m");
   }
@@ -236,39 +247,39 @@ void readClassic(R t, CarSettings& car) {
 }
 
 void readTire(R t, TireSettings& tire) {
-  tire.peak_mu = t.number("peak_mu", Bounds::positive(), "-");
-  tire.slide_mu = t.number("slide_mu", Bounds::positive(), "-");
+  tire.peak_mu = t.number("peak_mu", Bounds::openClosed(0, kMaxFrictionMu), "-");
+  tire.slide_mu = t.number("slide_mu", Bounds::openClosed(0, kMaxFrictionMu), "-");
   if (tire.slide_mu > tire.peak_mu) t.fail("slide_mu", "a sliding friction <= peak_mu");
-  tire.nominal_load_N = t.number("nominal_load_N", Bounds::positive(), "N");
+  tire.nominal_load_N = t.number("nominal_load_N", Bounds::openClosed(0, 1e6), "N");
   tire.load_sensitivity = t.number("load_sensitivity", Bounds::closed(0, 0.9), "-");
   tire.cornering_stiffness_per_load =
-      t.number("cornering_stiffness_per_load", Bounds::positive(), "1/rad");
+      t.number("cornering_stiffness_per_load", Bounds::openClosed(0, 100), "1/rad");
   tire.longitudinal_stiffness_per_load =
-      t.number("longitudinal_stiffness_per_load", Bounds::positive(), "-");
+      t.number("longitudinal_stiffness_per_load", Bounds::openClosed(0, 100), "-");
   tire.stiffness_load_exponent = t.number("stiffness_load_exponent", Bounds::closed(0, 1), "-");
-  tire.lateral_relaxation_m = t.number("lateral_relaxation_m", Bounds::positive(), "m");
-  tire.longitudinal_relaxation_m = t.number("longitudinal_relaxation_m", Bounds::positive(), "m");
+  tire.lateral_relaxation_m = t.number("lateral_relaxation_m", Bounds::openClosed(0, 10), "m");
+  tire.longitudinal_relaxation_m = t.number("longitudinal_relaxation_m", Bounds::openClosed(0, 10), "m");
   tire.rolling_resistance_coefficient =
       t.number("rolling_resistance_coefficient", Bounds::closed(0, 0.1), "-");
   t.finish();
 }
 
 void readClutch(R t, ClutchSettings& c, const EngineSettings& engine) {
-  c.capacity_Nm = t.number("capacity_Nm", Bounds::positive(), "N·m");
+  c.capacity_Nm = t.number("capacity_Nm", Bounds::openClosed(0, 1e5), "N·m");
   c.launch_rpm = t.number("launch_rpm", Bounds::open(1.2 * engine.idle_rpm, engine.limiter_rpm),
                           "rev/min, between 120% of idle (a gentle start) and the limiter");
-  c.engage_time_s = t.number("engage_time_s", Bounds::positive(), "s");
+  c.engage_time_s = t.number("engage_time_s", Bounds::openClosed(0, 10), "s");
   t.finish();
 }
 
 void readSuspension(R t, SuspensionSettings& s, double static_load_N) {
-  s.spring_N_per_m = t.number("spring_N_per_m", Bounds::positive(), "N/m");
-  s.bump_N_s_per_m = t.number("bump_N_s_per_m", Bounds::nonNegative(), "N·s/m");
-  s.rebound_N_s_per_m = t.number("rebound_N_s_per_m", Bounds::nonNegative(), "N·s/m");
-  s.anti_roll_N_per_m = t.number("anti_roll_N_per_m", Bounds::nonNegative(), "N/m");
-  s.rest_length_m = t.number("rest_length_m", Bounds::positive(), "m");
-  s.bump_travel_m = t.number("bump_travel_m", Bounds::positive(), "m");
-  s.bump_stop_N_per_m = t.number("bump_stop_N_per_m", Bounds::nonNegative(), "N/m");
+  s.spring_N_per_m = t.number("spring_N_per_m", Bounds::openClosed(0, kMaxSpringNPerM), "N/m");
+  s.bump_N_s_per_m = t.number("bump_N_s_per_m", Bounds::closed(0, kMaxDamperNsPerM), "N·s/m");
+  s.rebound_N_s_per_m = t.number("rebound_N_s_per_m", Bounds::closed(0, kMaxDamperNsPerM), "N·s/m");
+  s.anti_roll_N_per_m = t.number("anti_roll_N_per_m", Bounds::closed(0, kMaxSpringNPerM), "N/m");
+  s.rest_length_m = t.number("rest_length_m", Bounds::openClosed(0, 2), "m");
+  s.bump_travel_m = t.number("bump_travel_m", Bounds::openClosed(0, 1), "m");
+  s.bump_stop_N_per_m = t.number("bump_stop_N_per_m", Bounds::closed(0, 1e8), "N/m");
   const double sag = static_load_N / s.spring_N_per_m;
   if (sag >= s.rest_length_m || sag >= s.bump_travel_m) {
     t.fail("spring_N_per_m", "a spring stiff enough to hold the car (static sag " +
@@ -308,7 +319,7 @@ void readVisual(R t, CarVisualModel& v, const std::filesystem::path& car_dir) {
   }
   v.path = std::filesystem::absolute(path, ec).string();
   if (t.has("axes")) v.gltf_axes = t.string("axes", {"car", "gltf"}) == "gltf";
-  if (t.has("scale")) v.scale = t.number("scale", Bounds::positive(), "m per model unit");
+  if (t.has("scale")) v.scale = t.number("scale", Bounds::openClosed(0, 1000), "m per model unit");
   if (t.has("offset_m")) {
     const std::vector<double> o = t.numbers("offset_m", 3, Bounds::closed(-10, 10), "m");
     if (o.size() == 3) {
@@ -337,9 +348,9 @@ CarSettings readCar(R root, const std::string& id, const std::filesystem::path& 
   car.steering.max_angle_rad = steering.number("max_angle_rad", Bounds::open(0, 1.2), "rad");
   steering.finish();
   R brakes = root.table("brakes");
-  car.brakes.max_torque_Nm = brakes.number("max_torque_Nm", Bounds::positive(), "N·m");
+  car.brakes.max_torque_Nm = brakes.number("max_torque_Nm", Bounds::openClosed(0, 1e5), "N·m");
   car.brakes.front_bias = brakes.number("front_bias", Bounds::closed(0, 1), "-");
-  car.brakes.handbrake_torque_Nm = brakes.number("handbrake_torque_Nm", Bounds::nonNegative(), "N·m");
+  car.brakes.handbrake_torque_Nm = brakes.number("handbrake_torque_Nm", Bounds::closed(0, 1e5), "N·m");
   brakes.finish();
   readDrivetrain(root.table("drivetrain"), car.drivetrain);
   R tires = root.table("tires");
@@ -370,15 +381,9 @@ Result<CarSettings> parseCarToml(std::string_view text, const std::string& path)
 }
 
 Result<CarSettings> loadCarFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || !std::filesystem::is_regular_file(path, ec)) {
-    return Error{path.string(), 0, "", "a readable car file (data/cars/NAME.toml or a path)",
-                 "no such file or no permission"};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseCarToml(text.str(), path.string());
+  const Result<std::string> text = readWholeFile(path, "a readable car file (data/cars/NAME.toml or a path)");
+  if (!text) return text.error();
+  return parseCarToml(text.value(), path.string());
 }
 
 }  // namespace redline

@@ -1,25 +1,29 @@
 #include "assets/centerline_csv.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
+
+#include "assets/io/regular_file.h"
+#include "assets/world_bounds.h"
 
 namespace redline {
 
 Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, const Error& where) {
-  std::ifstream in(file);
-  if (!in) {
+  const Result<std::string> text = readWholeFile(file, "a centerline CSV (index,x_m,y_m,z_m,...)");
+  if (!text) {
     Error e = where;
-    e.expected = "a centerline CSV (index,x_m,y_m,z_m,...)";
-    e.got = "'" + file.string() + "', which cannot be read";
+    e.expected = "a readable centerline CSV (index,x_m,y_m,z_m,...)";
+    e.got = "'" + file.string() + "', " + text.error().got;
     return e;
   }
+  std::istringstream in(text.value());
   std::vector<Vec3> points;
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // Written on Windows (CRLF).
     if (number == 1 || line.empty()) continue;  // The header.
     std::istringstream fields(line);
     std::string cell;
@@ -31,6 +35,10 @@ Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, c
         std::size_t used = 0;
         v[k] = std::stod(cell, &used);
         ok = ok && used == cell.size() && std::isfinite(v[k]);
+        // Coordinates within the world's bounds (the index, k = 0, is only counted).
+        if (k > 0 && std::fabs(v[k]) > kWorldHalfExtentM) {
+          return Error{file.string(), number, "", std::string("coordinates ") + kWorldBoundsText, "'" + cell + "'"};
+        }
       } catch (const std::exception&) {
         ok = false;
       }

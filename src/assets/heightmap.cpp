@@ -1,9 +1,8 @@
 #include "assets/heightmap.h"
 
-#include <fstream>
-#include <iterator>
-#include <system_error>
-#include <vector>
+#include <string>
+
+#include "assets/io/regular_file.h"
 
 namespace redline {
 
@@ -11,21 +10,22 @@ Result<Heightfield> loadHeightmap(const HeightmapSpec& spec, const Error& where)
   Error e = where;
   const std::size_t bytes_per = spec.bits == 16 ? 2 : 1;
   const std::size_t expected = static_cast<std::size_t>(spec.samples) * spec.samples * bytes_per;
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(spec.file, ec);
-  if (ec) {
-    e.expected = "a RAW heightmap file";
-    e.got = "'" + spec.file.string() + "', which cannot be read";
+  // Read through the regular-file check, so that a FIFO is refused rather than waited on and a
+  // file that stat(2) sees but this process may not read is an error, not a crash.
+  const Result<std::string> read = readWholeFile(spec.file, "a RAW heightmap file", e.key);
+  if (!read) {
+    e.expected = "a readable RAW heightmap file";
+    e.got = "'" + spec.file.string() + "', " + read.error().got;
     return e;
   }
-  if (size != expected) {
+  const std::string& raw_bytes = read.value();
+  if (raw_bytes.size() != expected) {
     e.expected = "a heightmap of " + std::to_string(spec.samples) + " x " + std::to_string(spec.samples) +
                  " " + std::to_string(spec.bits) + "-bit samples (" + std::to_string(expected) + " bytes)";
-    e.got = "'" + spec.file.string() + "' of " + std::to_string(size) + " bytes";
+    e.got = "'" + spec.file.string() + "' of " + std::to_string(raw_bytes.size()) + " bytes";
     return e;
   }
-  std::ifstream in(spec.file, std::ios::binary);
-  std::vector<unsigned char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* raw = reinterpret_cast<const unsigned char*>(raw_bytes.data());
   Heightfield field;
   field.samples = spec.samples;
   field.cell_m = spec.cell_m;

@@ -184,7 +184,7 @@ std::string TomlTableReader::string(std::string_view key, const std::vector<std:
   return std::string(*value);
 }
 
-std::vector<Vec3> TomlTableReader::points(std::string_view key, std::size_t min_count) {
+std::vector<Vec3> TomlTableReader::points(std::string_view key, std::size_t min_count, Bounds bounds) {
   const std::string expected = "an array of at least " + std::to_string(min_count) +
                                " points, each [x, y] or [x, y, z] in metres";
   const toml::node* node = get(key, expected);
@@ -207,8 +207,8 @@ std::vector<Vec3> TomlTableReader::points(std::string_view key, std::size_t min_
     double c[3] = {0, 0, 0};
     for (std::size_t k = 0; k < p->size(); ++k) {
       const std::optional<double> v = asNumber(*p->get(k));
-      if (!v || !std::isfinite(*v)) {
-        file_.fail(lineOfNode(*p->get(k)), where, "numbers (m)", describeNode(*p->get(k)));
+      if (!v || !std::isfinite(*v) || !bounds.contains(*v)) {
+        file_.fail(lineOfNode(*p->get(k)), where, "coordinates, each " + bounds.describe("m"), describeNode(*p->get(k)));
         return {};
       }
       c[k] = *v;

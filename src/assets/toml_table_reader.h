@@ -66,8 +66,8 @@ class TomlTableReader {
                               std::string_view unit);
   std::string string(std::string_view key, const std::vector<std::string>& choices);
   bool boolean(std::string_view key);
-  /// An array of points, each [x, y] or [x, y, z] (m).
-  std::vector<Vec3> points(std::string_view key, std::size_t min_count);
+  /// An array of points, each [x, y] or [x, y, z] (m), every coordinate within `bounds`.
+  std::vector<Vec3> points(std::string_view key, std::size_t min_count, Bounds bounds);
   int integer(std::string_view key, int lo, int hi);
   /// The sub-table `key`; reports it missing (or of the wrong type) and returns a null reader.
   TomlTableReader table(std::string_view key);

@@ -21,6 +21,7 @@ constexpr double kKerbWidthM = 1.0;
 constexpr double kKerbLengthM = 4.0;   // Red and white blocks.
 constexpr double kGroundMarginM = 200; // Ground beyond the track's bounding box (m).
 constexpr double kGroundCellM = 80;  // The ground's squares (m): the renderer's chunk size.
+constexpr double kMaxCityBlocks = 250000;  // A 17 km square of 34 m blocks, Greeble City's pitch.
 
 using Colour = VertexColour;
 constexpr Colour kAsphalt{0.23f, 0.23f, 0.25f};
@@ -251,6 +252,17 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   // What casts shadows first (walls, buildings), then what only receives them (road, ground).
   track.visual = visualWalls(line, half);
   if (spec.city) {
+    // The planner draws every block of the grid over the lap's extent; a city of a few million
+    // blocks (a track tens of kilometres across with 5 m blocks) would take minutes to plan and
+    // more memory to draw than any GPU has.
+    const Extent e = line.extent();
+    const double block = spec.city_settings.block_m;
+    const double blocks = std::ceil((e.high.x - e.low.x) / block) * std::ceil((e.high.y - e.low.y) / block);
+    if (blocks > kMaxCityBlocks) {
+      return Error{spec.file, spec.points_line, "track.city.block_m",
+                   "a city of at most " + std::to_string(kMaxCityBlocks) + " blocks over the lap's extent (larger blocks)",
+                   std::to_string(static_cast<long long>(blocks)) + " blocks of " + std::to_string(block) + " m"};
+    }
     const std::vector<Building> city = planCity(line, spec.city_settings);
     track.visual.append(cityShells(city));
     track.occluders = cityOccluders(city, &terrain);

@@ -1,10 +1,10 @@
 #include "assets/track_spec.h"
 
-#include <fstream>
-#include <sstream>
 #include <toml++/toml.h>
 
+#include "assets/io/regular_file.h"
 #include "assets/toml_table_reader.h"
+#include "assets/world_bounds.h"
 
 namespace redline {
 
@@ -32,7 +32,7 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
     }
   } else {
     spec.points_line = t.lineOf("points");
-    spec.points = t.points("points", 4);
+    spec.points = t.points("points", 4, Bounds::closed(-kWorldHalfExtentM, kWorldHalfExtentM));
     if (t.has("banking_deg")) {
       spec.banking_deg = t.numbers("banking_deg", 1, Bounds::closed(-30, 30), "degrees, left edge up");
       if (spec.banking_deg.size() != spec.points.size()) {
@@ -46,11 +46,18 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
     spec.terrain = true;
     spec.heightmap_line = h.lineOf("heightmap");
     spec.heightmap.file = dir / h.string("heightmap", {});
-    spec.heightmap.samples = h.integer("samples", 2, 8193);
+    // 2049² samples make 8.4 million terrain triangles, as many as a GPU draws at a frame rate;
+    // 8193² would be 134 million, gigabytes before the first frame.
+    spec.heightmap.samples = h.integer("samples", 2, 2049);
     spec.heightmap.bits = h.integer("bits", 8, 16);
     if (spec.heightmap.bits != 8 && spec.heightmap.bits != 16) h.fail("bits", "8 or 16");
-    spec.heightmap.cell_m = h.number("cell_m", Bounds::positive(), "m");
-    spec.heightmap.height_m = h.number("height_m", Bounds::positive(), "m");
+    // The terrain's span, (samples - 1) x cell_m, is checked against the world's bounds below.
+    spec.heightmap.cell_m = h.number("cell_m", Bounds::openClosed(0, 1000), "m");
+    // Everest stands 8.8 km above the sea; no circuit's ground rises 10 km.
+    spec.heightmap.height_m = h.number("height_m", Bounds::openClosed(0, 10000), "m");
+    if (0.5 * (spec.heightmap.samples - 1) * spec.heightmap.cell_m > kWorldHalfExtentM) {
+      h.fail("cell_m", std::string("a terrain that reaches at most ") + kWorldBoundsText + " ((samples - 1) x cell_m / 2)");
+    }
     h.finish();
   }
   if (t.has("city")) {
@@ -59,8 +66,9 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
     CitySettings& s = spec.city_settings;
     s.seed = static_cast<std::uint64_t>(c.integer("seed", 0, 2000000000));
     s.block_m = c.number("block_m", Bounds::closed(5, 500), "m");
-    s.min_height_m = c.number("min_height_m", Bounds::positive(), "m");
-    s.max_height_m = c.number("max_height_m", Bounds::positive(), "m");
+    // The tallest building standing, the Burj Khalifa, is 828 m.
+    s.min_height_m = c.number("min_height_m", Bounds::openClosed(0, 1000), "m");
+    s.max_height_m = c.number("max_height_m", Bounds::openClosed(0, 1000), "m");
     if (s.max_height_m < s.min_height_m) c.fail("max_height_m", "a height >= min_height_m");
     c.finish();
   }
@@ -71,14 +79,9 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
 }
 
 Result<TrackSpec> loadTrackSpec(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{path.string(), 0, "", "a readable track spec (data/tracks/NAME.toml or a path)",
-                 "no such file or no permission"};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseTrackSpec(text.str(), path.string());
+  const Result<std::string> text = readWholeFile(path, "a readable track spec (data/tracks/NAME.toml or a path)");
+  if (!text) return text.error();
+  return parseTrackSpec(text.value(), path.string());
 }
 
 }  // namespace redline

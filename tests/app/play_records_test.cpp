@@ -12,7 +12,7 @@
 #include "app/car_selection.h"
 #include "app/game_session.h"
 #include "app/run_redline.h"
-#include "assets/records/atomic_write.h"
+#include "assets/io/regular_file.h"
 #include "assets/records/content_hash.h"
 #include "assets/records/ghost_file.h"
 #include "sim/race/lap_trace.h"

@@ -74,7 +74,7 @@ TEST(CarLoader, NegativeMassNamesFileLineAndKey) {
   EXPECT_EQ(e.file, "bad.toml");
   EXPECT_EQ(e.line, lineOf(text, "mass_kg = -1564.89"));
   EXPECT_EQ(e.key, "chassis.mass_kg");
-  EXPECT_EQ(e.expected, "a number > 0 (kg)");
+  EXPECT_EQ(e.expected, "a number in [50, 60000] (kg)");
   EXPECT_EQ(e.got, "-1564.89");
   EXPECT_EQ(e.message().find('\n'), std::string::npos);  // One line.
 }

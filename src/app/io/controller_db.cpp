@@ -2,8 +2,7 @@
 
 #include <SDL.h>
 
-#include <fstream>
-#include <sstream>
+#include "assets/io/regular_file.h"
 
 namespace redline {
 
@@ -26,12 +25,13 @@ int countMappingLines(std::string_view text) {
 }
 
 std::optional<std::string> loadControllerMappings(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return path.string() + ": controller mappings not found; using SDL's built-in mappings only";
-  std::ostringstream text;
-  text << in.rdbuf();
-  const int expected = countMappingLines(text.str());
-  const int added = SDL_GameControllerAddMappingsFromFile(path.string().c_str());
+  // Read once, as a regular file (SDL's own file reader would block on a FIFO), and handed to
+  // SDL from memory.
+  const Result<std::string> text = readWholeFile(path, "controller mappings (gamecontrollerdb.txt)");
+  if (!text) return text.error().message() + "; using SDL's built-in mappings only";
+  const int expected = countMappingLines(text.value());
+  SDL_RWops* rw = SDL_RWFromConstMem(text.value().data(), static_cast<int>(text.value().size()));
+  const int added = rw != nullptr ? SDL_GameControllerAddMappingsFromRW(rw, 1) : -1;
   if (added < 0) return path.string() + ": controller mappings not read (" + SDL_GetError() + ")";
   if (added < expected) {
     return path.string() + ": SDL took " + std::to_string(added) + " of its " + std::to_string(expected) +

@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include "assets/io/regular_file.h"
 #include "assets/records/atomic_write.h"
 #include "assets/records/driver_name.h"
 #include "assets/toml_table_reader.h"

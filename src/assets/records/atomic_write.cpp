@@ -5,8 +5,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 namespace redline {
@@ -56,18 +54,6 @@ Result<bool> writeFileAtomically(const std::filesystem::path& path, std::string_
     ::close(dir_fd);
   }
   return true;
-}
-
-Result<std::string> readWholeFile(const std::filesystem::path& path, const std::string& what) {
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || !std::filesystem::is_regular_file(path, ec)) {
-    return Error{path.string(), 0, "", what, "no such file or no permission"};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Error{path.string(), 0, "", what, "a read error"};
-  return text.str();
 }
 
 }  // namespace redline

@@ -15,7 +15,4 @@ namespace redline {
 Result<bool> writeFileAtomically(const std::filesystem::path& path, std::string_view bytes,
                                  const std::string& key);
 
-/// The whole file, or an Error naming it (`what` says what kind of file was expected).
-Result<std::string> readWholeFile(const std::filesystem::path& path, const std::string& what);
-
 }  // namespace redline

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "assets/io/regular_file.h"
 #include "assets/records/atomic_write.h"
 #include "assets/records/binary_codec.h"
 #include "assets/records/lap_store.h"

@@ -6,7 +6,9 @@
 #include <system_error>
 #include <utility>
 
+#include "assets/io/regular_file.h"
 #include "core/state_hash.h"
+#include "core/utf8.h"
 
 namespace redline {
 namespace {
@@ -62,9 +64,12 @@ class Statement {
   }
   [[nodiscard]] std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
   [[nodiscard]] double real(int col) const { return sqlite3_column_double(stmt_, col); }
+  /// The column as UTF-8: SQLite hands back whatever bytes were stored, and a database written
+  /// by another program (or an older Redline) may hold any; they would break the JSON.
   [[nodiscard]] std::string text(int col) const {
     const unsigned char* p = sqlite3_column_text(stmt_, col);
-    return p != nullptr ? reinterpret_cast<const char*>(p) : "";
+    if (p == nullptr) return "";
+    return toValidUtf8({reinterpret_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))});
   }
 
  private:
@@ -90,6 +95,30 @@ StoredLap lapFromRow(const Statement& s) {
 }
 
 const std::string kExpectedDatabase = "an SQLite database of Redline lap records";
+
+// The columns of version 1's tables, in order, as PRAGMA table_info reports them.
+const char* const kLapsColumnsV1[] = {"id", "driver", "car", "model", "setup_hash", "modified",
+                                      "track", "lap", "lap_s", "wall_hits", "date"};
+const char* const kSectorsColumnsV1[] = {"lap_id", "sector", "time_s"};
+
+// An SQLite file starts with these 16 bytes (sqlite.org/fileformat.html, 1.3). A non-empty file
+// without them is not a database at all, and SQLite would treat a very short one as empty and
+// write a new database over it.
+constexpr char kSqliteMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f', 'o', 'r', 'm', 'a', 't', ' ', '3', '\0'};
+
+// True when `table` has exactly `columns`, in order.
+template <std::size_t N>
+bool hasColumns(sqlite3* db, const char* table, const char* const (&columns)[N]) {
+  const std::string sql = std::string("PRAGMA table_info(") + table + ")";
+  Statement info(db, sql.c_str());
+  if (!info.prepared()) return false;
+  std::size_t i = 0;
+  while (info.step() == SQLITE_ROW) {
+    if (i >= N || info.text(1) != columns[i]) return false;
+    ++i;
+  }
+  return i == N;
+}
 
 }  // namespace
 
@@ -119,8 +148,16 @@ Result<LapStore> LapStore::open(const std::filesystem::path& path, Mode mode, co
   if (mode == Mode::ExistingOnly && !exists) {
     return Error{path.string(), 0, key, "an existing records database", "no such file"};
   }
-  if (exists && !std::filesystem::is_regular_file(path, ec)) {
-    return Error{path.string(), 0, key, kExpectedDatabase, "something that is not a file"};
+  if (exists) {
+    // Checked before SQLite sees the path: it must be a regular file, and one that is not empty
+    // must already be an SQLite database, or it is refused and left byte for byte as it was.
+    const Result<bool> regular = checkRegularFile(path, kExpectedDatabase, key);
+    if (!regular) return regular.error();
+    const Result<std::string> head = readFileStart(path, sizeof kSqliteMagic, kExpectedDatabase, key);
+    if (!head) return head.error();
+    if (!head.value().empty() && head.value() != std::string_view(kSqliteMagic, sizeof kSqliteMagic)) {
+      return Error{path.string(), 0, key, kExpectedDatabase, "a file that is not an SQLite database"};
+    }
   }
   sqlite3* raw = nullptr;
   const int flags = SQLITE_OPEN_READWRITE | (mode == Mode::CreateIfMissing ? SQLITE_OPEN_CREATE : 0);
@@ -161,6 +198,12 @@ Result<LapStore> LapStore::open(const std::filesystem::path& path, Mode mode, co
   if (version == 0 && objects > 0) {
     return Error{path.string(), 0, key, kExpectedDatabase,
                  "an SQLite database with other tables in it"};
+  }
+  // A database that says it is version 1 must have version 1's tables, or a race would be
+  // driven to the end only to find it cannot store the lap.
+  if (version == 1 && (!hasColumns(raw, "laps", kLapsColumnsV1) || !hasColumns(raw, "sectors", kSectorsColumnsV1))) {
+    return Error{path.string(), 0, key, kExpectedDatabase,
+                 "a database whose tables are not Redline's (user_version 1 without its laps and sectors columns)"};
   }
   // WAL: a writer appends to the log and readers keep reading, so `redline leaderboard` never
   // blocks a race that is storing a lap; and a commit is one append, so a crash mid-commit leaves

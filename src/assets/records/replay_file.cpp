@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstring>
 
+#include "assets/io/regular_file.h"
 #include "assets/records/atomic_write.h"
 #include "assets/records/binary_codec.h"
 #include "assets/records/content_hash.h"
@@ -100,6 +101,7 @@ std::string encodeReplay(const Replay& r) {
   w.i32(r.cars);
   w.i32(r.tick_hz);
   w.u8(r.rolling_start ? 1 : 0);
+  w.u8(static_cast<std::uint8_t>(r.ending == ReplayEnding::Stopped ? ReplayEnding::Stopped : ReplayEnding::RaceOver));
   w.u64(r.seed);
   w.u64(static_cast<std::uint64_t>(r.ticks()));
   writeInputs(w, r);
@@ -133,6 +135,16 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
   const std::uint8_t rolling = rd.u8("rolling_start");
   if (rd.ok() && rolling > 1) rd.fail("rolling_start", "0 or 1", std::to_string(rolling));
   r.rolling_start = rolling == 1;
+  // Version 1 ended its header here; version 2 says how the run ended.
+  // (Its little-endian format version, which openFile has checked is there.)
+  const auto byte = [&](std::size_t i) { return std::uint32_t{static_cast<unsigned char>(bytes[sizeof kReplayMagic + i])}; };
+  const std::uint32_t version = byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24;
+  r.ending = ReplayEnding::Unknown;
+  if (version >= 2) {
+    const std::uint8_t ending = rd.u8("ending");
+    if (rd.ok() && ending > 1) rd.fail("ending", "0 (the race ran to its end) or 1 (stopped)", std::to_string(ending));
+    r.ending = ending == 1 ? ReplayEnding::Stopped : ReplayEnding::RaceOver;
+  }
   r.seed = rd.u64("seed");
   const std::uint64_t ticks = rd.u64("ticks");
   if (rd.ok()) readInputs(rd, r, ticks);

@@ -180,7 +180,7 @@ TEST_F(LapStoreTest, AFileThatIsNotADatabaseIsRefusedAndLeftAsItWas) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().file, db().string());
   EXPECT_EQ(s.error().key, "--db");
-  EXPECT_NE(s.error().message().find("not a database"), std::string::npos) << s.error().message();
+  EXPECT_NE(s.error().message().find("not an SQLite database"), std::string::npos) << s.error().message();
   EXPECT_EQ(slurp(db()), text);
   EXPECT_FALSE(fs::exists(db().string() + "-wal"));
 }
@@ -193,6 +193,29 @@ TEST_F(LapStoreTest, AnotherProgramsDatabaseIsRefusedAndLeftAsItWas) {
   EXPECT_NE(s.error().got.find("other tables"), std::string::npos) << s.error().message();
   EXPECT_EQ(slurp(db()), before);
   EXPECT_EQ(rawQuery(db(), "PRAGMA journal_mode"), "delete");
+}
+
+TEST_F(LapStoreTest, AOneByteFileIsRefusedAndLeftAsItWas) {
+  // SQLite takes a file shorter than its header for an empty database and writes over it.
+  std::ofstream(db(), std::ios::binary) << "x";
+  const Result<LapStore> s = LapStore::open(db(), LapStore::Mode::CreateIfMissing, "--db");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().got.find("not an SQLite database"), std::string::npos) << s.error().message();
+  EXPECT_EQ(slurp(db()), "x");
+}
+
+TEST_F(LapStoreTest, AnEmptyFileBecomesADatabase) {
+  std::ofstream(db(), std::ios::binary).flush();
+  EXPECT_TRUE(LapStore::open(db(), LapStore::Mode::CreateIfMissing, "--db").ok());
+}
+
+TEST_F(LapStoreTest, ADatabaseClaimingVersionOneWithoutItsTablesIsRefusedAndLeftAsItWas) {
+  rawSql(db(), "CREATE TABLE laps (x INTEGER); PRAGMA user_version = 1;");
+  const std::string before = slurp(db());
+  const Result<LapStore> s = LapStore::open(db(), LapStore::Mode::CreateIfMissing, "--db");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().got.find("not Redline's"), std::string::npos) << s.error().message();
+  EXPECT_EQ(slurp(db()), before);
 }
 
 TEST_F(LapStoreTest, ANewerSchemaIsRefused) {
