@@ -1,9 +1,11 @@
 #include "app/replay_command.h"
 
+#include <cmath>
 #include <iostream>
 
 #include "app/race_json.h"
 #include "app/replay_scene.h"
+#include "app/result_json.h"
 #include "core/state_hash.h"
 #include "sim/race/race.h"
 
@@ -50,10 +52,24 @@ int runReplayCommand(const std::string& path, const CommonOptions& options) {
     return true;
   };
   const RaceResult r = runRace(track, car, race);
+  // The header must describe the inputs: a race run to its end re-simulates to its end on the
+  // last recorded tick, and a stopped session's inputs run out before its race is over. A header
+  // edited to say more laps (or fewer) than were driven fails one or the other.
+  const std::int64_t ticks_run = std::llround(r.sim_seconds * replay.tick_hz);
+  const bool over_at_last_tick = !r.inputs_ran_out && ticks_run == replay.ticks();
+  if ((replay.ending == ReplayEnding::RaceOver && !over_at_last_tick) ||
+      (replay.ending == ReplayEnding::Stopped && !r.inputs_ran_out)) {
+    return badInput(Error{path, 0, "laps",
+                          "a header that matches the recorded inputs (" + std::to_string(replay.ticks()) +
+                              " ticks recorded of a race " +
+                              (replay.ending == ReplayEnding::RaceOver ? "run to its end" : "stopped early") + ")",
+                          std::to_string(replay.laps) + " laps, which the race " +
+                              (r.inputs_ran_out ? "is not over after" : "ends before the inputs end in")});
+  }
 
   const Json j = raceJson(r, replay.model);
   if (options.json) {
-    std::cout << j.dump() << '\n';
+    std::cout << jsonLine(j) << '\n';
   } else {
     std::cout << "replay\n" << toText(j);
   }

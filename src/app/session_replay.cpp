@@ -17,6 +17,7 @@ Replay sessionReplay(const GameSession& session, const SessionSource& source) {
   r.cars = 1;
   r.tick_hz = static_cast<int>(std::lround(1.0 / session.tickS()));
   r.rolling_start = false;
+  r.ending = ReplayEnding::Stopped;  // Saved on quitting, wherever the car was.
   r.seed = source.seed;
   r.inputs = session.inputs();
   r.state_hash = session.stateHash();

@@ -12,6 +12,14 @@
 
 namespace redline {
 
+/// How the recorded run ended, so that a replay can check that its re-simulation ends the same
+/// way: a header that says 2 laps over the inputs of 1 would otherwise replay "correctly".
+enum class ReplayEnding : std::uint8_t {
+  RaceOver = 0,  ///< The race ran to its end (every car finished, or its time ran out): `drive --record`.
+  Stopped = 1,   ///< Stopped before the race was over: a game session saved on quitting.
+  Unknown = 2,   ///< Format version 1, which did not say.
+};
+
 struct Replay {
   // The run's settings.
   std::string track;              ///< The --track argument as recorded (a name or a path).
@@ -24,6 +32,7 @@ struct Replay {
   int tick_hz = 240;
   bool rolling_start = true;
   std::uint64_t seed = 0;
+  ReplayEnding ending = ReplayEnding::RaceOver;
 
   /// Every car's input for every tick, tick after tick: inputs[tick * cars + car].
   std::vector<DriverInput> inputs;

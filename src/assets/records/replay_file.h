@@ -13,7 +13,7 @@
 namespace redline {
 
 inline constexpr char kReplayMagic[8] = {'R', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
-inline constexpr std::uint32_t kReplayFormatVersion = 1;
+inline constexpr std::uint32_t kReplayFormatVersion = 2;  // 2 added `ending`
 
 std::string encodeReplay(const Replay& replay);
 /// `path` is only used in messages.

@@ -145,9 +145,9 @@ TEST(ReplayFile, ACountLargerThanTheFileIsRefusedBeforeAllocating) {
   const Replay r = sampleReplay();
   std::string bytes = encodeReplay(r);
   // The tick count follows the header: magic, version, four strings, the track hash, three
-  // 32-bit numbers, the rolling-start byte and the seed (docs/design.md, "Replays").
+  // 32-bit numbers, the rolling-start and ending bytes and the seed (docs/design.md, "Replays").
   const std::size_t strings = 4 * 4 + r.track.size() + r.car.size() + r.car_toml.size() + r.model.size();
-  const std::size_t ticks_at = sizeof kReplayMagic + 4 + strings + 8 + 3 * 4 + 1 + 8;
+  const std::size_t ticks_at = sizeof kReplayMagic + 4 + strings + 8 + 3 * 4 + 1 + 1 + 8;
   ASSERT_EQ(static_cast<unsigned char>(bytes[ticks_at]), 40u);  // sampleReplay's 40 ticks.
   for (int i = 0; i < 8; ++i) bytes[ticks_at + static_cast<std::size_t>(i)] = static_cast<char>(0xff);
   const Result<Replay> back = decodeReplay(bytes, "huge.rlr");
