@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/ai/speed_profile.h"
+#include "sim/race/track_limits.h"
 
 namespace redline {
 
@@ -40,6 +41,13 @@ std::optional<LapRecord> GameSession::tick(const DriverInput* player) {
   const VehicleState& s = current();
   const double now = sim_.clock().seconds();
   // In the order runRace keeps for its cars, so a replay of this session re-simulates it.
+  if (TrackLimits::outside(track_->centerline, progress_->index(), s.position, track_->wall_height_m)) {
+    const CenterlinePoint& p = track_->centerline[progress_->index()];
+    sim_.vehicle(0).resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
+    ai_->rejoin();
+    progress_->voidLap();
+    ++resets_;
+  }
   std::optional<LapRecord> lap = progress_->update(s.position, s.velocity, now, dt);
   const bool on_wall = sim_.world().touchesWall(sim_.vehicle(0).chassisBody(), *walls_);
   if (on_wall && !touching_wall_) ++wall_hits_;

@@ -25,6 +25,7 @@ Json carJson(const CarRaceResult& c) {
   j["car_contacts"] = c.car_contacts;
   j["wrong_way_events"] = c.wrong_way_events;
   j["resets"] = c.resets;
+  j["off_road_resets"] = c.off_road_resets;
   j["finished"] = c.finished;
   return j;
 }

@@ -9,6 +9,7 @@
 #include "core/units.h"
 #include "sim/ai/speed_profile.h"
 #include "sim/race/stuck_watch.h"
+#include "sim/race/track_limits.h"
 #include "sim/simulation.h"
 
 namespace redline {
@@ -85,6 +86,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   };
   const double dt = sim.clock().dt();
   const double give_up_s = kMaxSecondsPerLap * options.laps;
+  bool inputs_ran_out = false;
   while (sim.clock().seconds() < give_up_s) {
     // Every car as the others see it, once per tick; each driver gets all but itself.
     field.clear();
@@ -96,7 +98,10 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     }
     // A replay's inputs stand in for the AI drivers' (whose own state never reaches the physics).
     const bool replaying = static_cast<bool>(options.input_source);
-    if (replaying && !options.input_source(sim.clock().count(), inputs)) break;
+    if (replaying && !options.input_source(sim.clock().count(), inputs)) {
+      inputs_ran_out = true;
+      break;
+    }
     for (std::size_t i = 0; !replaying && i < entrants.size(); ++i) {
       traffic.assign(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(i));
       traffic.insert(traffic.end(), field.begin() + static_cast<std::ptrdiff_t>(i) + 1, field.end());
@@ -118,6 +123,16 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
       Entrant& e = entrants[i];
       Vehicle& v = sim.vehicle(static_cast<int>(i));
       const VehicleState& s = v.state();
+      // Outside the walls: back on the road, before this tick's progress, so that a line crossed
+      // out there does not count, and the lap in progress does not either.
+      if (TrackLimits::outside(track.centerline, e.progress->index(), s.position, track.wall_height_m)) {
+        const CenterlinePoint& p = track.centerline[e.progress->index()];
+        v.resetTo(Pose{p.position, std::atan2(p.tangent.x, p.tangent.y)});
+        e.driver->rejoin();
+        e.progress->voidLap();
+        ++e.result.resets;
+        ++e.result.off_road_resets;
+      }
       if (auto lap = e.progress->update(s.position, s.velocity, now, dt); lap && !e.result.finished) {
         e.result.laps.push_back(*lap);
         if (static_cast<int>(e.result.laps.size()) >= options.laps) e.result.finished = true;
@@ -158,6 +173,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   result.track = track.name;
   result.sim_seconds = sim.clock().seconds();
   result.state_hash = sim.stateHash();
+  result.inputs_ran_out = inputs_ran_out;
   result.telemetry = std::move(telemetry);
   for (Entrant& e : entrants) {
     for (const LapRecord& lap : e.result.laps) {

@@ -71,7 +71,8 @@ struct CarRaceResult {
   int wall_hits = 0;
   int car_contacts = 0;       ///< Times the car came into contact with another car.
   int wrong_way_events = 0;
-  int resets = 0;             ///< Times the car was put back on the road (stuck or upside down).
+  int resets = 0;             ///< Times the car was put back on the road (stuck, upside down or off it).
+  int off_road_resets = 0;    ///< Of those, times it had left the walled road; each voids its lap.
   bool finished = false;
 };
 
@@ -81,6 +82,9 @@ struct RaceResult {
   double sim_seconds = 0;
   std::uint64_t state_hash = 0;
   std::vector<TelemetrySample> telemetry;
+  /// The input source (a replay) ran out before the race was over; false when the race ended by
+  /// its own rules (every car finished, or its time ran out).
+  bool inputs_ran_out = false;
 };
 
 RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions& options);

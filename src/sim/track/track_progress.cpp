@@ -30,6 +30,7 @@ void TrackProgress::crossForward(int boundary, double time_s) {
   if (!timing_) {
     if (boundary != 0) return;
     timing_ = true;  // The flying lap starts here.
+    lap_void_ = false;
     lap_start_s_ = sector_start_s_ = time_s;
     next_sector_ = 1 % settings_.sectors;
     return;
@@ -38,7 +39,8 @@ void TrackProgress::crossForward(int boundary, double time_s) {
   sector_times_.push_back(time_s - sector_start_s_);
   sector_start_s_ = time_s;
   if (boundary == 0) {
-    laps_.push_back({static_cast<int>(laps_.size()) + 1, time_s - lap_start_s_, sector_times_});
+    if (!lap_void_) laps_.push_back({static_cast<int>(laps_.size()) + 1, time_s - lap_start_s_, sector_times_});
+    lap_void_ = false;
     sector_times_.clear();
     lap_start_s_ = time_s;
   }

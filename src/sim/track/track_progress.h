@@ -52,6 +52,10 @@ class TrackProgress {
   [[nodiscard]] int wrongWayEvents() const { return wrong_way_events_; }
   [[nodiscard]] double distanceTravelledM() const { return odometer_m_; }
   [[nodiscard]] int nextSector() const { return next_sector_; }
+  /// The lap in progress will not count: the car left the road (over a wall). Its next crossing
+  /// of the line starts a new lap without recording this one.
+  void voidLap() { lap_void_ = true; }
+  [[nodiscard]] bool lapVoid() const { return lap_void_; }
   /// False until the first crossing of the line when the start is a flying one.
   [[nodiscard]] bool timing() const { return timing_; }
 
@@ -65,6 +69,7 @@ class TrackProgress {
   double lap_distance_m_ = 0;
   int next_sector_ = 1;       // The boundary to cross next: 1..sectors-1, then 0 (the line).
   bool timing_ = true;
+  bool lap_void_ = false;
   double lap_start_s_ = 0;
   double sector_start_s_ = 0;
   std::vector<double> sector_times_;

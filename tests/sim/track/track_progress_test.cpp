@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "sim/race/track_limits.h"
 #include "sim/track/spline.h"
 
 namespace redline {
@@ -125,6 +126,39 @@ TEST(TrackProgress, AFlyingStartTimesFromTheLine) {
   drive(p, line, -50, 1050.5, 50, t);
   ASSERT_EQ(p.lapsCompleted(), 1);
   EXPECT_NEAR(p.laps()[0].time_s, line.length() / 50, 0.05);
+}
+
+}  // namespace redline
+
+namespace redline {
+
+TEST(TrackProgress, AVoidedLapIsNotCountedAndTheNextOneIs) {
+  const Centerline line = hairpinLoop();
+  TrackProgress p(line, ProgressSettings{}, line[0].position, 0.0);
+  double t = 0;
+  drive(p, line, 0, 500, 50, t);
+  p.voidLap();  // Left the road half way round.
+  EXPECT_TRUE(p.lapVoid());
+  drive(p, line, 500, 500.5, 50, t);
+  EXPECT_EQ(p.lapsCompleted(), 0) << "the lap it left the road on";
+  EXPECT_FALSE(p.lapVoid());
+  drive(p, line, 1000.5, 1000, 50, t);
+  ASSERT_EQ(p.lapsCompleted(), 1);
+  EXPECT_NEAR(p.laps()[0].time_s, line.length() / 50, 0.05) << "timed from the line, not from the void lap's start";
+}
+
+TEST(TrackLimits, OutsideTheWallsIsBeyondTheEdgeOrAboveTheWall) {
+  const Centerline line = hairpinLoop();  // 6 m half width.
+  const CenterlinePoint& p = line[100];
+  const auto at = [&](double left_m, double up_m) {
+    return Vec3{p.position.x + p.left.x * left_m, p.position.y + p.left.y * left_m, p.position.z + up_m};
+  };
+  EXPECT_FALSE(TrackLimits::outside(line, 100, at(0, 0.5), 5.0));
+  EXPECT_FALSE(TrackLimits::outside(line, 100, at(-6.5, 0.5), 5.0)) << "leaning on the wall";
+  EXPECT_TRUE(TrackLimits::outside(line, 100, at(9, 0.5), 5.0)) << "over the left wall";
+  EXPECT_TRUE(TrackLimits::outside(line, 100, at(-9, 0.5), 5.0)) << "over the right wall";
+  EXPECT_TRUE(TrackLimits::outside(line, 100, at(0, 9.5), 5.0)) << "thrown above the walls";
+  EXPECT_FALSE(TrackLimits::outside(line, 100, at(0, 4.0), 5.0)) << "a jump below the walls' top";
 }
 
 }  // namespace redline
