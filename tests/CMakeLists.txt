@@ -14,7 +14,7 @@ function(redline_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
-redline_test(core_tests core/state_hash_test.cpp core/error_test.cpp core/low_pass_test.cpp)
+redline_test(core_tests core/state_hash_test.cpp core/error_test.cpp core/low_pass_test.cpp core/utf8_test.cpp)
 redline_test(sim_unit_tests
   sim/aero/aero_test.cpp
   sim/engine/torque_curve_test.cpp
@@ -44,12 +44,18 @@ redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.c
 redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
-  assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp)
+  assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
+  assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/raster_placement_test.cpp render/smoothing_filter_test.cpp)
 redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp app/huge_pages_test.cpp)
 add_dependencies(app_tests redline)
+# Issue 21's hostile-user inputs, each through the binary under a time limit (SQLite directly, to
+# make the databases it must refuse).
+redline_test(hostile_input_tests app/hostile_input_test.cpp)
+target_link_libraries(hostile_input_tests PRIVATE SQLite::SQLite3)
+add_dependencies(hostile_input_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
 # be made), a tuning change reaching the sim at the next tick, play with a settings file, and
 # play with ghost, records and replay files (offscreen too).
