@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "assets/polygon_triangulation.h"
@@ -94,18 +96,63 @@ bool clip(Point2 p, Point2 q, const Cell& c, Clip& k) {
   return k.t_in < k.t_out;
 }
 
+// Which of a loop's edges (edge e runs from point e to point e + 1) may touch each cell of the
+// grid: every edge whose bounding box, widened by a cell each way against rounding, overlaps the
+// cell. An edge not listed for a cell lies wholly to one side of it, which chainsThrough skips
+// anyway, so that walking the listed edges alone gives the very same runs — in time that grows
+// with the edges near the cell, not with the whole loop for each of the grid's cells (a track
+// 100 km across has 1.5 million of them).
+struct EdgeIndex {
+  std::vector<std::uint32_t> first;  ///< Per cell (j * nx + i), where its edges start in `edges`.
+  std::vector<std::uint32_t> edges;  ///< Edge numbers, ascending within each cell.
+};
+
+EdgeIndex indexEdges(const std::vector<Point2>& loop, double x0, double y0, double cell, int nx, int ny) {
+  const std::size_t n = loop.size();
+  const auto span = [&](double lo, double hi, double origin, int count) {
+    const int a = static_cast<int>(std::floor((lo - origin) / cell)) - 1;
+    const int b = static_cast<int>(std::floor((hi - origin) / cell)) + 1;
+    return std::pair{std::clamp(a, 0, count - 1), std::clamp(b, 0, count - 1)};
+  };
+  std::vector<std::uint32_t> count(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) + 1, 0);
+  const auto each = [&](auto&& visit) {
+    for (std::size_t e = 0; e < n; ++e) {
+      const Point2 p = loop[e], q = loop[(e + 1) % n];
+      const auto [i0, i1] = span(std::min(p.x, q.x), std::max(p.x, q.x), x0, nx);
+      const auto [j0, j1] = span(std::min(p.y, q.y), std::max(p.y, q.y), y0, ny);
+      for (int j = j0; j <= j1; ++j) {
+        for (int i = i0; i <= i1; ++i) visit(static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i), e);
+      }
+    }
+  };
+  each([&](std::size_t c, std::size_t) { ++count[c + 1]; });
+  EdgeIndex index;
+  for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+  index.first = count;
+  index.edges.resize(count.back());
+  each([&](std::size_t c, std::size_t e) { index.edges[count[c]++] = static_cast<std::uint32_t>(e); });
+  return index;
+}
+
 // The runs of `loop` through the cell, appended to `out`; false when the loop lies wholly inside
-// it (a track smaller than a cell), which this cut does not handle.
-bool chainsThrough(const std::vector<Point2>& loop, const Cell& c, std::vector<Chain>& out) {
+// it (a track smaller than a cell), which this cut does not handle. `near` lists the edges that
+// may touch the cell, ascending (EdgeIndex).
+bool chainsThrough(const std::vector<Point2>& loop, const std::uint32_t* near_begin, const std::uint32_t* near_end,
+                   const Cell& c, std::vector<Chain>& out) {
   const std::size_t n = loop.size();
   std::size_t start = n;
   for (std::size_t i = 0; i < n && start == n; ++i) {
     if (!c.inside(loop[i])) start = i;
   }
   if (start == n) return false;
+  // The listed edges in the order a walk round the loop from `start` meets them.
+  const std::uint32_t* from = std::lower_bound(near_begin, near_end, static_cast<std::uint32_t>(start));
+  const auto count = static_cast<std::size_t>(near_end - near_begin);
   Chain run;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Point2 p = loop[(start + k) % n], q = loop[(start + k + 1) % n];
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t at = static_cast<std::size_t>(from - near_begin) + k;
+    const std::size_t e = near_begin[at < count ? at : at - count];
+    const Point2 p = loop[e], q = loop[(e + 1) % n];
     const bool p_in = c.inside(p), q_in = c.inside(q);
     if (p_in && q_in) {
       run.points.push_back(q);
@@ -137,14 +184,23 @@ bool chainsThrough(const std::vector<Point2>& loop, const Cell& c, std::vector<C
   return true;
 }
 
-// Whether `p` is inside the closed polygon `loop` (crossing parity).
-bool insideLoop(const std::vector<Point2>& loop, Point2 p) {
-  bool in = false;
+// Where the closed polygon `loop` crosses the line at height `y`, ascending: a point (x, y) is
+// inside it when an odd number of these lie to its right (crossing parity). Computed once for a
+// row of cells, each edge's crossing by the one expression, so every cell of the row gets the
+// parity a test of the whole loop for that cell would give.
+std::vector<double> crossingsAt(const std::vector<Point2>& loop, double y) {
+  std::vector<double> xs;
   for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
     const Point2 a = loop[i], b = loop[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
   }
-  return in;
+  std::sort(xs.begin(), xs.end());
+  return xs;
+}
+
+bool insideRow(const std::vector<double>& crossings, double x) {
+  const auto right = crossings.end() - std::upper_bound(crossings.begin(), crossings.end(), x);
+  return right % 2 == 1;
 }
 
 // The ground's pieces in a cell the road's edges run through: each run of an edge, then round
@@ -234,8 +290,13 @@ TriangleMesh groundPlane(const Centerline& line, const GroundPlaneSettings& s, V
   const bool cut = s.hole_half_width_m > 0 && line.size() >= 3;
   const std::vector<Point2> left = cut ? edgeLoop(line, s.hole_half_width_m, cell) : std::vector<Point2>{};
   const std::vector<Point2> right = cut ? edgeLoop(line, -s.hole_half_width_m, cell) : std::vector<Point2>{};
+  const EdgeIndex left_near = cut ? indexEdges(left, x0, y0, cell, nx, ny) : EdgeIndex{};
+  const EdgeIndex right_near = cut ? indexEdges(right, x0, y0, cell, nx, ny) : EdgeIndex{};
   std::vector<Chain> chains;
   for (int j = 0; j < ny; ++j) {
+    const double centre_y = 0.5 * ((y0 + j * cell) + (y0 + (j + 1) * cell));
+    const std::vector<double> left_crossings = cut ? crossingsAt(left, centre_y) : std::vector<double>{};
+    const std::vector<double> right_crossings = cut ? crossingsAt(right, centre_y) : std::vector<double>{};
     for (int i = 0; i < nx; ++i) {
       const Cell c{x0 + i * cell, y0 + j * cell, x0 + (i + 1) * cell, y0 + (j + 1) * cell};
       if (!cut) {
@@ -243,15 +304,19 @@ TriangleMesh groundPlane(const Centerline& line, const GroundPlaneSettings& s, V
         continue;
       }
       chains.clear();
-      if (!chainsThrough(left, c, chains) || !chainsThrough(right, c, chains)) {
+      const std::size_t at = static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
+      const std::uint32_t* l = left_near.edges.data();
+      const std::uint32_t* r = right_near.edges.data();
+      if (!chainsThrough(left, l + left_near.first[at], l + left_near.first[at + 1], c, chains) ||
+          !chainsThrough(right, r + right_near.first[at], r + right_near.first[at + 1], c, chains)) {
         addSquare(mesh, c, s.z_m, colour);
         continue;
       }
       if (chains.empty()) {
         // No edge crosses the cell: it is all ground, or all hole (inside one edge's loop and
         // not the other's).
-        const Point2 centre{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)};
-        if (insideLoop(left, centre) == insideLoop(right, centre)) addSquare(mesh, c, s.z_m, colour);
+        const double centre_x = 0.5 * (c.x0 + c.x1);
+        if (insideRow(left_crossings, centre_x) == insideRow(right_crossings, centre_x)) addSquare(mesh, c, s.z_m, colour);
         continue;
       }
       if (!addCut(mesh, chains, c, s.z_m, colour)) addSquare(mesh, c, s.z_m, colour);

@@ -88,6 +88,14 @@ TEST(HostileInput, HugeTrackCoordinatesAreRefusedQuickly) {
   expectRefused(redline("track info " + write("x100.toml", spec).string()), "track.points");
 }
 
+TEST(HostileInput, ATrackTensOfKilometresAcrossBuildsInSeconds) {
+  // Within the bounds, so it must build: its ground plane's 600 000 cells each searched the
+  // whole of both road edges, and the command ran for minutes.
+  const fs::path spec = write("wide.toml", trackWithPoints("[[-30000, -30000, 0], [30000, -30000, 0], [30000, 30000, 0], [-30000, 30000, 0]]"));
+  const CommandRun r = redline("track info --json " + spec.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST(HostileInput, AbsurdCarValuesAreRefused) {
   const std::string car = shipped("cars/audi_r8.toml");
   const auto with = [&](const std::string& from, const std::string& to) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/run_redline.h"
+#include "assets/records/replay_file.h"
 
 namespace redline {
 namespace {
@@ -105,7 +106,7 @@ TEST(RecordsCli, ADbThatIsNotADatabaseIsExitTwoAndKept) {
   expectOneLineNaming(redline("drive --laps 1 --db " + db.string()), db.string());
   EXPECT_EQ(slurp(db), text);
   const CommandRun board = redline("leaderboard --db " + db.string());
-  expectOneLineNaming(board, "not a database");
+  expectOneLineNaming(board, "not an SQLite database");
   EXPECT_EQ(slurp(db), text);
   expectOneLineNaming(redline("leaderboard --db " + fresh("missing.db").string()), "existing records database");
 }
@@ -156,7 +157,7 @@ TEST(RecordsCli, BrokenReplaysAreExitTwoNamingTheFile) {
 
   const fs::path newer = fresh("newer.rlr");
   std::string bumped = good;
-  bumped[8] = 2;  // Format version 2, little-endian, after the 8-byte magic.
+  bumped[8] = static_cast<char>(kReplayFormatVersion + 1);  // A newer format, little-endian, after the 8-byte magic.
   std::ofstream(newer, std::ios::binary) << bumped;
   r = redline("replay " + newer.string());
   expectOneLineNaming(r, "format_version");
