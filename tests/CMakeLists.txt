@@ -104,3 +104,11 @@ target_link_libraries(audio_tests PRIVATE redline_audio_sdl)
 # menu drawn headless.
 redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp app/io/controller_db_test.cpp
   app/io/settings_menu_test.cpp app/io/game_controls_test.cpp)
+
+# Comments that cite docs/design.md or shared/DESIGN.md by heading, or a file under docs/, point at
+# one that exists (issue 21: several cited a "docs/DESIGN.md" that never existed).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME docs.CommentsCiteHeadingsThatExist
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${CMAKE_SOURCE_DIR})
+endif()

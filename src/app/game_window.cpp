@@ -28,7 +28,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 // A stall (a window drag, a breakpoint) runs at most this much sim time at once, so the
-// catch-up cannot spiral (docs/DESIGN.md, "The loop").
+// catch-up cannot spiral (docs/design.md, "Layers and the loop").
 constexpr double kMaxFrameS = 0.25;
 
 enum class MenuChoice { None, Resume, Restart, Settings, Quit };

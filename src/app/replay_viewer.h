@@ -2,7 +2,7 @@
 // The replay viewer's timeline: a one-car replay driven through the game's own session one tick
 // at a time, at 0.25× to 4× speed, paused, or sought to any time. Seeking forward steps on;
 // seeking back re-simulates from the start (a Bullet world cannot be rewound, and
-// re-simulation is exact: docs/design.md, "Replay viewer"). No window here: the window is
+// re-simulation is exact: docs/design.md, "Session replays and the viewer"). No window here: the window is
 // replay_window.cpp's.
 
 #include <memory>

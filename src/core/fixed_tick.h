@@ -8,7 +8,7 @@ namespace redline {
 
 class FixedTick {
  public:
-  /// `hz` ticks per second; Redline's sim runs at 240 Hz or more (docs/DESIGN.md, "The loop").
+  /// `hz` ticks per second; Redline's sim runs at 240 Hz or more (docs/design.md, "Layers and the loop").
   explicit FixedTick(int hz) : hz_(hz), dt_(1.0 / hz) {}
 
   void advance() { ++count_; }

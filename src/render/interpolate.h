@@ -1,5 +1,5 @@
 #pragma once
-// The renderer draws between the last two sim snapshots (docs/DESIGN.md, "The loop"): with the
+// The renderer draws between the last two sim snapshots (docs/design.md, "Layers and the loop"): with the
 // tick at 240 Hz and frames at 60 Hz or any rate, a frame at fraction α of the way from tick
 // n−1 to tick n shows lerp(n−1, n, α) — positions linearly, the orientation by normalised lerp
 // of the quaternions (nlerp: close to slerp for the small angle one tick turns through).

@@ -1,6 +1,6 @@
 #pragma once
 // What a driver does in one tick. Players, AI drivers, replays and tests all produce this same
-// struct, so a replay is the initial config plus a stream of these (docs/DESIGN.md, "The loop").
+// struct, so a replay is the initial config plus a stream of these (docs/design.md, "Layers and the loop").
 
 #include <cstdint>
 

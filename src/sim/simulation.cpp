@@ -8,7 +8,7 @@
 namespace redline {
 
 Simulation::Simulation(int tick_hz) : clock_(tick_hz), world_(std::make_unique<PhysicsWorld>()) {
-  assert(tick_hz >= 240 && "Redline's tick is at least 240 Hz (docs/DESIGN.md, 'The loop')");
+  assert(tick_hz >= 240 && "Redline's tick is at least 240 Hz (docs/design.md, 'Layers and the loop')");
 }
 
 // Vehicles remove themselves from the world, so they go before it.

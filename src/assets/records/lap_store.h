@@ -1,6 +1,6 @@
 #pragma once
 // The lap records: every valid lap of a `redline drive` run, in an SQLite database
-// (docs/design.md, "Records"). Each lap is its own transaction, committed the moment the lap is
+// (docs/design.md, "Lap records"). Each lap is its own transaction, committed the moment the lap is
 // stored, in WAL mode with full sync, so a kill or a power cut mid-race keeps every earlier lap
 // and the file stays a database.
 

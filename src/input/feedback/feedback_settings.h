@@ -1,5 +1,5 @@
 #pragma once
-// Strengths of the force-feedback effects (docs/design.md, "Force feedback"). Each effect is
+// Strengths of the force-feedback effects (docs/design.md, "The force-feedback model"). Each effect is
 // first normalised to about -1..1 at its full-scale value below, weighted by its strength, the
 // sum scaled by `gain` and clamped to -1..1: the output a device maps to its own peak force.
 
