@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(redline VERSION 0.1.0 LANGUAGES CXX)
 
 # Redline: a racing game and driving simulator on Bullet Physics.
-# Layers, one way only (see docs/DESIGN.md): core <- sim <- assets <- render, ui, input, audio <- app.
+# Layers, one way only (see docs/design.md, "Layers and the loop"): core <- sim <- assets <- render, ui, input, audio <- app.
 # Each layer is its own library linked PRIVATE where it can be, so an include
 # that crosses the wrong way does not compile.
 

@@ -106,7 +106,7 @@ redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp a
   app/io/settings_menu_test.cpp app/io/game_controls_test.cpp)
 
 # Comments that cite docs/design.md or shared/DESIGN.md by heading, or a file under docs/, point at
-# one that exists (issue 21: several cited a "docs/DESIGN.md" that never existed).
+# one that exists (issue 21: several cited a section of a design file that never existed).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME docs.CommentsCiteHeadingsThatExist
