@@ -11,6 +11,7 @@
 #include "assets/ground_plane.h"
 #include "assets/heightmap.h"
 #include "assets/mesh_import.h"
+#include "assets/road_surface_check.h"
 #include "sim/track/spline.h"
 
 namespace redline {
@@ -154,6 +155,13 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
   track.wall_height_m = spec.wall_height_m;
   track.centerline = Centerline(resampleClosed(points.value(), kCenterlinePoints), 0.5 * spec.road_width_m);
   track.collision = collision.value();
+  // The road must be there to drive on: a surface under (or just over) the centre line, within
+  // the walls' height, at 200 points round the lap.
+  if (const int missing = firstPointWithoutSurface(track.centerline, track.collision, 200, spec.wall_height_m); missing >= 0) {
+    return Error{spec.file, spec.collision_mesh_line, "track.collision_mesh",
+                 "a collision mesh with the road's surface under the centerline (within wall_height_m)",
+                 "no surface at centerline point " + std::to_string(missing) + " " + at(track.centerline[missing].position)};
+  }
   if (spec.visual_mesh.empty()) {
     track.visual = visualWalls(track.centerline, 0.5 * spec.road_width_m);
     track.visual.append(visualSurfaces(track.centerline, 0.5 * spec.road_width_m, true));

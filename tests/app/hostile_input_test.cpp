@@ -239,4 +239,61 @@ TEST(HostileInput, AReplayWhoseHeaderSaysOtherLapsThanItsInputsIsRefused) {
   }
 }
 
+// The short loop written out by `track build` into `name`: collision.dae, visual.obj,
+// centerline.csv and track.toml, for the cases that edit a real mesh.
+fs::path builtShortLoop(const std::string& name) {
+  const fs::path out = dir() / name;
+  fs::remove_all(out);
+  const CommandRun r =
+      redline("track build " + std::string(REDLINE_TEST_DATA_DIR) + "/tracks/short_loop.toml --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  return out;
+}
+
+void editFile(const fs::path& p, const std::string& from, const std::string& to) {
+  std::string text = slurp(p);
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+TEST(HostileInput, ACrashInsideAssimpIsAnErrorNotACrash) {
+  // The mutation run's Collada crashes (SIGSEGV inside assimp): a stride of 2^32 - 1, and a
+  // positions array that says it holds nothing.
+  const fs::path stride = builtShortLoop("stride");
+  editFile(stride / "collision.dae", "stride=\"3\"", "stride=\"4294967295\"");
+  expectRefused(redline("track info --json " + (stride / "track.toml").string()), "collision.dae");
+  const fs::path count = builtShortLoop("count");
+  editFile(count / "collision.dae", "count=\"18000\"", "count=\"0\"");
+  expectRefused(redline("track info --json " + (count / "track.toml").string()), "collision.dae");
+}
+
+TEST(HostileInput, AFileAMeshNamesThatIsAPipeIsNotWaitedOn) {
+  const fs::path out = builtShortLoop("mtllib");
+  editFile(out / "visual.obj", "v ", "mtllib trap.mtl\nv ");
+  ::mkfifo((out / "trap.mtl").c_str(), 0600);
+  EXPECT_EQ(redline("track info --json " + (out / "track.toml").string()).code, 0) << "the material is left out";
+}
+
+TEST(HostileInput, AMeshWithoutTheRoadUnderItsCenterlineIsRefused) {
+  // A glTF whose index accessor's component type was edited to 1.5: assimp reads as many
+  // triangles as before, in the wrong places, and a race on it never finished.
+  const fs::path out = builtShortLoop("index_type");
+  fs::copy_file(std::string(REDLINE_TEST_DATA_DIR) + "/tracks/mutated_index_type.gltf", out / "road.gltf");
+  editFile(out / "track.toml", "collision_mesh = \"collision.dae\"", "collision_mesh = \"road.gltf\"");
+  expectRefused(redline("drive --laps 1 --json --track " + (out / "track.toml").string()), "no surface at centerline point");
+}
+
+TEST(HostileInput, ASqliteJournalThatIsAPipeIsRefusedNotWaitedOn) {
+  const fs::path db = dir() / "journal.db";
+  fs::remove(db);
+  ASSERT_EQ(redline("drive --laps 1 --db " + db.string()).code, 0);
+  const fs::path journal = db.string() + "-journal";
+  fs::remove(journal);
+  ASSERT_EQ(::mkfifo(journal.c_str(), 0600), 0);
+  expectRefused(redline("leaderboard --json --db " + db.string()), "journal.db-journal");
+  expectRefused(redline("drive --laps 1 --db " + db.string()), "journal.db-journal");
+}
+
 }  // namespace redline

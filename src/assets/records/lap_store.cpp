@@ -153,6 +153,15 @@ Result<LapStore> LapStore::open(const std::filesystem::path& path, Mode mode, co
     // must already be an SQLite database, or it is refused and left byte for byte as it was.
     const Result<bool> regular = checkRegularFile(path, kExpectedDatabase, key);
     if (!regular) return regular.error();
+    // SQLite opens its journal, log and shared-memory files beside the database by name, and
+    // blocks for ever on one that is a FIFO.
+    for (const char* suffix : {"-journal", "-wal", "-shm"}) {
+      const std::filesystem::path beside = path.string() + suffix;
+      if (std::filesystem::exists(std::filesystem::symlink_status(beside, ec))) {
+        const Result<bool> ok = checkRegularFile(beside, "SQLite's " + std::string(suffix + 1) + " file beside the records database", key);
+        if (!ok) return ok.error();
+      }
+    }
     const Result<std::string> head = readFileStart(path, sizeof kSqliteMagic, kExpectedDatabase, key);
     if (!head) return head.error();
     if (!head.value().empty() && head.value() != std::string_view(kSqliteMagic, sizeof kSqliteMagic)) {
