@@ -49,18 +49,18 @@ redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/raster_placement_test.cpp render/smoothing_filter_test.cpp)
-redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp app/huge_pages_test.cpp)
+redline_test(app_tests app/cli/cli_test.cpp app/cli/records_cli_test.cpp app/cli/ffb_log_test.cpp app/game/huge_pages_test.cpp)
 add_dependencies(app_tests redline)
 # Issue 21's hostile-user inputs, each through the binary under a time limit (SQLite directly, to
 # make the databases it must refuse).
-redline_test(hostile_input_tests app/hostile_input_test.cpp)
+redline_test(hostile_input_tests app/cli/hostile_input_test.cpp)
 target_link_libraries(hostile_input_tests PRIVATE SQLite::SQLite3)
 add_dependencies(hostile_input_tests redline)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
 # be made), a tuning change reaching the sim at the next tick, play with a settings file, and
 # play with ghost, records and replay files (offscreen too).
-redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_settings_test.cpp
-  app/play_records_test.cpp)
+redline_test(client_tests app/cli/render_test.cpp app/game/tuning_apply_test.cpp app/cli/play_settings_test.cpp
+  app/cli/play_records_test.cpp)
 target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 add_dependencies(client_tests redline)
 # The player's records: lap store, replay files, driver names, the race hooks they hang on, and
@@ -68,11 +68,11 @@ add_dependencies(client_tests redline)
 # the files the store must refuse.
 redline_test(records_tests assets/records/lap_store_test.cpp assets/records/replay_file_test.cpp
   assets/records/ghost_file_test.cpp
-  assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
+  assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/records/lap_recorder_test.cpp)
 target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
 # The game's competition: records, ghosts and results from a session the AI drives, the session
 # as a replay, and the replay viewer's timeline (headless).
-redline_test(game_records_tests app/game_records_test.cpp app/replay_viewer_test.cpp)
+redline_test(game_records_tests app/records/game_records_test.cpp app/game/replay_viewer_test.cpp)
 
 # No uninitialised memory may reach the physics (docs/design.md, "Determinism"): a whole brake
 # test under valgrind's memcheck, in the normal build (ASan and valgrind do not mix).

@@ -4,18 +4,18 @@
 #include <cmath>
 #include <iostream>
 
-#include "app/bench_command.h"
-#include "app/common_options.h"
-#include "app/drive_command.h"
-#include "app/huge_pages.h"
-#include "app/leaderboard_command.h"
-#include "app/play_command.h"
-#include "app/process_clock.h"
-#include "app/render_command.h"
-#include "app/replay_command.h"
-#include "app/test_command.h"
-#include "app/track_command.h"
-#include "app/version.h"
+#include "app/cli/bench_command.h"
+#include "app/cli/common_options.h"
+#include "app/cli/drive_command.h"
+#include "app/game/huge_pages.h"
+#include "app/cli/leaderboard_command.h"
+#include "app/cli/play_command.h"
+#include "app/game/process_clock.h"
+#include "app/cli/render_command.h"
+#include "app/cli/replay_command.h"
+#include "app/cli/test_command.h"
+#include "app/cli/track_command.h"
+#include "app/cli/version.h"
 
 namespace {
 

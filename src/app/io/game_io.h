@@ -19,7 +19,7 @@
 #include <memory>
 #include <string>
 
-#include "app/gl_window.h"
+#include "app/game/gl_window.h"
 #include "app/io/display_choice.h"
 #include "app/io/game_audio.h"
 #include "app/io/game_controls.h"

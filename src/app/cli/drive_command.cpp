@@ -1,0 +1,164 @@
+#include "app/cli/drive_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <system_error>
+
+#include "app/cli/car_selection.h"
+#include "app/cli/ffb_log.h"
+#include "app/records/lap_recorder.h"
+#include "app/cli/race_json.h"
+#include "app/records/records_path.h"
+#include "app/cli/result_json.h"
+#include "assets/io/regular_file.h"
+#include "assets/records/content_hash.h"
+#include "assets/records/driver_name.h"
+#include "assets/records/lap_store.h"
+#include "assets/records/replay_file.h"
+#include "sim/race/race.h"
+
+namespace redline {
+namespace {
+
+// The CSV of shared/CLI.md, written to a temporary name and renamed into place.
+Result<bool> writeTelemetry(const std::string& path, const std::vector<TelemetrySample>& rows) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << "t_s,lap,distance_m,speed_kmh,rpm,gear,throttle,brake,steer,lat_g,long_g,"
+           "lap_distance_m,x_m,y_m,z_m,wrong_way\n";
+    char line[256];
+    for (const TelemetrySample& r : rows) {
+      std::snprintf(line, sizeof line,
+                    "%.4f,%d,%.2f,%.2f,%.0f,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%.2f,%d\n",
+                    r.t_s, r.lap, r.distance_m, r.speed_kmh, r.rpm, r.gear, r.throttle, r.brake,
+                    r.steer, r.lat_g, r.long_g, r.lap_distance_m, r.x_m, r.y_m, r.z_m,
+                    r.wrong_way ? 1 : 0);
+      out << line;
+    }
+    if (!out) return Error{path, 0, "--telemetry", "a writable file", "a write error"};
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return Error{path, 0, "--telemetry", "a writable file", ec.message()};
+  return true;
+}
+
+// An output path (--record, --ffb-log) whose folder is missing would only fail after the race;
+// say so before it.
+std::optional<Error> unwritableOutputPath(const std::string& record, const std::string& key) {
+  const std::filesystem::path path(record);
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    return Error{record, 0, key, "a file path in an existing directory", "no directory " + dir.string()};
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return Error{record, 0, key, "a file path", "a directory"};
+  }
+  return std::nullopt;
+}
+
+int badInput(const Error& e) {
+  std::cerr << "redline: " << e.message() << '\n';
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
+  const Result<VehicleModel> model = selectedModel(options);
+  if (!model) return badInput(model.error());
+  const Result<SelectedCar> car = loadSelectedCarWithSource(options);
+  if (!car) return badInput(car.error());
+  const Result<Track> track = loadSelectedTrack(options.track);
+  if (!track) return badInput(track.error());
+  const Result<std::string> name = validDriverName(drive.name);
+  if (!name) return badInput(name.error());
+  if (!drive.record.empty()) {
+    if (const std::optional<Error> e = unwritableOutputPath(drive.record, "--record")) return badInput(*e);
+  }
+  if (!drive.ffb_log.empty()) {
+    if (const std::optional<Error> e = unwritableOutputPath(drive.ffb_log, "--ffb-log")) return badInput(*e);
+  }
+  // The records are opened before the race, so a bad --db costs no race.
+  const Result<std::filesystem::path> db_path = recordsDatabasePath(drive.db, true);
+  if (!db_path) return badInput(db_path.error());
+  Result<LapStore> store = LapStore::open(db_path.value(), LapStore::Mode::CreateIfMissing, "--db");
+  if (!store) return badInput(store.error());
+
+  const std::string model_name = modelName(model.value());
+  LapRecorder recorder(store.value(), RunIdentity{name.value(), car.value().id, model_name,
+                                                  car.value().setup_hash, car.value().modified,
+                                                  track.value().name});
+  RaceOptions race;
+  race.laps = drive.laps;
+  race.cars = drive.cars;
+  race.model = model.value();
+  if (!drive.telemetry.empty()) race.telemetry_every_ticks = 4;  // 60 Hz at 240 Hz.
+  race.on_lap = [&recorder](int i, const LapRecord& lap, const CarRaceResult& so_far) {
+    recorder.onLap(i, lap, so_far);
+  };
+
+  // The feedback model runs on every tick (its jolts and rumble need each one); the log keeps
+  // 60 Hz like --telemetry.
+  FeedbackLog ffb(1.0 / race.tick_hz, 4);
+  if (!drive.ffb_log.empty()) {
+    race.on_first_car = [&ffb](double t_s, const VehicleState& state, bool in_contact) {
+      ffb.onTick(t_s, state, in_contact);
+    };
+  }
+
+  Replay replay;
+  if (!drive.record.empty()) {
+    replay.track = options.track;
+    const Result<std::string> spec = readWholeFile(selectedTrackPath(options.track), "a track spec");
+    replay.track_hash = spec ? contentHash(spec.value()) : 0;
+    replay.car = options.car;
+    replay.car_toml = car.value().toml;
+    replay.model = model_name;
+    replay.laps = race.laps;
+    replay.cars = race.cars;
+    replay.tick_hz = race.tick_hz;
+    replay.rolling_start = race.rolling_start;
+    replay.seed = options.seed;
+    race.on_inputs = [&replay](std::int64_t, const std::vector<DriverInput>& inputs) {
+      replay.inputs.insert(replay.inputs.end(), inputs.begin(), inputs.end());
+    };
+  }
+
+  const RaceResult r = runRace(track.value(), car.value().settings, race);
+  if (!drive.telemetry.empty()) {
+    if (const Result<bool> w = writeTelemetry(drive.telemetry, r.telemetry); !w) return badInput(w.error());
+  }
+  if (!drive.ffb_log.empty()) {
+    if (const Result<bool> w = writeFeedbackLog(drive.ffb_log, ffb.rows()); !w) return badInput(w.error());
+  }
+  if (!drive.record.empty()) {
+    replay.state_hash = r.state_hash;
+    for (const CarRaceResult& c : r.cars) {
+      std::vector<double>& times = replay.lap_times_s.emplace_back();
+      for (const LapRecord& lap : c.laps) times.push_back(lap.time_s);
+    }
+    if (const Result<bool> w = writeReplayFile(drive.record, replay); !w) return badInput(w.error());
+  }
+
+  const Json j = raceJson(r, model_name);
+  if (options.json) {
+    std::cout << jsonLine(j) << '\n';
+  } else {
+    std::cout << "drive\n" << toText(j);
+  }
+  if (recorder.error()) {
+    // The race ran; its laps from the failure on are not in the records. Not the user's input.
+    std::cerr << "redline: a lap could not be stored (" << recorder.committed()
+              << " were before it): " << recorder.error()->message() << '\n';
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
+}  // namespace redline

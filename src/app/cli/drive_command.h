@@ -1,0 +1,28 @@
+#pragma once
+// `redline drive`: a headless race with the AI driver (shared/CLI.md, "Headless races"). Every
+// valid lap of the first car goes into the lap records as it is completed; --record saves the
+// run as a replay.
+
+#include <string>
+
+#include "app/cli/common_options.h"
+
+namespace redline {
+
+/// The name the first car's laps are stored under without --name. The AI drives it (--driver
+/// auto is the only driver so far), so its laps say so rather than claim a person drove them.
+inline constexpr const char* kDefaultDriverName = "AI";
+
+struct DriveOptions {
+  int laps = 1;              ///< --laps
+  int cars = 1;              ///< --cars
+  std::string telemetry;     ///< --telemetry F.csv (empty: none)
+  std::string ffb_log;       ///< --ffb-log F.csv (empty: none)
+  std::string record;        ///< --record F (empty: no replay)
+  std::string name = kDefaultDriverName;  ///< --name DRIVER
+  std::string db;            ///< --db F (empty: the default records database)
+};
+
+int runDriveCommand(const DriveOptions& drive, const CommonOptions& options);
+
+}  // namespace redline

@@ -1,0 +1,18 @@
+#pragma once
+// `redline leaderboard`: each driver's best lap on a track, fastest first (shared/CLI.md,
+// "Replays and records").
+
+#include <string>
+
+#include "app/cli/common_options.h"
+
+namespace redline {
+
+struct LeaderboardOptions {
+  std::string db;            ///< --db F (empty: the default records database)
+  bool stock_only = false;   ///< --stock-only: only laps on the shipped car files' setups
+};
+
+int runLeaderboardCommand(const LeaderboardOptions& board, const CommonOptions& options);
+
+}  // namespace redline

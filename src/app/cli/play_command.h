@@ -1,0 +1,23 @@
+#pragma once
+// `redline` / `redline play`: the game window; where none can be opened, the headless fallback
+// of shared/CLI.md (one AI lap, exit 1).
+
+#include "app/cli/common_options.h"
+
+namespace redline {
+
+struct PlayOptions {
+  std::string camera = "chase";
+  bool fullscreen = false;
+  int fps_cap = 60;
+  bool fps_cap_given = false;  ///< --fps-cap was given (it then overrides settings.toml).
+  int max_frames = 0;  ///< --frames N: quit after N frames (start-up timing, tests).
+  std::string name;    ///< --name: the driver the laps are stored under (remembered in settings).
+  std::string db;      ///< --db: the lap records (default $XDG_DATA_HOME/redline/records.db).
+  std::string record;  ///< --record F: save the session as a replay on quitting.
+  std::string replay;  ///< --replay F: watch a replay instead of driving.
+};
+
+int runPlayCommand(const PlayOptions& play, const CommonOptions& options);
+
+}  // namespace redline

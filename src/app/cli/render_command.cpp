@@ -1,0 +1,142 @@
+#include "app/cli/render_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "app/cli/car_selection.h"
+#include "app/game/game_session.h"
+#include "app/game/gl_window.h"
+#include "app/game/huge_pages.h"
+#include "app/cli/result_json.h"
+#include "app/game/screenshot.h"
+#include "render/interpolate.h"
+#include "render/renderer.h"
+#include "ui/hud.h"
+#include "ui/imgui_layer.h"
+
+namespace redline {
+
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::clamp(p * static_cast<double>(v.size() - 1) + 0.5, 0.0,
+                                                     static_cast<double>(v.size() - 1)));
+  return v[i];
+}
+
+// Frames are 1/60 s of sim apart, as the game at its default cap.
+constexpr double kFrameS = 1.0 / 60.0;
+
+}  // namespace
+
+int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
+  const auto camera = parseCameraMode(r.camera);
+  if (!camera) {
+    std::cerr << "redline: key '--camera': expected chase, inside or bumper, got '" << r.camera << "'\n";
+    return kExitBadInput;
+  }
+  const Result<SessionSelection> selection = loadSessionSelection(options);
+  if (!selection) {
+    std::cerr << "redline: " << selection.error().message() << '\n';
+    return kExitBadInput;
+  }
+  const CarSettings& car = selection.value().car;
+  const VehicleModel model = selection.value().model;
+  const Track& track = selection.value().track;
+
+  std::string why;
+  GlWindowSettings ws;
+  ws.width = r.width;
+  ws.height = r.height;
+  ws.hidden = true;
+  ws.vsync = false;  // Frame times are the renderer's, not the display's.
+  const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why);
+  if (!window) {
+    std::cerr << "redline: cannot render: " << why << '\n';
+    return kExitRuntime;
+  }
+  int width = r.width, height = r.height;
+  window->size(width, height);
+
+  Renderer renderer(track, car, selection.value().body ? &*selection.value().body : nullptr);
+  ImGuiLayer imgui(window->window(), window->context());
+  GameSession session(track, car, model, true);
+  // The car is well under way before the first timed frame (3 s of the AI's lap by default).
+  for (double t = 0; t < r.warmup_s; t += session.tickS()) session.tick(nullptr);
+
+  RenderSettings settings;
+  settings.naive = r.naive;
+  settings.shadows = r.shadows;
+  settings.antialias = r.antialias;
+  settings.mirror = r.mirror;
+  settings.occlusion = r.occlusion;
+  settings.submit_parts = r.submit_parts;
+  settings.place_threads = r.place_threads;
+  settings.sky_clear = !r.smooth_sky;
+  settings.cpu_smoothing = !r.shader_smoothing;
+  bool smoothed_on_cpu = false;
+  std::vector<double> frame_ms;
+  std::vector<double> triangles, hidden;
+  std::vector<std::uint8_t> pixels;
+  const double ticks_per_frame = kFrameS / session.tickS();
+  double tick_debt = 0;
+  for (int f = 0; f < r.frames; ++f) {
+    const auto start = std::chrono::steady_clock::now();
+    // The fixed tick runs at its own rate; the frame shows the point between the last two ticks
+    // that its time falls on.
+    tick_debt += ticks_per_frame;
+    while (tick_debt >= 1) {
+      session.tick(nullptr);
+      tick_debt -= 1;
+    }
+    const VehicleState shown = interpolate(session.previous(), session.current(), tick_debt);
+    const FrameStats stats = renderer.draw(shown, *camera, settings, width, height);
+    if (r.hud) {
+      imgui.beginFrame();
+      const double fps = frame_ms.empty() ? 0.0 : 1000.0 / percentile(frame_ms, 0.5);
+      drawHud(session.hud(fps));
+      imgui.endFrame();
+    }
+    if (f + 1 == r.frames) pixels = readPixels(width, height);
+    SDL_GL_SwapWindow(window->window());
+    glFinish();  // Count the frame only once the rasteriser has finished it.
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    triangles.push_back(static_cast<double>(stats.triangles_drawn));
+    hidden.push_back(stats.chunks_hidden);
+    smoothed_on_cpu = stats.smoothed_on_cpu;
+  }
+  if (!writePng(r.out, width, height, pixels)) {
+    std::cerr << "redline: key '--out': cannot write '" << r.out << "'\n";
+    return kExitBadInput;
+  }
+  const double median_ms = percentile(frame_ms, 0.5);
+  nlohmann::ordered_json j;
+  j["frames"] = r.frames;
+  j["width"] = width;
+  j["height"] = height;
+  j["fps_median"] = 1000.0 / median_ms;
+  j["frame_ms_p95"] = percentile(frame_ms, 0.95);
+  j["triangles_drawn_median"] = percentile(triangles, 0.5);
+  j["triangles_scene"] = renderer.sceneTriangles();
+  j["chunks_hidden_median"] = percentile(hidden, 0.5);
+  j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  j["camera"] = cameraModeName(*camera);
+  j["naive"] = r.naive;
+  j["threads_placed"] = renderer.threadsPlaced();
+  j["malloc_huge_pages"] = mallocHugePages();
+  j["smoothing_on_cpu"] = smoothed_on_cpu;
+  if (options.json) {
+    std::cout << jsonLine(j) << '\n';
+  } else {
+    std::cout << "rendered " << r.frames << " frames " << width << "x" << height << " on " << j["gl_renderer"].get<std::string>()
+              << ": " << j["fps_median"].get<double>() << " fps median, " << j["frame_ms_p95"].get<double>()
+              << " ms p95; wrote " << r.out << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace redline

@@ -1,0 +1,20 @@
+#pragma once
+// `redline test accel|brake|skidpad|topspeed|drift|all`: the proving-ground scenarios.
+
+#include <string>
+
+#include "app/cli/common_options.h"
+#include "app/cli/result_json.h"
+#include "sim/vehicle/car_settings.h"
+#include "sim/vehicle/vehicle_model.h"
+
+namespace redline {
+
+inline const char* const kTestNames[] = {"accel", "brake", "skidpad", "topspeed", "drift", "all"};
+
+/// Runs scenario `name` ("all" runs every one) and returns its JSON object.
+Json runTestScenario(const std::string& name, const CarSettings& car, VehicleModel model);
+
+int runTestCommand(const std::string& name, const CommonOptions& options);
+
+}  // namespace redline

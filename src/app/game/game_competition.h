@@ -1,0 +1,84 @@
+#pragma once
+// The competition side of the game window (issue 7): the driver's name (asked once, then kept in
+// settings.toml), the lap records and the ghost (game_records.h), the live lap delta on the HUD,
+// the telemetry panel (T), the results screen when the player quits, and the session saved as
+// a replay (--record, or the results screen's button). game_window.cpp holds one and calls it
+// from a few hook lines; everything it draws is ImGui over the frame.
+
+#include <SDL.h>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app/cli/common_options.h"
+#include "app/records/game_records.h"
+#include "app/game/session_replay.h"
+#include "render/render_settings.h"
+#include "sim/track/track.h"
+#include "ui/hud.h"
+#include "ui/name_prompt.h"
+
+namespace redline {
+
+struct CompetitionOptions {
+  std::string name;    ///< --name; empty: settings.toml's, else the prompt.
+  std::string db;      ///< --db; empty: $XDG_DATA_HOME/redline/records.db.
+  std::string record;  ///< --record: save the session as a replay here on quitting.
+};
+
+class GameCompetition {
+ public:
+  /// A bad --name, --db or --record is the Error (exit 2); a bad ghost file is a warning.
+  static Result<GameCompetition> open(const CompetitionOptions& options, const CommonOptions& common,
+                                      const Track& track);
+
+  void startSession(const GameSession& session, bool modified) { records_.startSession(session, modified); }
+  void afterTick(const GameSession& session, const std::optional<LapRecord>& lap) {
+    records_.afterTick(session, lap);
+  }
+  /// Keys of its own (T: telemetry); true when the key was one.
+  bool handleKey(SDL_Scancode key);
+  /// The sim waits while the name is asked for or the results are up.
+  [[nodiscard]] bool blocking() const { return asking_name_ || showing_results_; }
+
+  /// The ghost cars to draw this frame (none or one).
+  std::span<const GhostPose> ghosts(const GameSession& session);
+  /// After the frame is drawn, with its statistics.
+  void countFrame(const FrameStats& stats) { ghost_frames_ += stats.ghosts_drawn > 0 ? 1 : 0; }
+  /// The lap delta onto the HUD.
+  void fillHud(const GameSession& session, HudData& hud) const { hud.delta_s = records_.deltaS(session); }
+  /// The name prompt, the telemetry panel and the results screen, inside an ImGui frame; true
+  /// when the player has closed the results (the game ends).
+  bool drawUi(const GameSession& session);
+
+  /// The player asked to quit: true to quit now, false when the results screen opens first.
+  bool requestQuit(const GameSession& session);
+  /// At the end: --record's replay, and the warnings. Returns the exit code (1 when --record's
+  /// replay could not be saved).
+  int finish(const GameSession& session);
+  /// ,"key":value pairs for play's --json line.
+  [[nodiscard]] std::string jsonFields(const GameSession& session) const;
+
+ private:
+  GameCompetition(CompetitionOptions options, GameRecords records, SessionSource source, bool ask_name);
+  void printWarnings();
+  /// Saves the session as a replay at `path`; the note says how it went.
+  bool saveReplay(const GameSession& session, const std::string& path, std::string& note);
+
+  CompetitionOptions options_;
+  GameRecords records_;
+  SessionSource source_;
+  NamePrompt prompt_;
+  bool asking_name_ = false;
+  bool telemetry_ = false;
+  bool showing_results_ = false;
+  bool results_shown_ = false;
+  ResultsData results_;
+  std::vector<GhostPose> ghost_poses_;
+  long ghost_frames_ = 0;
+  bool ghost_loaded_ = false;  // A ghost file was there and usable at the start.
+};
+
+}  // namespace redline

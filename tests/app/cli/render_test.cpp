@@ -1,0 +1,309 @@
+// `redline render` offscreen (SDL_VIDEODRIVER=offscreen, EGL): the frame is not blank and the
+// HUD is drawn over it. Where no display or EGL can be made the render command says so and
+// exits 1; these tests then skip with its reason rather than fail.
+
+#include <gtest/gtest.h>
+#define STB_IMAGE_IMPLEMENTATION  // This test is the one user of stb_image's reader.
+#include <sched.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/game/huge_pages.h"
+#include "scratch_dir.h"
+
+namespace redline {
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  [[nodiscard]] const unsigned char* at(int x, int y) const {
+    return &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3];
+  }
+};
+
+/// Runs `redline render` into `png`; empty with `why` set when it could not render. With `json`,
+/// the command's --json output goes there; `env`: variables set for the command ("A=1 B=2").
+std::optional<Image> render(const std::string& png, const std::string& flags, std::string& why,
+                            std::string* json = nullptr, const std::string& env = "") {
+  const std::string log = png + ".log";
+  // Leak checking is off for this one command (ASan's other checks and UBSan stay on): Mesa's
+  // llvmpipe driver, loaded by EGL with dlopen, keeps two 56-byte blocks for the life of the
+  // process, and LeakSanitizer cannot name the library they come from to suppress only them.
+  const std::string cmd = "SDL_VIDEODRIVER=offscreen ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " + env + " " +
+                          std::string(REDLINE_BINARY) + " render --out " + png +
+                          " --frames 3 --width 480 --height 270 " + flags +
+                          (json != nullptr ? " --json > " + png + ".json" : std::string(" > /dev/null")) + " 2> " + log;
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::FILE* f = std::fopen(log.c_str(), "r");
+    char line[512] = {};
+    if (f != nullptr) {
+      if (std::fgets(line, sizeof line, f) == nullptr) line[0] = 0;
+      std::fclose(f);
+    }
+    why = line;
+    return std::nullopt;
+  }
+  Image img;
+  int channels = 0;
+  unsigned char* data = stbi_load(png.c_str(), &img.width, &img.height, &channels, 3);
+  if (data == nullptr) {
+    why = "unreadable PNG";
+    return std::nullopt;
+  }
+  img.rgb.assign(data, data + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3);
+  stbi_image_free(data);
+  if (json != nullptr) {
+    std::ifstream in(png + ".json");
+    json->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return img;
+}
+
+std::string tempPng(const char* name) {
+  return (test::scratchDir("render") / (std::string(name) + ".png")).string();
+}
+
+/// Mean absolute difference of two images over a rectangle (0..255).
+double meanDiff(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  double sum = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      for (int c = 0; c < 3; ++c) sum += std::abs(a.at(x, y)[c] - b.at(x, y)[c]);
+    }
+  }
+  return sum / (3.0 * (x1 - x0) * (y1 - y0));
+}
+
+/// Colour bytes that differ between two frames; every byte when their sizes differ.
+std::size_t bytesDiffering(const Image& a, const Image& b) {
+  if (a.rgb.size() != b.rgb.size()) return std::max(a.rgb.size(), b.rgb.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) differ += a.rgb[i] != b.rgb[i] ? 1 : 0;
+  return differ;
+}
+
+TEST(RenderOffscreen, FrameIsNotBlankAndHudIsDrawn) {
+  std::string why;
+  const std::optional<Image> with = render(tempPng("hud"), "", why);
+  if (!with && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(with) << why;
+  const std::optional<Image> without = render(tempPng("nohud"), "--no-hud", why);
+  ASSERT_TRUE(without) << why;
+  ASSERT_EQ(with->width, 480);
+  ASSERT_EQ(with->height, 270);
+
+  // Not blank: many distinct colours (sky, road, grass, buildings, car), not one clear colour.
+  std::vector<bool> seen(1 << 12, false);
+  int distinct = 0;
+  for (std::size_t i = 0; i + 2 < without->rgb.size(); i += 3) {
+    const int key = (without->rgb[i] >> 4) << 8 | (without->rgb[i + 1] >> 4) << 4 | (without->rgb[i + 2] >> 4);
+    if (!seen[static_cast<std::size_t>(key)]) seen[static_cast<std::size_t>(key)] = true, ++distinct;
+  }
+  EXPECT_GT(distinct, 30) << "the frame is (nearly) one colour";
+
+  // The HUD: its lap box top left and its tachometer bottom right differ from the bare scene;
+  // the sim is deterministic, so the middle of the scene is the same in both.
+  EXPECT_GT(meanDiff(*with, *without, 4, 4, 80, 40), 10.0) << "no lap panel top left";
+  EXPECT_GT(meanDiff(*with, *without, 360, 150, 476, 266), 10.0) << "no tachometer bottom right";
+  EXPECT_LT(meanDiff(*with, *without, 200, 150, 340, 265), 2.0) << "the scene itself changed";
+}
+
+TEST(RenderOffscreen, TheMirrorShowsTheRoadBehindInAStripAtTheTop) {
+  std::string why;
+  const std::optional<Image> with = render(tempPng("mirror"), "--no-hud --mirror", why);
+  if (!with && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(with) << why;
+  const std::optional<Image> without = render(tempPng("nomirror"), "--no-hud", why);
+  ASSERT_TRUE(without) << why;
+  // The strip: 30% of the width, centred, 4:1, near the top (480×270: x 168..312, y 7..43 from
+  // the top). It holds the road behind, so its lower half is darker than the sky it replaces.
+  EXPECT_GT(meanDiff(*with, *without, 175, 25, 305, 40), 10.0) << "no mirror";
+  EXPECT_LT(meanDiff(*with, *without, 0, 120, 480, 270), 2.0) << "the mirror changed the scene below it";
+}
+
+/// The number after `"key":` in a one-line JSON object, or −1.
+double jsonNumber(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  return at == std::string::npos ? -1.0 : std::atof(json.c_str() + at + key.size() + 3);
+}
+
+/// A view rendered twice: with `flags`, then with `flags_b` and `env_b` set. `skipped` where no GL
+/// context can be made (the tests then skip with `why`); otherwise both frames are there.
+struct RenderedPair {
+  std::optional<Image> a, b;
+  std::string json, json_b, why;
+  bool skipped = false;
+};
+RenderedPair renderPair(const char* name, const std::string& flags, const std::string& flags_b,
+                        const std::string& env_b = "") {
+  RenderedPair r;
+  r.a = render(tempPng(name), flags, r.why, &r.json);
+  if (!r.a && r.why.find("cannot render") != std::string::npos) {
+    r.skipped = true;
+    return r;
+  }
+  EXPECT_TRUE(r.a) << r.why;
+  r.b = render(tempPng((std::string(name) + "_b").c_str()), flags_b, r.why, &r.json_b, env_b);
+  EXPECT_TRUE(r.b) << r.why;
+  return r;
+}
+
+/// renderPair, and the two frames the same byte for byte.
+RenderedPair renderWithAndWithout(const char* name, const std::string& flags, const std::string& flags_b,
+                                  const std::string& env_b = "") {
+  RenderedPair r = renderPair(name, flags, flags_b, env_b);
+  if (r.a && r.b) {
+    EXPECT_EQ(bytesDiffering(*r.a, *r.b), 0u) << flags_b << " " << env_b;
+  }
+  return r;
+}
+
+TEST(RenderOffscreen, OcclusionCullingLeavesOutChunksAndChangesNoPixel) {
+  // Among the city blocks of the lap's second half, the chunks behind the buildings are left out;
+  // the frame must be the same, pixel for pixel, as the one drawn with every chunk in the frustum.
+  // The chase camera at two places, and the inside camera with the mirror (its own culler).
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80", "--warmup-s 80 --camera inside --mirror"}) {
+    const std::string flags = std::string("--no-hud ") + view;
+    const RenderedPair r = renderWithAndWithout("occlusion", flags, flags + " --no-occlusion");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    EXPECT_GT(jsonNumber(r.json, "chunks_hidden_median"), 10.0) << r.json;
+    EXPECT_EQ(jsonNumber(r.json_b, "chunks_hidden_median"), 0.0) << r.json_b;
+    EXPECT_LT(jsonNumber(r.json, "triangles_drawn_median"), jsonNumber(r.json_b, "triangles_drawn_median"));
+  }
+}
+
+TEST(RenderOffscreen, TheSmoothingPassLeftOffTheOpenSkyChangesNoPixel) {
+  // The sky above the skyline is cleared instead of smoothed (render/skyline.h): the frame must be
+  // the one smoothed all over, border rows included.
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper"}) {
+    const std::string flags = std::string("--no-hud ") + view;
+    const RenderedPair r = renderWithAndWithout("sky_cleared", flags, flags + " --smooth-sky");
+    if (r.skipped) GTEST_SKIP() << r.why;
+  }
+}
+
+TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel) {
+  // The scene pass flushed to the rasteriser in runs (RenderSettings::submit_parts): the same
+  // chunks, in the same order, so the same frame as one flush at the end; 64 runs put a run's
+  // end between nearly every two chunks, and at the unshadowed chunks' start.
+  struct View {
+    const char* flags;
+    const char* runs;
+  };
+  for (const View view : {View{"--warmup-s 3", ""}, View{"--warmup-s 80", " --submit-parts 64"}}) {
+    const std::string flags = std::string("--no-hud ") + view.flags;
+    const RenderedPair r = renderWithAndWithout("runs", flags + view.runs, flags + " --submit-parts 1");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    EXPECT_EQ(jsonNumber(r.json, "triangles_drawn_median"), jsonNumber(r.json_b, "triangles_drawn_median"));
+  }
+}
+
+bool hasKey(const std::string& json, const std::string& key, bool value) {
+  return json.find("\"" + key + "\":" + (value ? "true" : "false")) != std::string::npos;
+}
+
+TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
+  // raster_placement.h: the threads move between CPUs during the frame; what they draw may not.
+  const RenderedPair r = renderWithAndWithout("placed", "--no-hud --warmup-s 80", "--no-hud --warmup-s 80 --no-thread-placement");
+  if (r.skipped) GTEST_SKIP() << r.why;
+  EXPECT_TRUE(hasKey(r.json_b, "threads_placed", false)) << r.json_b;
+  // Held wherever the plan surely applies: llvmpipe with its default one thread per CPU, the CPUs
+  // online all this process may use (so Mesa's count and the plan's agree), and at least two.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const bool affinity = sched_getaffinity(0, sizeof set, &set) == 0;
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  const bool applies = r.json.find("llvmpipe") != std::string::npos && std::getenv("LP_NUM_THREADS") == nullptr &&
+                       affinity && CPU_COUNT(&set) == online && online >= 2;
+  if (applies) {
+    EXPECT_TRUE(hasKey(r.json, "threads_placed", true)) << r.json;
+  }
+}
+
+TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
+  // huge_pages.h: `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES
+  // that names the tunable already is left alone. The frame is the same either way.
+  const RenderedPair r = renderWithAndWithout("huge", "--no-hud", "--no-hud", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
+  if (r.skipped) GTEST_SKIP() << r.why;
+  EXPECT_TRUE(hasKey(r.json_b, "malloc_huge_pages", false)) << r.json_b;
+  // Asked for wherever it applies: this test is built as the program is (sanitizers and all).
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  const std::string enabled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const char* preload = std::getenv("LD_PRELOAD");
+#if defined(__SANITIZE_ADDRESS__)
+  const bool sanitized = true;
+#else
+  const bool sanitized = false;
+#endif
+  // A tunable set here already is inherited as it is; otherwise the program asks where it may.
+  const bool expected = tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr
+                            ? mallocHugePages()
+                            : !sanitized && transparentHugePagesOffered(enabled) &&
+                                  (preload == nullptr || std::strstr(preload, "vgpreload") == nullptr);
+  EXPECT_TRUE(hasKey(r.json, "malloc_huge_pages", expected)) << r.json;
+}
+
+TEST(RenderOffscreen, TheSmoothingPassOnTheCpuGivesTheShadersFrame) {
+  // render/smoothing_filter.h: on llvmpipe the scene is drawn to the window's framebuffer, the
+  // pass runs on the CPU over it read back, and what it changed is copied back. Its sums are the
+  // shader's; the frames differ only where an edge rasterises a pixel over in the window's
+  // framebuffer (its rows lie the other way up in memory) or float rounding tips a threshold:
+  // 0.1 % of the bytes at most in these views. A frame copied back upside down, shifted, or
+  // with red and blue swapped would differ in most of them.
+  for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper --smooth-sky"}) {
+    const std::string flags = std::string("--no-hud ") + view;
+    const RenderedPair r = renderPair("smooth_cpu", flags, flags + " --shader-smoothing");
+    if (r.skipped) GTEST_SKIP() << r.why;
+    ASSERT_TRUE(r.a && r.b) << r.why;
+    EXPECT_TRUE(hasKey(r.json_b, "smoothing_on_cpu", false)) << r.json_b;
+    const bool software = r.json.find("llvmpipe") != std::string::npos || r.json.find("softpipe") != std::string::npos;
+    EXPECT_TRUE(hasKey(r.json, "smoothing_on_cpu", software)) << r.json;
+    ASSERT_EQ(r.a->rgb.size(), r.b->rgb.size());
+    EXPECT_LE(bytesDiffering(*r.a, *r.b), r.a->rgb.size() / 100) << view;  // 1 %
+    EXPECT_LT(meanDiff(*r.a, *r.b, 0, 0, r.a->width, r.a->height), 0.1) << view;
+  }
+}
+
+TEST(RenderOffscreen, ACarModelThatWillNotReadIsBadInputBeforeAWindowOpens) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratchDir("render_model");
+  std::ifstream in(std::string(REDLINE_DATA_DIR) + "/cars/audi_r8.toml");
+  std::ofstream(dir / "car.toml") << in.rdbuf() << "\n[visual]\nmodel = \"body.obj\"\n";
+  std::ofstream(dir / "body.obj") << "not a mesh\n";
+  const std::string cmd = "SDL_VIDEODRIVER=offscreen " + std::string(REDLINE_BINARY) + " render --out /dev/null --car " +
+                          (dir / "car.toml").string() + " > /dev/null 2> " + (dir / "log").string();
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  std::ifstream log(dir / "log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("body.obj"), std::string::npos) << text;
+  EXPECT_NE(text.find("visual.model"), std::string::npos) << text;
+}
+
+TEST(RenderOffscreen, BadCameraIsBadInput) {
+  const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --camera sideways > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+}  // namespace
+}  // namespace redline
