@@ -2,9 +2,10 @@ cmake_minimum_required(VERSION 3.25)
 project(redline VERSION 0.1.0 LANGUAGES CXX)
 
 # Redline: a racing game and driving simulator on Bullet Physics.
-# Layers, one way only (see docs/DESIGN.md): core <- sim <- assets <- render, ui, input, audio <- app.
-# Each layer is its own library linked PRIVATE where it can be, so an include
-# that crosses the wrong way does not compile.
+# Layers, one way only (docs/design.md, "Layers the build enforces"): core <- sim <- assets <-
+# render <- ui; input (on sim) and audio (on core) beside them; app over all. Each layer is its
+# own library exporting only its own headers (cmake/Layers.cmake), so an include that crosses
+# the wrong way does not compile; tests/layering checks that it does not.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +20,7 @@ option(REDLINE_TESTS "Build the test suite" ON)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/Layers.cmake)
 
 # Determinism: no fused multiply-add contraction, no fast-math, no -march=native.
 # The same binary, config and inputs must give the same state bit for bit.

@@ -98,3 +98,6 @@ target_link_libraries(audio_tests PRIVATE redline_audio_sdl)
 # menu drawn headless.
 redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp app/io/controller_db_test.cpp
   app/io/settings_menu_test.cpp app/io/game_controls_test.cpp)
+
+# The layers the build enforces: probes that must not compile.
+add_subdirectory(layering)

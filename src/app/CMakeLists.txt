@@ -10,6 +10,7 @@ add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cp
 target_link_libraries(redline_app PUBLIC redline_ui redline_input_sdl redline_audio_sdl nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_include_directories(redline_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+redline_layer_headers(redline_app app)
 redline_warnings(redline_app)
 
 add_executable(redline main.cpp)

@@ -8,4 +8,5 @@ add_library(redline_assets STATIC toml_table_reader.cpp car_loader.cpp data_path
 target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE tomlplusplus::tomlplusplus assimp::assimp
   SQLite::SQLite3)
 target_compile_definitions(redline_assets PRIVATE REDLINE_DATA_DIR="${REDLINE_DATA_DIR}")
+redline_layer_headers(redline_assets assets)
 redline_warnings(redline_assets)

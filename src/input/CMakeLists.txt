@@ -13,6 +13,7 @@ add_library(redline_input STATIC
   feedback/haptic3_device.cpp
 )
 target_link_libraries(redline_input PUBLIC redline_sim)
+redline_layer_headers(redline_input input)
 redline_warnings(redline_input)
 
 # The SDL2 backends: haptic wheels and pad rumble (libsdl2-dev). No window: the game client

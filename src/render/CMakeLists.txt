@@ -3,4 +3,5 @@ add_library(redline_render STATIC mat4.cpp frustum.cpp clipped_projection.cpp oc
   interpolate.cpp renderer.cpp ghost_car.cpp raster_placement.cpp smoothing_filter.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(redline_render PUBLIC redline_assets PkgConfig::EPOXY Threads::Threads PRIVATE meshoptimizer::meshoptimizer)
+redline_layer_headers(redline_render render)
 redline_warnings(redline_render)

@@ -53,4 +53,5 @@ target_link_libraries(redline_sim PUBLIC redline_core PkgConfig::BULLET)
 # Bullet is public: the sim's vehicle headers expose Bullet types to the layers above and tests.
 # SYSTEM keeps its headers' warnings out of ours.
 target_include_directories(redline_sim SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+redline_layer_headers(redline_sim sim)
 redline_warnings(redline_sim)

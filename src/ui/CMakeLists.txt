@@ -14,4 +14,5 @@ set_target_properties(redline_imgui_backends PROPERTIES POSITION_INDEPENDENT_COD
 add_library(redline_ui STATIC hud.cpp imgui_layer.cpp tuning_panel.cpp telemetry_panel.cpp
   results_screen.cpp name_prompt.cpp)
 target_link_libraries(redline_ui PUBLIC redline_render redline_imgui_backends)
+redline_layer_headers(redline_ui ui)
 redline_warnings(redline_ui)

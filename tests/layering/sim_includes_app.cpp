@@ -1,0 +1,7 @@
+// A sim file that includes an app header: the build must refuse it (sim does not link app).
+#include "sim/simulation.h"
+#include "app/huge_pages.h"
+
+namespace redline {
+bool layeringProbeSimSeesApp() { return tunablesWithHugePages(nullptr).has_value(); }
+}  // namespace redline
