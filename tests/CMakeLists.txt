@@ -2,20 +2,34 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each executable links only the layers it tests: redline_test(name LINKS libs... SOURCES files...).
+# Only the app's tests see redline_app (and so SDL, GL and ImGui); the core tests see core alone.
 function(redline_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE redline_app GTest::gtest GTest::gtest_main)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINKS;SOURCES")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     REDLINE_DATA_DIR="${REDLINE_DATA_DIR}"
-    REDLINE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
-    REDLINE_BINARY="$<TARGET_FILE:redline>")
+    REDLINE_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   redline_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
-redline_test(core_tests core/state_hash_test.cpp core/error_test.cpp core/low_pass_test.cpp)
-redline_test(sim_unit_tests
+# What a test drives, not what it tests: the shipped Audi R8 (test_car.h) and the short loop
+# (test_track.h) are loaded by assets. A sim test that drives them links this beside redline_sim.
+add_library(redline_test_fixtures INTERFACE)
+target_link_libraries(redline_test_fixtures INTERFACE redline_assets)
+
+# The tests that run the `redline` binary (run_redline.h) are app tests.
+function(redline_cli_test name)
+  target_compile_definitions(${name} PRIVATE REDLINE_BINARY="$<TARGET_FILE:redline>")
+  add_dependencies(${name} redline)
+endfunction()
+
+redline_test(core_tests LINKS redline_core
+  SOURCES core/state_hash_test.cpp core/error_test.cpp core/low_pass_test.cpp)
+redline_test(sim_unit_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/aero/aero_test.cpp
   sim/engine/torque_curve_test.cpp
   sim/engine/classic_engine_test.cpp
@@ -30,43 +44,47 @@ redline_test(sim_unit_tests
   sim/suspension/suspension_test.cpp
   sim/vehicle/raycast_geometry_test.cpp
   sim/vehicle/chassis_body_test.cpp)
-redline_test(sim_vehicle_tests
+redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/vehicle/classic_vehicle_test.cpp
   sim/vehicle/sim_vehicle_test.cpp
   sim/simulation_test.cpp)
-redline_test(sim_scenario_tests sim/scenarios/scenarios_test.cpp)
-redline_test(sim_ai_tests sim/ai/ai_driver_test.cpp)
-redline_test(sim_world_tests sim/world/physics_world_test.cpp)
-redline_test(sim_track_tests sim/track/centerline_test.cpp sim/track/track_progress_test.cpp
-  sim/race/race_test.cpp)
+redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp)
+redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp)
+redline_test(sim_world_tests LINKS redline_sim SOURCES sim/world/physics_world_test.cpp)
+# Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
+# a race fed back its own recorded inputs is the same race.
+redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
+  sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/race/race_test.cpp
+  sim/race/race_hooks_test.cpp)
 # The competition's pure parts: the lap delta and the lap buffer (ghost, delta, telemetry).
-redline_test(sim_lap_tests sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
-redline_test(assets_tests assets/car_loader_test.cpp assets/car_spec_test.cpp
+redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
+redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
-redline_test(render_tests render/chunked_mesh_test.cpp render/occlusion_culler_test.cpp render/skyline_test.cpp
+redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
+  render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/raster_placement_test.cpp render/smoothing_filter_test.cpp)
-redline_test(app_tests app/cli_test.cpp app/records_cli_test.cpp app/ffb_log_test.cpp app/huge_pages_test.cpp)
-add_dependencies(app_tests redline)
+redline_test(app_tests LINKS redline_app SOURCES app/cli_test.cpp app/records_cli_test.cpp
+  app/ffb_log_test.cpp app/huge_pages_test.cpp)
+redline_cli_test(app_tests)
 # The game client: a frame rendered offscreen through the CLI (skips where no EGL display can
 # be made), a tuning change reaching the sim at the next tick, play with a settings file, and
 # play with ghost, records and replay files (offscreen too).
-redline_test(client_tests app/render_test.cpp app/tuning_apply_test.cpp app/play_settings_test.cpp
-  app/play_records_test.cpp)
+redline_test(client_tests LINKS redline_app SOURCES app/render_test.cpp app/tuning_apply_test.cpp
+  app/play_settings_test.cpp app/play_records_test.cpp)
 target_include_directories(client_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-add_dependencies(client_tests redline)
-# The player's records: lap store, replay files, driver names, the race hooks they hang on, and
-# the recorder that `drive` stores laps through (with its kill test). SQLite directly too, to make
-# the files the store must refuse.
-redline_test(records_tests assets/records/lap_store_test.cpp assets/records/replay_file_test.cpp
-  assets/records/ghost_file_test.cpp
-  assets/records/driver_name_test.cpp sim/race/race_hooks_test.cpp app/lap_recorder_test.cpp)
-target_link_libraries(records_tests PRIVATE SQLite::SQLite3)
+redline_cli_test(client_tests)
+# The player's records: lap store, replay files, ghosts and driver names. SQLite directly too, to
+# make the files the store must refuse.
+redline_test(records_tests LINKS redline_assets SQLite::SQLite3 SOURCES assets/records/lap_store_test.cpp
+  assets/records/replay_file_test.cpp assets/records/ghost_file_test.cpp assets/records/driver_name_test.cpp)
 # The game's competition: records, ghosts and results from a session the AI drives, the session
-# as a replay, and the replay viewer's timeline (headless).
-redline_test(game_records_tests app/game_records_test.cpp app/replay_viewer_test.cpp)
+# as a replay, the replay viewer's timeline (headless), and the recorder that `drive` stores laps
+# through (with its kill test).
+redline_test(game_records_tests LINKS redline_app SOURCES app/game_records_test.cpp
+  app/replay_viewer_test.cpp app/lap_recorder_test.cpp)
 
 # No uninitialised memory may reach the physics (docs/design.md, "Determinism"): a whole brake
 # test under valgrind's memcheck, in the normal build (ASan and valgrind do not mix).
@@ -81,23 +99,26 @@ endif()
 
 # Controls and force feedback: mapping, rebinding, the feedback model and the 3-axis device
 # through a double (tests/input). The race-run check of the feedback signal is in app_tests.
-redline_test(input_tests input/axis_curve_test.cpp input/pedal_calibration_test.cpp
-  input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
-  input/rebind_test.cpp input/control_mapper_test.cpp input/feedback/feedback_model_test.cpp
-  input/feedback/haptic3_device_test.cpp input/joystick_reading_test.cpp)
+redline_test(input_tests LINKS redline_input SOURCES input/axis_curve_test.cpp
+  input/pedal_calibration_test.cpp input/keyboard_ramp_test.cpp input/input_combiner_test.cpp
+  input/binding_test.cpp input/rebind_test.cpp input/control_mapper_test.cpp
+  input/feedback/feedback_model_test.cpp input/feedback/haptic3_device_test.cpp
+  input/joystick_reading_test.cpp)
 # The player's settings file: round trip, corrupt-file recovery, bad values.
-redline_test(settings_tests app/settings/settings_file_test.cpp)
+redline_test(settings_tests LINKS redline_app SOURCES app/settings/settings_file_test.cpp)
 # The SDL controller layer with no device connected (headless).
-redline_test(input_sdl_tests input/sdl/sdl_controllers_test.cpp input/sdl/sdl_joysticks_test.cpp)
-target_link_libraries(input_sdl_tests PRIVATE redline_input_sdl)
+redline_test(input_sdl_tests LINKS redline_input_sdl SOURCES input/sdl/sdl_controllers_test.cpp
+  input/sdl/sdl_joysticks_test.cpp)
 # The car's sound: the synth's spectrum, and the SDL output on SDL's dummy audio driver.
-redline_test(audio_tests audio/sound_synth_test.cpp audio/sdl_audio_output_test.cpp)
-target_link_libraries(audio_tests PRIVATE redline_audio_sdl)
+redline_test(audio_tests LINKS redline_audio_sdl SOURCES audio/sound_synth_test.cpp
+  audio/sdl_audio_output_test.cpp)
 # The game window's devices: feedback device choice, display choice, controller mappings (with
 # SDL's controller subsystem, no device), HUD units, the car's sound events, and the Settings
 # menu drawn headless.
-redline_test(app_io_tests app/io/io_choices_test.cpp app/io/car_sound_test.cpp app/io/controller_db_test.cpp
-  app/io/settings_menu_test.cpp app/io/game_controls_test.cpp)
+redline_test(app_io_tests LINKS redline_app SOURCES app/io/io_choices_test.cpp
+  app/io/car_sound_test.cpp app/io/controller_db_test.cpp app/io/settings_menu_test.cpp
+  app/io/game_controls_test.cpp)
+redline_cli_test(app_io_tests)
 
 # The layers the build enforces: probes that must not compile.
 add_subdirectory(layering)
