@@ -97,12 +97,11 @@ if(VALGRIND AND NOT REDLINE_SANITIZE)
   endforeach()
 endif()
 
-# Controls and force feedback: mapping, rebinding, the feedback model and the 3-axis device
-# through a double (tests/input). The race-run check of the feedback signal is in app_tests.
+# Controls and force feedback: mapping, rebinding and the feedback model (tests/input). The
+# race-run check of the feedback signal is in app_tests.
 redline_test(input_tests LINKS redline_input SOURCES input/axis_curve_test.cpp
-  input/pedal_calibration_test.cpp input/keyboard_ramp_test.cpp input/input_combiner_test.cpp
-  input/binding_test.cpp input/rebind_test.cpp input/control_mapper_test.cpp
-  input/feedback/feedback_model_test.cpp input/feedback/haptic3_device_test.cpp
+  input/keyboard_ramp_test.cpp input/input_combiner_test.cpp input/binding_test.cpp
+  input/rebind_test.cpp input/control_mapper_test.cpp input/feedback/feedback_model_test.cpp
   input/joystick_reading_test.cpp)
 # The player's settings file: round trip, corrupt-file recovery, bad values.
 redline_test(settings_tests LINKS redline_app SOURCES app/settings/settings_file_test.cpp)

@@ -2,7 +2,6 @@
 # logic here, tested headless. (SDL device backends live in redline_input_sdl below.)
 add_library(redline_input STATIC
   axis_curve.cpp
-  pedal_calibration.cpp
   keyboard_ramp.cpp
   input_combiner.cpp
   binding.cpp
@@ -10,7 +9,6 @@ add_library(redline_input STATIC
   control_mapper.cpp
   joystick_reading.cpp
   feedback/feedback_model.cpp
-  feedback/haptic3_device.cpp
 )
 target_link_libraries(redline_input PUBLIC redline_sim)
 redline_layer_headers(redline_input input)
