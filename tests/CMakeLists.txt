@@ -61,7 +61,8 @@ redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp
 redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
-  assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp)
+  assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
+  assets/xdg_paths_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp

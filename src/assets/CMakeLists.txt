@@ -2,7 +2,7 @@
 # paths, and the player's records (lap store, replay files).
 add_library(redline_assets STATIC toml_table_reader.cpp car_loader.cpp data_paths.cpp
   track_spec.cpp track_builder.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
-  city_generator.cpp city_detail.cpp ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_model.cpp
+  xdg_paths.cpp city_generator.cpp city_detail.cpp ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_model.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp
   records/lap_store.cpp records/ghost_file.cpp)
 target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE tomlplusplus::tomlplusplus assimp::assimp

@@ -11,6 +11,7 @@
 #include "assets/records/atomic_write.h"
 #include "assets/records/driver_name.h"
 #include "assets/toml_table_reader.h"
+#include "assets/xdg_paths.h"
 
 namespace redline {
 namespace {
@@ -251,13 +252,8 @@ std::filesystem::path freeBackupPath(const std::filesystem::path& path) {
 }  // namespace
 
 std::filesystem::path defaultSettingsPath() {
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg != nullptr && *xdg != '\0') {
-    return std::filesystem::path(xdg) / "redline" / "settings.toml";
-  }
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-    return std::filesystem::path(home) / ".config" / "redline" / "settings.toml";
-  }
-  return {};
+  const std::filesystem::path dir = xdgRedlineDir(XdgBase::Config);
+  return dir.empty() ? dir : dir / "settings.toml";
 }
 
 LoadedSettings parseSettings(const std::string& text, const std::string& path) {

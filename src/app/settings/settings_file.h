@@ -14,8 +14,8 @@
 
 namespace redline {
 
-/// $XDG_CONFIG_HOME/redline/settings.toml, else ~/.config/redline/settings.toml; empty when
-/// neither variable is set.
+/// $XDG_CONFIG_HOME/redline/settings.toml where that is absolute, else
+/// ~/.config/redline/settings.toml (assets/xdg_paths.h); empty when neither gives a path.
 std::filesystem::path defaultSettingsPath();
 
 struct LoadedSettings {

@@ -6,6 +6,7 @@
 #include <system_error>
 #include <utility>
 
+#include "assets/xdg_paths.h"
 #include "core/state_hash.h"
 
 namespace redline {
@@ -300,13 +301,8 @@ std::string LapStore::integrityCheck() const {
 }
 
 std::filesystem::path defaultRecordsPath() {
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg != nullptr && *xdg == '/') {
-    return std::filesystem::path(xdg) / "redline" / "records.db";
-  }
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-    return std::filesystem::path(home) / ".local" / "share" / "redline" / "records.db";
-  }
-  return {};
+  const std::filesystem::path dir = xdgRedlineDir(XdgBase::Data);
+  return dir.empty() ? dir : dir / "records.db";
 }
 
 }  // namespace redline

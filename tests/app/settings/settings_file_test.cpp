@@ -145,6 +145,9 @@ TEST(SettingsFile, DefaultPathFollowsXdgThenHome) {
   ::unsetenv("XDG_CONFIG_HOME");
   ::setenv("HOME", std::getenv("HOME") ? std::getenv("HOME") : "/home/u", 1);
   EXPECT_EQ(defaultSettingsPath(), fs::path(std::getenv("HOME")) / ".config/redline/settings.toml");
+  ::setenv("XDG_CONFIG_HOME", "relative/cfg", 1);  // The XDG spec: a relative path is ignored.
+  EXPECT_EQ(defaultSettingsPath(), fs::path(std::getenv("HOME")) / ".config/redline/settings.toml");
+  ::unsetenv("XDG_CONFIG_HOME");
   if (old_xdg) ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
 }
 
