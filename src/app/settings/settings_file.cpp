@@ -1,15 +1,20 @@
 #include "app/settings/settings_file.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <type_traits>
+#include <variant>
 
 #include <toml++/toml.h>
 
+#include "app/settings/settings_keys.h"
 #include "assets/records/atomic_write.h"
-#include "assets/records/driver_name.h"
 #include "assets/toml_table_reader.h"
 #include "assets/xdg_paths.h"
 
@@ -124,17 +129,9 @@ class Reader {
   std::set<std::string> used_;
 };
 
-void readAxis(Reader& parent, std::string_view key, AxisSettings& axis, const std::string& path,
-              std::vector<std::string>& warnings) {
-  Reader r(parent.table(key), parent.keyPath(key), path, warnings);
-  r.number("deadzone", Bounds::closed(0, 0.9), "fraction of travel", axis.deadzone);
-  r.number("saturation", Bounds::openClosed(axis.deadzone, 1), "fraction of travel", axis.saturation);
-  r.number("gamma", Bounds::closed(0.2, 5), "", axis.gamma);
-  r.boolean("inverted", axis.inverted);
-}
-
-void readBindings(Reader& controls, ControlSettings& c, const std::string& path, std::vector<std::string>& warnings) {
-  Reader r(controls.table("bindings"), controls.keyPath("bindings"), path, warnings);
+// [controls.bindings]: every key is a control's name; each is read on its own, so one bad
+// binding keeps only its control's default.
+void readBindings(Reader& r, Settings& s) {
   const toml::table* t = r.all();
   if (t == nullptr) return;
   for (const auto& [key, node] : *t) {
@@ -159,73 +156,64 @@ void readBindings(Reader& controls, ControlSettings& c, const std::string& path,
       r.bad(node, key.str(), "an array of bindings like \"key:Left\", \"button:a\", \"axis:leftx-\"");
       continue;
     }
-    for (ControlBindings& cb : c.bindings) {
+    for (ControlBindings& cb : s.controls.bindings) {
       if (cb.control == *control) cb.sources = sources;
     }
+  }
+}
+
+void readKey(Reader& r, const SettingKey& key, Settings& s) {
+  const std::string_view name = key.name;
+  std::visit(
+      [&](const auto& type) {
+        using Type = std::decay_t<decltype(type)>;
+        if constexpr (std::is_same_v<Type, NumberKey>) {
+          r.number(name, type.bounds(s), type.unit, type.field(s));
+        } else if constexpr (std::is_same_v<Type, IntegerKey>) {
+          r.integer(name, type.min, type.max, type.field(s));
+        } else if constexpr (std::is_same_v<Type, BooleanKey>) {
+          r.boolean(name, type.field(s));
+        } else if constexpr (std::is_same_v<Type, TextKey>) {
+          r.string(name, type.expected, [&](const std::string& v) { return type.parse(v, s); });
+        } else {
+          readBindings(r, s);
+        }
+      },
+      key.type);
+}
+
+// The table's tables nest: "controls.steer_axis" is [controls]'s "steer_axis". The tables
+// directly inside `table` ("controls" for "" and "controls.keyboard"), each once, in the order
+// settingKeys() first names them.
+std::vector<std::string> childTables(const std::string& table) {
+  std::vector<std::string> children;
+  const std::string prefix = table.empty() ? "" : table + ".";
+  for (const SettingKey& key : settingKeys()) {
+    if (key.table.size() <= prefix.size() || key.table.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = key.table.substr(prefix.size());
+    const std::string child = rest.substr(0, rest.find('.'));
+    if (std::find(children.begin(), children.end(), child) == children.end()) children.push_back(child);
+  }
+  return children;
+}
+
+// Reads `table`'s keys, then its tables, each under its own Reader (which warns about the keys
+// in it that are not settings).
+void readTable(Reader& r, const std::string& table, Settings& s, const std::string& path,
+               std::vector<std::string>& warnings) {
+  for (const SettingKey& key : settingKeys()) {
+    if (key.table == table) readKey(r, key, s);
+  }
+  for (const std::string& child : childTables(table)) {
+    Reader sub(r.table(child), r.keyPath(child), path, warnings);
+    readTable(sub, table.empty() ? child : table + "." + child, s, path, warnings);
   }
 }
 
 Settings readSettings(const toml::table& root, const std::string& path, std::vector<std::string>& warnings) {
   Settings s;
   Reader top(&root, "", path, warnings);
-  {
-    Reader d(top.table("display"), "display", path, warnings);
-    d.integer("width", 320, 16384, s.display.width_px);
-    d.integer("height", 200, 16384, s.display.height_px);
-    d.boolean("fullscreen", s.display.fullscreen);
-    d.boolean("vsync", s.display.vsync);
-    d.integer("frame_cap_hz", 0, 1000, s.display.frame_cap_hz);
-  }
-  {
-    Reader c(top.table("controls"), "controls", path, warnings);
-    readAxis(c, "steer_axis", s.controls.steer_axis, path, warnings);
-    readAxis(c, "throttle_axis", s.controls.throttle_axis, path, warnings);
-    readAxis(c, "brake_axis", s.controls.brake_axis, path, warnings);
-    readAxis(c, "clutch_axis", s.controls.clutch_axis, path, warnings);
-    {
-      Reader k(c.table("keyboard"), "controls.keyboard", path, warnings);
-      const Bounds rate = Bounds::openClosed(0, 100);
-      k.number("steer_rate_per_s", rate, "1/s", s.controls.keyboard.steer_rate_per_s);
-      k.number("steer_return_per_s", rate, "1/s", s.controls.keyboard.steer_return_per_s);
-      k.number("pedal_rate_per_s", rate, "1/s", s.controls.keyboard.pedal_rate_per_s);
-      k.number("pedal_release_per_s", rate, "1/s", s.controls.keyboard.pedal_release_per_s);
-    }
-    readBindings(c, s.controls, path, warnings);
-  }
-  {
-    Reader f(top.table("feedback"), "feedback", path, warnings);
-    const Bounds unit = Bounds::closed(0, 1);
-    f.number("gain", Bounds::closed(0, 2), "", s.feedback.gain);
-    f.number("lateral", unit, "", s.feedback.lateral_strength);
-    f.number("aligning", unit, "", s.feedback.aligning_strength);
-    f.number("throttle", unit, "", s.feedback.throttle_strength);
-    f.number("collision", unit, "", s.feedback.collision_strength);
-    f.number("rumble", unit, "", s.feedback.rumble_strength);
-    f.string("device", "\"auto\", \"wheel\", \"rumble\" or \"none\"", [&](const std::string& v) {
-      const std::optional<FeedbackDevice> d = feedbackDeviceFromName(v);
-      if (d) s.feedback_device = *d;
-      return d.has_value();
-    });
-  }
-  {
-    Reader a(top.table("audio"), "audio", path, warnings);
-    const Bounds unit = Bounds::closed(0, 1);
-    a.number("master", unit, "", s.audio.master);
-    a.number("engine", unit, "", s.audio.engine);
-    a.number("tires", unit, "", s.audio.tires);
-    a.number("wind", unit, "", s.audio.wind);
-    a.number("effects", unit, "", s.audio.effects);
-  }
-  top.string("units", "\"kmh\" or \"mph\"", [&](const std::string& v) {
-    if (v != "kmh" && v != "mph") return false;
-    s.units = v == "mph" ? SpeedUnits::Mph : SpeedUnits::Kmh;
-    return true;
-  });
-  top.string("driver_name", "1 to 32 printable characters, no space at either end", [&](const std::string& v) {
-    if (!validDriverName(v)) return false;
-    s.driver_name = v;
-    return true;
-  });
+  readTable(top, "", s, path, warnings);
   return s;
 }
 
@@ -236,9 +224,41 @@ std::string quoted(const std::string& s) {
   return out.str();
 }
 
-void writeAxis(std::ostringstream& o, const char* name, const AxisSettings& a) {
-  o << "\n[controls." << name << "]\ndeadzone = " << a.deadzone << "\nsaturation = " << a.saturation
-    << "\ngamma = " << a.gamma << "\ninverted = " << (a.inverted ? "true" : "false") << '\n';
+// The shortest text that reads back as the same double (0.03, not 0.029999999999999999), as
+// a TOML float: "1.0", not the integer "1".
+std::string floatText(double v) {
+  char text[32];
+  const std::to_chars_result r = std::to_chars(text, text + sizeof text, v);
+  std::string out(text, r.ptr);
+  if (out.find_first_of(".e") == std::string::npos && std::isfinite(v)) out += ".0";
+  return out;
+}
+
+void writeKey(std::ostringstream& o, const SettingKey& key, const Settings& s) {
+  // The table's accessors serve the reader too, so they take a Settings they may change; the
+  // writer only reads through them.
+  Settings& fields = const_cast<Settings&>(s);
+  std::visit(
+      [&](const auto& type) {
+        using Type = std::decay_t<decltype(type)>;
+        if constexpr (std::is_same_v<Type, NumberKey>) {
+          o << key.name << " = " << floatText(type.field(fields)) << '\n';
+        } else if constexpr (std::is_same_v<Type, IntegerKey>) {
+          o << key.name << " = " << type.field(fields) << '\n';
+        } else if constexpr (std::is_same_v<Type, BooleanKey>) {
+          o << key.name << " = " << (type.field(fields) ? "true" : "false") << '\n';
+        } else if constexpr (std::is_same_v<Type, TextKey>) {
+          const std::string text = type.print(s);
+          if (!text.empty() || !type.omitted_when_empty) o << key.name << " = " << quoted(text) << '\n';
+        } else {
+          for (const ControlBindings& cb : s.controls.bindings) {
+            o << controlName(cb.control) << " = [";
+            for (std::size_t i = 0; i < cb.sources.size(); ++i) o << (i ? ", " : "") << quoted(bindingText(cb.sources[i]));
+            o << "]\n";
+          }
+        }
+      },
+      key.type);
 }
 
 // The first path of .bak, .bak.1, .bak.2, ... that does not exist, so an older backup is kept.
@@ -287,35 +307,15 @@ LoadedSettings loadSettings(const std::filesystem::path& path) {
 
 std::string settingsToml(const Settings& s) {
   std::ostringstream o;
-  o.precision(17);  // Doubles round-trip exactly.
   o << "# Redline settings. Written by the game; edits are kept. See README, \"Controls\".\n";
-  o << "units = \"" << (s.units == SpeedUnits::Mph ? "mph" : "kmh") << "\"\n";
-  if (!s.driver_name.empty()) o << "driver_name = " << quoted(s.driver_name) << '\n';
-  const DisplaySettings& d = s.display;
-  o << "\n[display]\nwidth = " << d.width_px << "\nheight = " << d.height_px
-    << "\nfullscreen = " << (d.fullscreen ? "true" : "false") << "\nvsync = " << (d.vsync ? "true" : "false")
-    << "\nframe_cap_hz = " << d.frame_cap_hz << '\n';
-  writeAxis(o, "steer_axis", s.controls.steer_axis);
-  writeAxis(o, "throttle_axis", s.controls.throttle_axis);
-  writeAxis(o, "brake_axis", s.controls.brake_axis);
-  writeAxis(o, "clutch_axis", s.controls.clutch_axis);
-  const KeyboardRampSettings& k = s.controls.keyboard;
-  o << "\n[controls.keyboard]\nsteer_rate_per_s = " << k.steer_rate_per_s << "\nsteer_return_per_s = "
-    << k.steer_return_per_s << "\npedal_rate_per_s = " << k.pedal_rate_per_s
-    << "\npedal_release_per_s = " << k.pedal_release_per_s << '\n';
-  o << "\n[controls.bindings]\n";
-  for (const ControlBindings& cb : s.controls.bindings) {
-    o << controlName(cb.control) << " = [";
-    for (std::size_t i = 0; i < cb.sources.size(); ++i) o << (i ? ", " : "") << quoted(bindingText(cb.sources[i]));
-    o << "]\n";
+  std::string table;  // The top level's keys come first in settingKeys(), before any [table].
+  for (const SettingKey& key : settingKeys()) {
+    if (key.table != table) {
+      table = key.table;
+      o << "\n[" << table << "]\n";
+    }
+    writeKey(o, key, s);
   }
-  const FeedbackSettings& f = s.feedback;
-  o << "\n[feedback]\ngain = " << f.gain << "\nlateral = " << f.lateral_strength << "\naligning = "
-    << f.aligning_strength << "\nthrottle = " << f.throttle_strength << "\ncollision = " << f.collision_strength
-    << "\nrumble = " << f.rumble_strength << "\ndevice = \"" << feedbackDeviceName(s.feedback_device) << "\"\n";
-  const SoundSettings& a = s.audio;
-  o << "\n[audio]\nmaster = " << a.master << "\nengine = " << a.engine << "\ntires = " << a.tires
-    << "\nwind = " << a.wind << "\neffects = " << a.effects << '\n';
   return o.str();
 }
 

@@ -1,4 +1,5 @@
 #include "app/settings/settings_file.h"
+#include "app/settings/settings_keys.h"
 #include "scratch_dir.h"
 
 #include <unistd.h>
@@ -7,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include <gtest/gtest.h>
 
@@ -157,6 +160,51 @@ TEST(SettingsFile, AnUnknownFeedbackDeviceWarnsAndKeepsAuto) {
   EXPECT_NE(l.warnings[0].find("settings.toml:2: key 'feedback.device'"), std::string::npos) << l.warnings[0];
   EXPECT_EQ(l.settings.feedback_device, FeedbackDevice::Auto);
   EXPECT_EQ(parseSettings("[feedback]\ndevice = \"none\"\n", "s.toml").settings.feedback_device, FeedbackDevice::None);
+}
+
+// The reader and the writer share one table (settings_keys.h): every key in it, set to a value
+// other than its default, is written under its name and read back to the same field.
+TEST(SettingsFile, EveryKeyOfTheTableIsWrittenAndReadBack) {
+  for (const SettingKey& key : settingKeys()) {
+    Settings s;
+    std::visit(
+        [&](const auto& type) {
+          using Type = std::decay_t<decltype(type)>;
+          if constexpr (std::is_same_v<Type, NumberKey>) {
+            const Bounds b = type.bounds(s);
+            type.field(s) = type.field(s) == b.hi ? (b.lo + b.hi) / 2 : b.hi;
+          } else if constexpr (std::is_same_v<Type, IntegerKey>) {
+            type.field(s) = type.field(s) == type.max ? type.min : type.max;
+          } else if constexpr (std::is_same_v<Type, BooleanKey>) {
+            type.field(s) = !type.field(s);
+          } else if constexpr (std::is_same_v<Type, TextKey>) {
+            ASSERT_TRUE(type.parse(key.name == "driver_name" ? "Ayrton" : key.name == "units" ? "mph" : "none", s))
+                << key.name;
+          } else {
+            s.controls.bindings[0].sources = {*bindingFromText("key:J")};
+          }
+        },
+        key.type);
+    const std::string text = settingsToml(s);
+    const LoadedSettings l = parseSettings(text, "s.toml");
+    EXPECT_TRUE(l.warnings.empty()) << key.table << "." << key.name << ": " << l.warnings.front();
+    EXPECT_EQ(settingsToml(l.settings), text) << key.table << "." << key.name;
+    EXPECT_NE(text, settingsToml(Settings{})) << key.table << "." << key.name << " is not written";
+  }
+}
+
+// Doubles in their shortest round-trip form, as a player would write them: 0.03, not
+// 0.029999999999999999; a whole number stays a TOML float.
+TEST(SettingsFile, NumbersAreWrittenInTheirShortestForm) {
+  Settings s;
+  s.feedback.gain = 0.03;
+  s.audio.master = 1.0;
+  s.controls.keyboard.steer_rate_per_s = 2.5;
+  const std::string text = settingsToml(s);
+  EXPECT_NE(text.find("\ngain = 0.03\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nmaster = 1.0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nsteer_rate_per_s = 2.5\n"), std::string::npos) << text;
+  EXPECT_EQ(parseSettings(text, "s.toml").settings.feedback.gain, 0.03);
 }
 
 }  // namespace

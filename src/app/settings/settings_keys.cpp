@@ -1,0 +1,104 @@
+#include "app/settings/settings_keys.h"
+
+#include <optional>
+
+#include "assets/records/driver_name.h"
+
+namespace redline {
+namespace {
+
+NumberKey number(Bounds bounds, std::string unit, std::function<double&(Settings&)> field) {
+  return {[bounds](const Settings&) { return bounds; }, std::move(unit), std::move(field)};
+}
+
+// The four keys of one axis's shaping (input/axis_curve.h).
+void addAxis(std::vector<SettingKey>& keys, const std::string& name, AxisSettings& (*axis)(Settings&)) {
+  const std::string table = "controls." + name;
+  keys.push_back({table, "deadzone",
+                  number(Bounds::closed(0, 0.9), "fraction of travel",
+                         [axis](Settings& s) -> double& { return axis(s).deadzone; })});
+  keys.push_back({table, "saturation",
+                  NumberKey{[axis](const Settings& s) {
+                              return Bounds::openClosed(axis(const_cast<Settings&>(s)).deadzone, 1);
+                            },
+                            "fraction of travel", [axis](Settings& s) -> double& { return axis(s).saturation; }}});
+  keys.push_back({table, "gamma",
+                  number(Bounds::closed(0.2, 5), "", [axis](Settings& s) -> double& { return axis(s).gamma; })});
+  keys.push_back({table, "inverted", BooleanKey{[axis](Settings& s) -> bool& { return axis(s).inverted; }}});
+}
+
+std::vector<SettingKey> makeKeys() {
+  std::vector<SettingKey> k;
+  k.push_back({"", "units",
+               TextKey{"\"kmh\" or \"mph\"",
+                       [](const std::string& v, Settings& s) {
+                         if (v != "kmh" && v != "mph") return false;
+                         s.units = v == "mph" ? SpeedUnits::Mph : SpeedUnits::Kmh;
+                         return true;
+                       },
+                       [](const Settings& s) { return std::string(s.units == SpeedUnits::Mph ? "mph" : "kmh"); },
+                       false}});
+  k.push_back({"", "driver_name",
+               TextKey{"1 to 32 printable characters, no space at either end",
+                       [](const std::string& v, Settings& s) {
+                         if (!validDriverName(v)) return false;
+                         s.driver_name = v;
+                         return true;
+                       },
+                       [](const Settings& s) { return s.driver_name; }, true}});
+
+  k.push_back({"display", "width", IntegerKey{320, 16384, [](Settings& s) -> int& { return s.display.width_px; }}});
+  k.push_back({"display", "height", IntegerKey{200, 16384, [](Settings& s) -> int& { return s.display.height_px; }}});
+  k.push_back({"display", "fullscreen", BooleanKey{[](Settings& s) -> bool& { return s.display.fullscreen; }}});
+  k.push_back({"display", "vsync", BooleanKey{[](Settings& s) -> bool& { return s.display.vsync; }}});
+  k.push_back({"display", "frame_cap_hz", IntegerKey{0, 1000, [](Settings& s) -> int& { return s.display.frame_cap_hz; }}});
+
+  addAxis(k, "steer_axis", [](Settings& s) -> AxisSettings& { return s.controls.steer_axis; });
+  addAxis(k, "throttle_axis", [](Settings& s) -> AxisSettings& { return s.controls.throttle_axis; });
+  addAxis(k, "brake_axis", [](Settings& s) -> AxisSettings& { return s.controls.brake_axis; });
+  addAxis(k, "clutch_axis", [](Settings& s) -> AxisSettings& { return s.controls.clutch_axis; });
+
+  const Bounds rate = Bounds::openClosed(0, 100);
+  const std::string keyboard = "controls.keyboard";
+  k.push_back({keyboard, "steer_rate_per_s",
+               number(rate, "1/s", [](Settings& s) -> double& { return s.controls.keyboard.steer_rate_per_s; })});
+  k.push_back({keyboard, "steer_return_per_s",
+               number(rate, "1/s", [](Settings& s) -> double& { return s.controls.keyboard.steer_return_per_s; })});
+  k.push_back({keyboard, "pedal_rate_per_s",
+               number(rate, "1/s", [](Settings& s) -> double& { return s.controls.keyboard.pedal_rate_per_s; })});
+  k.push_back({keyboard, "pedal_release_per_s",
+               number(rate, "1/s", [](Settings& s) -> double& { return s.controls.keyboard.pedal_release_per_s; })});
+  k.push_back({"controls.bindings", "", BindingsKey{}});
+
+  const Bounds unit = Bounds::closed(0, 1);
+  k.push_back({"feedback", "gain", number(Bounds::closed(0, 2), "", [](Settings& s) -> double& { return s.feedback.gain; })});
+  k.push_back({"feedback", "lateral", number(unit, "", [](Settings& s) -> double& { return s.feedback.lateral_strength; })});
+  k.push_back({"feedback", "aligning", number(unit, "", [](Settings& s) -> double& { return s.feedback.aligning_strength; })});
+  k.push_back({"feedback", "throttle", number(unit, "", [](Settings& s) -> double& { return s.feedback.throttle_strength; })});
+  k.push_back({"feedback", "collision", number(unit, "", [](Settings& s) -> double& { return s.feedback.collision_strength; })});
+  k.push_back({"feedback", "rumble", number(unit, "", [](Settings& s) -> double& { return s.feedback.rumble_strength; })});
+  k.push_back({"feedback", "device",
+               TextKey{"\"auto\", \"wheel\", \"rumble\" or \"none\"",
+                       [](const std::string& v, Settings& s) {
+                         const std::optional<FeedbackDevice> d = feedbackDeviceFromName(v);
+                         if (d) s.feedback_device = *d;
+                         return d.has_value();
+                       },
+                       [](const Settings& s) { return std::string(feedbackDeviceName(s.feedback_device)); }, false}});
+
+  k.push_back({"audio", "master", number(unit, "", [](Settings& s) -> double& { return s.audio.master; })});
+  k.push_back({"audio", "engine", number(unit, "", [](Settings& s) -> double& { return s.audio.engine; })});
+  k.push_back({"audio", "tires", number(unit, "", [](Settings& s) -> double& { return s.audio.tires; })});
+  k.push_back({"audio", "wind", number(unit, "", [](Settings& s) -> double& { return s.audio.wind; })});
+  k.push_back({"audio", "effects", number(unit, "", [](Settings& s) -> double& { return s.audio.effects; })});
+  return k;
+}
+
+}  // namespace
+
+const std::vector<SettingKey>& settingKeys() {
+  static const std::vector<SettingKey> keys = makeKeys();
+  return keys;
+}
+
+}  // namespace redline
