@@ -58,6 +58,8 @@ redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/race/race_hooks_test.cpp)
 # The competition's pure parts: the lap delta and the lap buffer (ghost, delta, telemetry).
 redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp)
+# The physics pinned: the canonical scenarios' and races' state hashes, as numbers in the test.
+redline_test(sim_golden_tests LINKS redline_sim redline_test_fixtures SOURCES sim/golden_hash_test.cpp)
 redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp

@@ -86,6 +86,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   const double dt = sim.clock().dt();
   const double give_up_s = kMaxSecondsPerLap * options.laps;
   while (sim.clock().seconds() < give_up_s) {
+    if (options.max_ticks > 0 && sim.clock().count() >= options.max_ticks) break;
     // Every car as the others see it, once per tick; each driver gets all but itself.
     field.clear();
     for (std::size_t j = 0; j < entrants.size(); ++j) {
