@@ -1,7 +1,7 @@
 # app: the CLI, the game window and its loop. Everything else links in here.
 add_library(redline_app STATIC cli/car_selection.cpp cli/result_json.cpp cli/test_command.cpp
   cli/bench_command.cpp cli/play_command.cpp cli/drive_command.cpp cli/track_command.cpp cli/race_json.cpp
-  records/lap_recorder.cpp records/records_path.cpp cli/ffb_log.cpp settings/settings_file.cpp cli/replay_command.cpp
+  records/lap_recorder.cpp records/records_path.cpp cli/ffb_log.cpp settings/settings_file.cpp settings/settings_keys.cpp cli/replay_command.cpp
   cli/leaderboard_command.cpp game/gl_window.cpp game/game_session.cpp game/screenshot.cpp cli/render_command.cpp
   game/game_window.cpp io/feedback_choice.cpp io/controller_db.cpp io/display_choice.cpp io/game_controls.cpp
   io/game_feedback.cpp io/car_sound.cpp io/game_audio.cpp io/settings_menu.cpp io/game_io.cpp
@@ -10,6 +10,7 @@ add_library(redline_app STATIC cli/car_selection.cpp cli/result_json.cpp cli/tes
 target_link_libraries(redline_app PUBLIC redline_ui redline_input_sdl redline_audio_sdl nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_include_directories(redline_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+redline_layer_headers(redline_app app)
 redline_warnings(redline_app)
 
 add_executable(redline main.cpp)

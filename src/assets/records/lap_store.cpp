@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "assets/io/regular_file.h"
+#include "assets/xdg_paths.h"
 #include "core/state_hash.h"
 #include "core/utf8.h"
 
@@ -352,13 +353,8 @@ std::string LapStore::integrityCheck() const {
 }
 
 std::filesystem::path defaultRecordsPath() {
-  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg != nullptr && *xdg == '/') {
-    return std::filesystem::path(xdg) / "redline" / "records.db";
-  }
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-    return std::filesystem::path(home) / ".local" / "share" / "redline" / "records.db";
-  }
-  return {};
+  const std::filesystem::path dir = xdgRedlineDir(XdgBase::Data);
+  return dir.empty() ? dir : dir / "records.db";
 }
 
 }  // namespace redline
