@@ -54,9 +54,9 @@ Result<GameCompetition> GameCompetition::open(const CompetitionOptions& options,
     if (!name) return name.error();
     driver = name.value();
   } else if (const std::filesystem::path path = defaultSettingsPath(); !path.empty()) {
-    const LoadedSettings loaded = loadSettings(path);
-    for (const std::string& w : loaded.warnings) std::cerr << "redline: " << w << '\n';
-    driver = loaded.settings.driver_name;
+    // Only the name is wanted here; the game's devices (GameIo) read the same file and report its
+    // warnings, once.
+    driver = loadSettings(path).settings.driver_name;
   }
   if (!options.record.empty()) {
     if (std::optional<Error> e = unwritableOutputPath(options.record, "--record")) return *e;

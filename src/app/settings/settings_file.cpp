@@ -18,6 +18,7 @@
 #include "assets/records/atomic_write.h"
 #include "assets/toml_table_reader.h"
 #include "assets/xdg_paths.h"
+#include "core/utf8.h"
 
 namespace redline {
 namespace {
@@ -36,8 +37,9 @@ class Reader {
     if (table_ == nullptr) return;
     for (const auto& [key, node] : *table_) {
       if (used_.count(std::string(key.str())) == 0) {
-        warnings_.push_back(path_ + ":" + std::to_string(lineOf(node)) + ": key '" + keyPath(key.str()) +
-                            "': not a setting; ignored");
+        // Through printableOneLine: a key may hold a newline or bytes that are not UTF-8.
+        warnings_.push_back(printableOneLine(path_, 4096) + ":" + std::to_string(lineOf(node)) + ": key '" +
+                            printableOneLine(keyPath(key.str()), 4096) + "': not a setting; ignored");
       }
     }
   }
@@ -118,9 +120,9 @@ class Reader {
     return table_ != nullptr ? table_->get(key) : nullptr;
   }
   void warn(int line, const std::string& key, const std::string& expected, const std::string& got) {
-    std::string w = path_ + ":" + std::to_string(line) + ": key '" + keyPath(key) + "': expected " + expected;
-    if (!got.empty()) w += ", got " + got;
-    warnings_.push_back(w + "; using the default");
+    // Error::message makes it one line: a value echoed back (an array of forty numbers, a long
+    // string) is printed the way toml++ formats it, over many lines.
+    warnings_.push_back(Error{path_, line, keyPath(key), expected, got}.message() + "; using the default");
   }
 
   const toml::table* table_;
