@@ -6,7 +6,7 @@ add_library(redline_app STATIC car_selection.cpp result_json.cpp test_command.cp
   game_window.cpp io/feedback_choice.cpp io/controller_db.cpp io/display_choice.cpp io/game_controls.cpp
   io/game_feedback.cpp io/car_sound.cpp io/game_audio.cpp io/settings_menu.cpp io/game_io.cpp
   game_records.cpp session_replay.cpp replay_scene.cpp replay_viewer.cpp replay_window.cpp game_competition.cpp
-  huge_pages.cpp process_clock.cpp)
+  huge_pages.cpp process_clock.cpp cpu_phase_timer.cpp)
 target_link_libraries(redline_app PUBLIC redline_ui redline_input_sdl redline_audio_sdl nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus)
 target_include_directories(redline_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})

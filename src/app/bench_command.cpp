@@ -1,13 +1,19 @@
 #include "app/bench_command.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
 #include <chrono>
 #include <iostream>
 #include <memory>
 #include <vector>
 
 #include "app/car_selection.h"
+#include "app/cpu_phase_timer.h"
 #include "app/result_json.h"
+#include "core/state_hash.h"
+#include "sim/race/race.h"
 #include "sim/scenarios/bench_scene.h"
 #include "sim/simulation.h"
 
@@ -31,6 +37,111 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double rounded(double v, double scale) { return std::round(v * scale) / scale; }
+
+// The phases of the split, as shared/CLI.md names them.
+struct SplitPhase {
+  const char* key;
+  TickPhase phase;
+};
+constexpr SplitPhase kSplitPhases[] = {{"ai", TickPhase::Ai},
+                                       {"track", TickPhase::Track},
+                                       {"vehicles", TickPhase::Vehicles},
+                                       {"bullet", TickPhase::Bullet}};
+
+// One round of the race bench: the same race twice, once timed as a whole and once phase by
+// phase (whose clock reads cost a little of their own), in an order that alternates by round.
+struct RaceRound {
+  double ms_per_car_second = 0;        // The whole tick, untouched by the split's clock reads.
+  double split_ms_per_car_second = 0;  // The whole tick of the split race.
+  std::array<double, std::size(kSplitPhases)> phase_ms_per_car_second{};
+  double sim_seconds = 0;
+  std::uint64_t state_hash = 0;
+};
+
+RaceRound raceRound(const Track& track, const CarSettings& car, const RaceOptions& race, bool split_first) {
+  RaceRound round;
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool split = (pass == 0) == split_first;
+    CpuPhaseTimer timer(split);
+    RaceOptions options = race;
+    options.phase_timer = &timer;
+    const RaceResult result = runRace(track, car, options);
+    const double ms_per_car_s = 1e3 / (result.sim_seconds * race.cars);
+    if (split) {
+      round.split_ms_per_car_second = timer.ticksSeconds() * ms_per_car_s;
+      for (std::size_t i = 0; i < std::size(kSplitPhases); ++i) {
+        round.phase_ms_per_car_second[i] = timer.seconds(kSplitPhases[i].phase) * ms_per_car_s;
+      }
+    } else {
+      round.ms_per_car_second = timer.ticksSeconds() * ms_per_car_s;
+    }
+    round.sim_seconds = result.sim_seconds;
+    round.state_hash = result.state_hash;
+  }
+  return round;
+}
+
+int runRaceBench(const BenchOptions& bench, const CommonOptions& options, VehicleModel model,
+                 const CarSettings& car) {
+  const Result<Track> track = loadSelectedTrack(options.track);
+  if (!track) {
+    std::cerr << "redline: " << track.error().message() << '\n';
+    return kExitBadInput;
+  }
+  RaceOptions race;
+  race.laps = bench.laps;
+  race.cars = bench.cars;
+  race.model = model;
+  std::vector<RaceRound> rounds;
+  for (int r = 0; r < bench.rounds; ++r) rounds.push_back(raceRound(track.value(), car, race, r % 2 == 1));
+
+  auto medianOf = [&rounds](auto field) {
+    std::vector<double> v;
+    for (const RaceRound& r : rounds) v.push_back(field(r));
+    return median(v);
+  };
+  const double ms = medianOf([](const RaceRound& r) { return r.ms_per_car_second; });
+  Json j;
+  j["ms_per_car_second"] = rounded(ms, 1e4);
+  j["us_per_car_step"] = rounded(ms * 1e3 / race.tick_hz, 1e3);
+  Json split, share;
+  double split_sum = 0;
+  for (std::size_t i = 0; i < std::size(kSplitPhases); ++i) {
+    const double phase_ms = medianOf([i](const RaceRound& r) { return r.phase_ms_per_car_second[i]; });
+    split[kSplitPhases[i].key] = rounded(phase_ms, 1e4);
+    split_sum += phase_ms;
+  }
+  for (std::size_t i = 0; i < std::size(kSplitPhases); ++i) {
+    share[kSplitPhases[i].key] = rounded(split[kSplitPhases[i].key].get<double>() / split_sum, 1e3);
+  }
+  j["split"] = split;
+  j["split_unit"] = "ms_per_car_second";
+  j["split_share"] = share;
+  // What the split's own race cost, its clock reads included: the split sums to about this.
+  j["split_race_ms_per_car_second"] =
+      rounded(medianOf([](const RaceRound& r) { return r.split_ms_per_car_second; }), 1e4);
+  Json per_round = Json::array();
+  for (const RaceRound& r : rounds) per_round.push_back(rounded(r.ms_per_car_second, 1e4));
+  j["rounds_ms_per_car_second"] = per_round;
+  j["cars"] = bench.cars;
+  j["laps"] = bench.laps;
+  j["track"] = track.value().name;
+  j["model"] = modelName(model);
+  j["hz"] = race.tick_hz;
+  j["rounds"] = bench.rounds;
+  j["sim_seconds_per_round"] = rounded(rounds.front().sim_seconds, 1e3);
+  j["car_seconds_per_round"] = rounded(rounds.front().sim_seconds * bench.cars, 1e3);
+  // The race it timed: equal to `drive --laps L --cars K`'s, so a faster tick is the same race.
+  j["state_hash"] = toHex64(rounds.front().state_hash);
+  if (options.json) {
+    std::cout << j.dump() << '\n';
+  } else {
+    std::cout << "bench --race\n" << toText(j);
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int runBenchCommand(const BenchOptions& bench, const CommonOptions& options) {
@@ -40,6 +151,7 @@ int runBenchCommand(const BenchOptions& bench, const CommonOptions& options) {
     std::cerr << "redline: " << car.error().message() << '\n';
     return kExitBadInput;
   }
+  if (bench.race) return runRaceBench(bench, options, model.value(), car.value());
   const int hz = kDefaultTickHz;
   const auto ticks = static_cast<std::int64_t>(bench.seconds * hz);
   std::vector<double> ours, baseline;

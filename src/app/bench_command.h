@@ -1,6 +1,9 @@
 #pragma once
 // `redline bench`: steps per second of Redline's vehicle model against Bullet's stock
 // btRaycastVehicle carrying the same body on the same surface, timed side by side in one run.
+// `redline bench --race`: the CPU time of a whole race tick (K cars, the AI driving, on the
+// track), per simulated car-second, and how it splits between the AI, track progress, the
+// cars' models and Bullet.
 
 #include "app/common_options.h"
 
@@ -10,6 +13,8 @@ struct BenchOptions {
   int cars = 1;          ///< --cars
   double seconds = 20;   ///< --seconds: sim time per timed round (s)
   int rounds = 5;        ///< --rounds: alternating rounds; medians are reported
+  bool race = false;     ///< --race: time a race's tick instead
+  int laps = 1;          ///< --laps: the race's length with --race
 };
 
 int runBenchCommand(const BenchOptions& bench, const CommonOptions& options);

@@ -123,6 +123,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--seconds", bench.seconds, "Sim seconds per timed round")
       ->check(kFinite & CLI::Range(0.1, 3600.0));
   bench_cmd->add_option("--rounds", bench.rounds, "Alternating timed rounds")->check(CLI::Range(1, 50));
+  bench_cmd->add_flag("--race", bench.race, "Time a race's tick: the AI, track progress, the cars and Bullet");
+  bench_cmd->add_option("--laps", bench.laps, "Laps of the race with --race")->check(CLI::Range(1, 100));
 
   DriveOptions drive;
   CLI::App* drive_cmd = app.add_subcommand("drive", "A headless race with the AI driver");
@@ -170,7 +172,11 @@ int main(int argc, char** argv) {
 
   try {
     if (test_cmd->parsed()) return runTestCommand(test_name, common);
-    if (bench_cmd->parsed()) return runBenchCommand(bench, common);
+    if (bench_cmd->parsed()) {
+      // A race bench is a field of cars: ten (TORCS's comparison) unless --cars says otherwise.
+      if (bench.race && bench_cmd->get_option("--cars")->count() == 0) bench.cars = 10;
+      return runBenchCommand(bench, common);
+    }
     if (drive_cmd->parsed()) return runDriveCommand(drive, common);
     if (render_cmd->parsed()) {
       render.hud = !no_hud;

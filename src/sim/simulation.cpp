@@ -24,9 +24,10 @@ void Simulation::queueSettings(int car, const CarSettings& settings) {
   queued_[static_cast<std::size_t>(car)] = settings;
 }
 
-void Simulation::step(std::span<const DriverInput> inputs) {
+void Simulation::step(std::span<const DriverInput> inputs, TickPhaseTimer* phases) {
   assert(inputs.size() == vehicles_.size() && "step() needs one DriverInput per car");
   const double dt = clock_.dt();
+  if (phases) phases->enter(TickPhase::Vehicles);
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     if (queued_[i]) {
       vehicles_[i]->setSettings(*queued_[i]);
@@ -34,7 +35,9 @@ void Simulation::step(std::span<const DriverInput> inputs) {
     }
     vehicles_[i]->beforeStep(inputs[i], dt);
   }
+  if (phases) phases->enter(TickPhase::Bullet);
   world_->step(dt);
+  if (phases) phases->enter(TickPhase::Vehicles);
   for (auto& vehicle : vehicles_) vehicle->afterStep(dt);
   clock_.advance();
 }

@@ -11,6 +11,7 @@
 
 #include "core/fixed_tick.h"
 #include "sim/driver_input.h"
+#include "sim/tick_phase_timer.h"
 #include "sim/vehicle/vehicle.h"
 #include "sim/vehicle/vehicle_model.h"
 #include "sim/world/physics_world.h"
@@ -32,8 +33,9 @@ class Simulation {
   /// Adds a car; returns its index.
   int addVehicle(VehicleModel model, const CarSettings& settings, const Pose& pose);
 
-  /// One tick; `inputs` holds one entry per car, in index order.
-  void step(std::span<const DriverInput> inputs);
+  /// One tick; `inputs` holds one entry per car, in index order. `phases`, where set, hears
+  /// when the cars' models run and when Bullet's step does.
+  void step(std::span<const DriverInput> inputs, TickPhaseTimer* phases = nullptr);
   /// One tick of a one-car simulation.
   void step(const DriverInput& input) { step(std::span<const DriverInput>(&input, 1)); }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -185,6 +186,34 @@ TEST(Cli, BenchReportsStepsPerSecondAndTheBaselineRatio) {
   EXPECT_EQ(j["cars"], 1);
   EXPECT_GT(j["steps_per_s"].get<double>(), 0);
   EXPECT_GT(j["ratio_vs_baseline"].get<double>(), 0);
+}
+
+// The race bench's shape only: timings are figures, never pass/fail.
+TEST(Cli, RaceBenchReportsTheTickAndItsSplit) {
+  const CommandRun r = redline("bench --race --cars 2 --laps 1 --rounds 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"ms_per_car_second", "us_per_car_step", "split", "split_race_ms_per_car_second"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["cars"], 2);
+  const double total = j["ms_per_car_second"].get<double>();
+  EXPECT_TRUE(std::isfinite(total) && total > 0) << total;
+  EXPECT_TRUE(std::isfinite(j["us_per_car_step"].get<double>()));
+  double sum = 0;
+  for (const char* key : {"ai", "track", "vehicles", "bullet"}) {
+    ASSERT_TRUE(j["split"].contains(key)) << key;
+    const double phase = j["split"][key].get<double>();
+    EXPECT_TRUE(std::isfinite(phase) && phase >= 0) << key << ' ' << phase;
+    sum += phase;
+  }
+  // The split is the split race's tick, phase by phase: it sums to that race's total, and to
+  // about the untouched race's (the two differ by the clock reads and the machine's noise).
+  const double split_total = j["split_race_ms_per_car_second"].get<double>();
+  EXPECT_LE(sum, split_total * 1.001 + 1e-3);
+  EXPECT_GE(sum, split_total * 0.95);
+  EXPECT_LE(sum, 2 * total);
+  EXPECT_EQ(j["state_hash"].get<std::string>().size(), 18u);
 }
 
 TEST(Cli, DriveReportsTheRaceAsTheContractSays) {

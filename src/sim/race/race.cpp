@@ -37,6 +37,11 @@ struct Entrant {
 
 RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions& race_options) {
   RaceOptions options = race_options;
+  TickPhaseTimer* const timer = options.phase_timer;
+  auto phase = [timer](TickPhase p) {
+    if (timer) timer->enter(p);
+  };
+  phase(TickPhase::Setup);
   // The classic model's tires have no slip angle (Bullet stops lateral sliding outright until
   // they skid), so its car needs no extra lock for understeer.
   // Its rear friction steps down above drop_above_g, so the AI keeps well under it; and with no
@@ -86,6 +91,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   const double dt = sim.clock().dt();
   const double give_up_s = kMaxSecondsPerLap * options.laps;
   while (sim.clock().seconds() < give_up_s) {
+    phase(TickPhase::Ai);
     // Every car as the others see it, once per tick; each driver gets all but itself.
     field.clear();
     for (std::size_t j = 0; j < entrants.size(); ++j) {
@@ -105,7 +111,8 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
                                   e.progress->lapDistanceM(), traffic, dt);
     }
     if (options.on_inputs) options.on_inputs(sim.clock().count(), inputs);
-    sim.step(inputs);
+    sim.step(inputs, timer);
+    phase(TickPhase::Track);
     const double now = sim.clock().seconds();
     // Car-to-car contacts: a pair of chassis in touch this tick. Counted per car on onset.
     touching_cars.assign(entrants.size(), false);
@@ -153,6 +160,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     }
     if (all_done) break;
   }
+  phase(TickPhase::Done);
 
   RaceResult result;
   result.track = track.name;

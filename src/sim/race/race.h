@@ -11,6 +11,7 @@
 
 #include "sim/ai/ai_driver.h"
 #include "sim/driver_input.h"
+#include "sim/tick_phase_timer.h"
 #include "sim/track/track.h"
 #include "sim/track/track_progress.h"
 #include "sim/vehicle/vehicle_model.h"
@@ -61,6 +62,9 @@ struct RaceOptions {
   /// Sees the first car after every tick: the time (s), its state, and whether its chassis
   /// touches a wall or another car, for the force-feedback signal (drive --ffb-log).
   std::function<void(double t_s, const VehicleState& state, bool in_contact)> on_first_car;
+  /// Where set, told which part of the tick the race is in (a profiler: bench --race). It
+  /// changes nothing in the race; the sim still reads no clock.
+  TickPhaseTimer* phase_timer = nullptr;
 };
 
 struct CarRaceResult {
