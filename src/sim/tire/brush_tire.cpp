@@ -26,14 +26,30 @@ double longitudinalStiffness(const TireSettings& tire, double fz_N) {
 
 double slidingOnset(const TireSettings& tire, double fz_N) { return 3.0 * peakMu(tire, fz_N) * fz_N; }
 
+TireAtLoad tireAtLoad(const TireSettings& tire, double fz_N) {
+  TireAtLoad at;
+  at.fz_N = fz_N;
+  const double scale = stiffnessScale(tire, fz_N);  // As the two stiffnesses' own, once.
+  at.longitudinal_stiffness_N = tire.longitudinal_stiffness_per_load * scale;
+  at.cornering_stiffness_N_per_rad = tire.cornering_stiffness_per_load * scale;
+  at.peak_mu = peakMu(tire, fz_N);
+  return at;
+}
+
 TireForce brushForce(const TireSettings& tire, double fz_N, double kappa, double tan_alpha) {
+  if (fz_N <= 0) return {};
+  return brushForce(tire, tireAtLoad(tire, fz_N), kappa, tan_alpha);
+}
+
+TireForce brushForce(const TireSettings& tire, const TireAtLoad& at, double kappa, double tan_alpha) {
   TireForce out;
+  const double fz_N = at.fz_N;
   if (fz_N <= 0) return out;
-  const double phi_x = longitudinalStiffness(tire, fz_N) * kappa;
-  const double phi_y = corneringStiffness(tire, fz_N) * tan_alpha;
+  const double phi_x = at.longitudinal_stiffness_N * kappa;
+  const double phi_y = at.cornering_stiffness_N_per_rad * tan_alpha;
   const double phi = std::sqrt(phi_x * phi_x + phi_y * phi_y);
   if (phi < 1e-9) return out;
-  const double mu = peakMu(tire, fz_N);
+  const double mu = at.peak_mu;
   const double limit = mu * fz_N;
   const double onset = 3.0 * limit;  // φ at which the whole patch slides.
   double force;

@@ -30,8 +30,20 @@ double longitudinalStiffness(const TireSettings& tire, double fz_N);
 /// Stiffness-weighted slip magnitude at which the whole patch slides: 3·μ·Fz (N).
 double slidingOnset(const TireSettings& tire, double fz_N);
 
+/// What the force depends on through the load alone: the two stiffnesses cost a pow() each, and
+/// the load holds for a whole tick of tire substeps, so they are worked out once per tick.
+struct TireAtLoad {
+  double fz_N = 0;
+  double longitudinal_stiffness_N = 0;    ///< Cκ (N).
+  double cornering_stiffness_N_per_rad = 0;  ///< Cα (N/rad).
+  double peak_mu = 0;                     ///< peakMu at this load (-).
+};
+TireAtLoad tireAtLoad(const TireSettings& tire, double fz_N);
+
 /// Force for slip ratio `kappa` (ωr − v)/|v| and lateral slip `tan_alpha` (−v_y/|v_x|), i.e.
 /// positive kappa drives forward and positive tan_alpha pushes right.
 TireForce brushForce(const TireSettings& tire, double fz_N, double kappa, double tan_alpha);
+/// The same force, bit for bit, from the load's part worked out beforehand.
+TireForce brushForce(const TireSettings& tire, const TireAtLoad& at, double kappa, double tan_alpha);
 
 }  // namespace redline

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hypot_bound.h"
+
 namespace redline {
 
 // Past full lock (κ = −1) or beyond a few hundred percent of spin the force curve is flat, so the
@@ -25,6 +27,9 @@ void TireSlip::update(double wheel_surface_speed_mps, double vx_mps, double vy_m
 namespace redline {
 
 void TireSlip::limitTo(double cx, double cy, double limit) {
+  // Nearly always well inside the limit: the sum of squares says so for a fraction of hypot's
+  // cost, with a margin far beyond its rounding, so the result is hypot's bit for bit.
+  if (withinBound(cx * kappa_, cy * tan_alpha_, limit)) return;
   const double magnitude = std::hypot(cx * kappa_, cy * tan_alpha_);
   if (magnitude > limit && magnitude > 0) {
     const double scale = limit / magnitude;

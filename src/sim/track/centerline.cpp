@@ -59,13 +59,17 @@ int Centerline::delta(int from, int to) const {
 int Centerline::nearestNear(const Vec3& p, int hint, int window) const {
   int best = wrap(hint);
   double best_d = std::numeric_limits<double>::max();
+  // The points wrap(hint - window) .. wrap(hint + window) in that order, stepping the index
+  // rather than wrapping each one (two integer divisions a point).
+  const int n = size();
+  int i = wrap(hint - window);
   for (int k = -window; k <= window; ++k) {
-    const int i = wrap(hint + k);
     const double d = dist2(points_[static_cast<std::size_t>(i)].position, p);
     if (d < best_d) {
       best_d = d;
       best = i;
     }
+    if (++i == n) i = 0;
   }
   return best;
 }

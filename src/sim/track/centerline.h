@@ -46,6 +46,7 @@ class Centerline {
   [[nodiscard]] double length() const { return length_; }
   [[nodiscard]] int wrap(int i) const {
     const int n = size();
+    if (i >= 0 && i < n) return i;  // The common case, without the two divisions.
     return ((i % n) + n) % n;
   }
   /// Signed index distance from `from` to `to` the short way round (-n/2, n/2].

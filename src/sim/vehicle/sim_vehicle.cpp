@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hypot_bound.h"
 #include "core/units.h"
 #include "sim/aero/aero.h"
 #include "sim/suspension/suspension.h"
@@ -170,6 +171,7 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
 
   const double pedal = std::max(static_cast<double>(in.brake), hold_brake ? 1.0 : 0.0);
   std::array<double, 4> cx{}, cy{}, grip{}, stiff_x{}, stiff_y{}, onset{};
+  std::array<TireAtLoad, 4> at_load{};  // The load holds for the tick's substeps.
   for (std::size_t i = 0; i < 4; ++i) {
     const bool front = i < 2;
     const double bias = front ? car.brakes.front_bias : 1.0 - car.brakes.front_bias;
@@ -183,8 +185,9 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
       // Critical-ish damping of the tire's low-speed spring k = C/σ on the wheel's share of mass.
       const double mass = c.load_N / units::kGravity;
       const double fade = std::clamp(1.0 - std::fabs(c.vx) / kLowSpeedDampingFadeMps, 0.0, 1.0);
-      stiff_x[i] = longitudinalStiffness(tire, c.load_N);
-      stiff_y[i] = corneringStiffness(tire, c.load_N);
+      at_load[i] = tireAtLoad(tire, c.load_N);
+      stiff_x[i] = at_load[i].longitudinal_stiffness_N;
+      stiff_y[i] = at_load[i].cornering_stiffness_N_per_rad;
       onset[i] = slidingOnset(tire, c.load_N);
       const double kx = stiff_x[i] / tire.longitudinal_relaxation_m;
       const double ky = stiff_y[i] / tire.lateral_relaxation_m;
@@ -223,10 +226,10 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
       slip_[i].update(surface, c.vx, c.vy, tire.longitudinal_relaxation_m,
                       tire.lateral_relaxation_m, h);
       slip_[i].limitTo(stiff_x[i], stiff_y[i], kSlipLimitOverOnset * onset[i]);
-      const TireForce f = brushForce(tire, c.load_N, slip_[i].kappa(), slip_[i].tanAlpha());
+      const TireForce f = brushForce(tire, at_load[i], slip_[i].kappa(), slip_[i].tanAlpha());
       double fx = f.fx_N - cx[i] * (c.vx - surface);
       double fy = f.fy_N - cy[i] * c.vy;
-      const double magnitude = std::hypot(fx, fy);
+      const double magnitude = withinBound(fx, fy, grip[i]) ? 0.0 : std::hypot(fx, fy);
       if (magnitude > grip[i]) {
         fx *= grip[i] / magnitude;
         fy *= grip[i] / magnitude;
