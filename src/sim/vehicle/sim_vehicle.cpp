@@ -25,16 +25,6 @@ constexpr double kSensorMinSpeedMps = 3.0;
 // The transient slips are held within this multiple of the sliding onset (tire_slip.h).
 constexpr double kSlipLimitOverOnset = 3.0;
 
-// A ray that ignores the car that casts it.
-struct RayIgnoringSelf : btCollisionWorld::ClosestRayResultCallback {
-  RayIgnoringSelf(const btVector3& from, const btVector3& to, const btCollisionObject* self)
-      : ClosestRayResultCallback(from, to), self_(self) {}
-  bool needsCollision(btBroadphaseProxy* proxy) const override {
-    return proxy->m_clientObject != self_ && ClosestRayResultCallback::needsCollision(proxy);
-  }
-  const btCollisionObject* self_;
-};
-
 const SuspensionSettings& axleSuspension(const CarSettings& car, bool front) {
   return front ? car.sim.front_suspension : car.sim.rear_suspension;
 }
@@ -90,25 +80,38 @@ void SimVehicle::castWheels() {
   const btVector3 com = t.getOrigin();
   const btVector3 v = body.getLinearVelocity();
   const btVector3 w = body.getAngularVelocity();
+  std::array<btVector3, 4> mounts, tos;
+  std::array<double, 4> reaches{};
+  btVector3 low = t.getOrigin(), high = t.getOrigin();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const SimWheelPlacement& place = placement_[i];
+    mounts[i] = t * toBt(place.mount);
+    reaches[i] = axleSuspension(settings_, place.front).rest_length_m + place.radius_m;
+    tos[i] = mounts[i] - up * static_cast<btScalar>(reaches[i]);
+    for (const btVector3& end : {mounts[i], tos[i]}) {
+      low.setMin(end);
+      high.setMax(end);
+    }
+  }
+  PhysicsWorld& world = body_.world();
+  world.gatherNearby(low, high, nearby_);
   for (std::size_t i = 0; i < 4; ++i) {
     const SimWheelPlacement& place = placement_[i];
     const SuspensionSettings& s = axleSuspension(settings_, place.front);
     Contact& c = contact_[i];
-    const btVector3 mount = t * toBt(place.mount);
-    const double reach = s.rest_length_m + place.radius_m;
-    const btVector3 to = mount - up * static_cast<btScalar>(reach);
-    RayIgnoringSelf ray(mount, to, &body);
-    body_.world().dynamics().rayTest(mount, to, ray);
-    c.hit = ray.hasHit();
+    const btVector3& mount = mounts[i];
+    const double reach = reaches[i];
+    const RayHit ray = world.rayTest(mount, tos[i], &body, nearby_);
+    c.hit = ray.hit;
     if (!c.hit) {
       c.compression_m = 0;
       c.compression_rate_mps = 0;
       continue;
     }
-    const double length = ray.m_closestHitFraction * reach - place.radius_m;
+    const double length = ray.fraction * reach - place.radius_m;
     c.compression_m = s.rest_length_m - length;
-    c.point = toVec3(ray.m_hitPointWorld);
-    c.normal = toVec3(ray.m_hitNormalWorld.normalized());
+    c.point = toVec3(ray.point);
+    c.normal = toVec3(ray.normal.normalized());
     // The mount moving down compresses the spring (the ground is static).
     c.compression_rate_mps = -(v + w.cross(mount - com)).dot(up);
   }

@@ -28,6 +28,7 @@
 #include "sim/vehicle/body_motion.h"
 #include "sim/vehicle/chassis_body.h"
 #include "sim/vehicle/vehicle.h"
+#include "sim/world/nearby_triangles.h"
 
 namespace redline {
 
@@ -100,6 +101,8 @@ class SimVehicle final : public Vehicle {
   double drive_force_N_ = 0;
   int nan_resets_ = 0;
   VehicleState state_;
+  /// The track's triangles around the wheels, for their rays (a cache: it changes no result).
+  NearbyTriangles nearby_;
 };
 
 }  // namespace redline

@@ -1,8 +1,11 @@
 #include "sim/world/physics_world.h"
 
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/units.h"
@@ -10,6 +13,39 @@
 #include "sim/world/triangle_mesh.h"
 
 namespace redline {
+namespace {
+
+// How far the box of a car's nearby triangles reaches beyond the rays that asked for it (m). At
+// 300 km/h a car moves 35 cm a tick, so its list is refreshed about once in eight ticks; a larger
+// box lists more triangles for every ray to try.
+constexpr btScalar kNearbyMarginM = 3;
+
+// The BVH's leaves overlapping a box, in the order its walks visit them.
+struct CollectTriangles final : btNodeOverlapCallback {
+  explicit CollectTriangles(std::vector<int>& out) : out_(out) {}
+  void processNode(int /*part*/, int triangle) override { out_.push_back(triangle); }
+  std::vector<int>& out_;
+};
+
+// Hands a triangle's hit to the ray's result as btCollisionWorld::rayTestSingleInternal's own
+// BridgeTriangleRaycastCallback does for a btBvhTriangleMeshShape, so the result is the same.
+struct TriangleHits final : btTriangleRaycastCallback {
+  TriangleHits(const btVector3& from_local, const btVector3& to_local,
+               btCollisionWorld::RayResultCallback& result, const btCollisionObject* object)
+      : btTriangleRaycastCallback(from_local, to_local, result.m_flags), result_(result), object_(object) {}
+  btScalar reportHit(const btVector3& normal_local, btScalar fraction, int part, int triangle) override {
+    btCollisionWorld::LocalShapeInfo info;
+    info.m_shapePart = part;
+    info.m_triangleIndex = triangle;
+    const btVector3 normal_world = object_->getWorldTransform().getBasis() * normal_local;
+    btCollisionWorld::LocalRayResult hit(object_, &info, normal_world, fraction);
+    return result_.addSingleResult(hit, true);
+  }
+  btCollisionWorld::RayResultCallback& result_;
+  const btCollisionObject* object_;
+};
+
+}  // namespace
 
 PhysicsWorld::PhysicsWorld()
     : config_(std::make_unique<btDefaultCollisionConfiguration>()),
@@ -28,6 +64,9 @@ struct PhysicsWorld::MeshData {
   std::vector<btScalar> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> array;
+  /// Each triangle's BVH leaf box, quantized as the BVH holds it (min x y z, max x y z): the
+  /// test its walks cull a leaf with, for rayTest to cull the nearby triangles the same way.
+  std::vector<std::array<unsigned short, 6>> leaf_boxes;
 };
 
 PhysicsWorld::~PhysicsWorld() {
@@ -62,10 +101,27 @@ btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& mesh, double fricti
       static_cast<int>(mesh.vertices.size()), data->vertices.data(),
       3 * static_cast<int>(sizeof(btScalar)));
   auto shape = std::make_unique<btBvhTriangleMeshShape>(data->array.get(), true);
+  btBvhTriangleMeshShape* mesh_shape = shape.get();
+  data->leaf_boxes.resize(mesh.triangles.size());
+  // The build fills the first 2n - 1 nodes (a binary tree over n leaves); the array holds one
+  // more, zeroed, which reads as a leaf of triangle 0 with an empty box.
+  const QuantizedNodeArray& nodes = shape->getOptimizedBvh()->getQuantizedNodeArray();
+  const int built = std::min(nodes.size(), 2 * static_cast<int>(mesh.triangles.size()) - 1);
+  for (int n = 0; n < built; ++n) {
+    const btQuantizedBvhNode& node = nodes[n];
+    if (!node.isLeafNode()) continue;
+    std::array<unsigned short, 6>& box = data->leaf_boxes[static_cast<std::size_t>(node.getTriangleIndex())];
+    for (std::size_t k = 0; k < 3; ++k) {
+      box[k] = node.m_quantizedAabbMin[k];
+      box[3 + k] = node.m_quantizedAabbMax[k];
+    }
+  }
   meshes_.push_back(std::move(data));
   btTransform at;
   at.setIdentity();
-  return addStatic(std::move(shape), at, friction);
+  btRigidBody& body = addStatic(std::move(shape), at, friction);
+  ray_meshes_.push_back({&body, mesh_shape, meshes_.back().get()});
+  return body;
 }
 
 btRigidBody& PhysicsWorld::addHeightfield(const Heightfield& terrain, double friction) {
@@ -114,6 +170,112 @@ PhysicsWorld::touchingPairs() const {
     }
   }
   return pairs;
+}
+
+void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, NearbyTriangles& near) const {
+  const bool covered = near.valid && near.triangles.size() == ray_meshes_.size() &&
+                       low.x() >= near.low.x() && low.y() >= near.low.y() && low.z() >= near.low.z() &&
+                       high.x() <= near.high.x() && high.y() <= near.high.y() && high.z() <= near.high.z();
+  if (covered) return;
+  const btVector3 margin(kNearbyMarginM, kNearbyMarginM, kNearbyMarginM);
+  near.low = low - margin;
+  near.high = high + margin;
+  near.valid = true;
+  near.triangles.resize(ray_meshes_.size());
+  for (std::size_t m = 0; m < ray_meshes_.size(); ++m) {
+    const RayMesh& mesh = ray_meshes_[m];
+    // The box in the mesh's own frame (the identity, as addStaticMesh places them), grown to
+    // hold it whatever the frame.
+    btVector3 local_low, local_high;
+    btTransformAabb(near.low, near.high, 0, mesh.body->getWorldTransform().inverse(), local_low, local_high);
+    near.triangles[m].clear();
+    CollectTriangles collect(near.triangles[m]);
+    mesh.shape->getOptimizedBvh()->reportAabbOverlappingNodex(&collect, local_low, local_high);
+  }
+}
+
+RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const btCollisionObject* ignore,
+                             const NearbyTriangles& near) const {
+  // Everything but `ignore` and the meshes `near` covers, through the broadphase as before.
+  struct RayPastMeshes final : btCollisionWorld::ClosestRayResultCallback {
+    RayPastMeshes(const btVector3& ray_from, const btVector3& ray_to, const btCollisionObject* skip,
+                  const std::vector<RayMesh>& meshes)
+        : ClosestRayResultCallback(ray_from, ray_to), skip_(skip), meshes_(meshes) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      if (proxy->m_clientObject == skip_) return false;
+      for (const RayMesh& mesh : meshes_) {
+        if (proxy->m_clientObject == mesh.body) return false;
+      }
+      return ClosestRayResultCallback::needsCollision(proxy);
+    }
+    const btCollisionObject* skip_;
+    const std::vector<RayMesh>& meshes_;
+  };
+  RayPastMeshes result(from, to, ignore, ray_meshes_);
+  // The broadphase hands the ray test only the bodies whose volume in its tree the ray meets.
+  // Where the ray's box stays clear of every other body's volume (by a centimetre, far beyond
+  // the rounding of the broadphase's own ray-box test), it would hand over none, and its walk
+  // of the tree is skipped: a wheel ray seldom comes near another car.
+  const btVector3 clear(0.01f, 0.01f, 0.01f);
+  btVector3 box_low = from, box_high = from;
+  box_low.setMin(to);
+  box_high.setMax(to);
+  box_low -= clear;
+  box_high += clear;
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  bool near_another = false;
+  for (int o = 0; o < objects.size() && !near_another; ++o) {
+    const btCollisionObject* object = objects[o];
+    if (object == ignore) continue;
+    bool mesh = false;
+    for (const RayMesh& m : ray_meshes_) mesh = mesh || m.body == object;
+    if (mesh) continue;
+    // The broadphase is a btDbvtBroadphase (the constructor's), whose proxies hold their leaf.
+    const auto* proxy = static_cast<const btDbvtProxy*>(object->getBroadphaseHandle());
+    near_another = proxy == nullptr || proxy->leaf == nullptr ||
+                   TestAabbAgainstAabb2(box_low, box_high, proxy->leaf->volume.Mins(), proxy->leaf->volume.Maxs());
+  }
+  if (near_another) world_->rayTest(from, to, result);
+
+  for (std::size_t m = 0; m < ray_meshes_.size() && m < near.triangles.size(); ++m) {
+    // The broadphase stops once a hit is at the ray's very start; so does this.
+    if (result.m_closestHitFraction == btScalar(0)) break;
+    const RayMesh& mesh = ray_meshes_[m];
+    if (!result.ClosestRayResultCallback::needsCollision(mesh.body->getBroadphaseHandle())) continue;
+    // As rayTestSingleInternal: the ray in the mesh's frame, tried against each triangle.
+    const btTransform to_mesh = mesh.body->getWorldTransform().inverse();
+    const btVector3 from_local = to_mesh * from, to_local = to_mesh * to;
+    TriangleHits hits(from_local, to_local, result, mesh.body);
+    hits.m_hitFraction = result.m_closestHitFraction;
+    // The ray's box quantized as btQuantizedBvh::walkStacklessQuantizedTreeAgainstRay does; a
+    // leaf whose box misses it is one that walk never hands to the triangle test either.
+    btVector3 ray_low = from_local, ray_high = from_local;
+    ray_low.setMin(to_local);
+    ray_high.setMax(to_local);
+    const btOptimizedBvh& bvh = *mesh.shape->getOptimizedBvh();
+    unsigned short q_low[3], q_high[3];
+    bvh.quantizeWithClamp(q_low, ray_low, 0);
+    bvh.quantizeWithClamp(q_high, ray_high, 1);
+    const std::vector<btScalar>& vertices = mesh.data->vertices;
+    const std::vector<int>& indices = mesh.data->indices;
+    const auto& boxes = mesh.data->leaf_boxes;
+    for (const int triangle : near.triangles[m]) {
+      const std::array<unsigned short, 6>& box = boxes[static_cast<std::size_t>(triangle)];
+      if (!testQuantizedAabbAgainstQuantizedAabb(q_low, q_high, &box[0], &box[3])) continue;
+      btVector3 corners[3];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto v = 3 * static_cast<std::size_t>(indices[3 * static_cast<std::size_t>(triangle) + k]);
+        corners[k] = btVector3(vertices[v], vertices[v + 1], vertices[v + 2]);
+      }
+      hits.processTriangle(corners, 0, triangle);
+    }
+  }
+  RayHit hit;
+  hit.hit = result.hasHit();
+  hit.fraction = result.m_closestHitFraction;
+  hit.point = result.m_hitPointWorld;
+  hit.normal = result.m_hitNormalWorld;
+  return hit;
 }
 
 void PhysicsWorld::step(double dt_s) { world_->stepSimulation(static_cast<btScalar>(dt_s), 0); }

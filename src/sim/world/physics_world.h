@@ -2,11 +2,16 @@
 // The Bullet dynamics world and the static geometry in it. Stepped once per tick with the
 // tick's fixed dt and no internal substeps, so Bullet never sees wall-clock time.
 
+#include <LinearMath/btVector3.h>
+
 #include <memory>
 #include <utility>
 #include <vector>
 
+#include "sim/world/nearby_triangles.h"
+
 class btBroadphaseInterface;
+class btBvhTriangleMeshShape;
 class btCollisionObject;
 class btCollisionDispatcher;
 class btCollisionShape;
@@ -21,6 +26,14 @@ namespace redline {
 
 struct TriangleMesh;
 struct Heightfield;
+
+/// The closest hit of a ray (btCollisionWorld::ClosestRayResultCallback's fields).
+struct RayHit {
+  bool hit = false;
+  btScalar fraction = 1;  ///< Along the ray, 0 at its start (-).
+  btVector3 point{0, 0, 0};
+  btVector3 normal{0, 0, 0};  ///< As Bullet reports it: not normalised.
+};
 
 class PhysicsWorld {
  public:
@@ -48,6 +61,18 @@ class PhysicsWorld {
   [[nodiscard]] std::vector<std::pair<const btCollisionObject*, const btCollisionObject*>>
   touchingPairs() const;
 
+  /// Makes `near` hold the static meshes' triangles around the box `low`..`high` (the rays a car
+  /// is about to cast), unless it already covers that box.
+  void gatherNearby(const btVector3& low, const btVector3& high, NearbyTriangles& near) const;
+
+  /// The closest hit of the ray `from`..`to` on anything but `ignore`: the hit that
+  /// dynamics().rayTest with a ClosestRayResultCallback gives, bit for bit, but with the static
+  /// meshes' triangles taken from `near` (which must cover the ray: gatherNearby) rather than
+  /// from a walk of their BVHs. The other bodies (cars, terrain) go through the broadphase as
+  /// before, and first; the meshes follow, as the broadphase's fixed set followed its moving one.
+  [[nodiscard]] RayHit rayTest(const btVector3& from, const btVector3& to,
+                               const btCollisionObject* ignore, const NearbyTriangles& near) const;
+
   /// One tick: Bullet's stepSimulation(dt, 0) integrates exactly `dt_s` once.
   void step(double dt_s);
 
@@ -61,6 +86,13 @@ class PhysicsWorld {
   std::vector<std::unique_ptr<btRigidBody>> static_bodies_;
   struct MeshData;
   std::vector<std::unique_ptr<MeshData>> meshes_;
+  /// The static triangle meshes, for rayTest's lists of nearby triangles.
+  struct RayMesh {
+    btRigidBody* body;  // Not const: Bullet's filter test takes its proxy so.
+    btBvhTriangleMeshShape* shape;
+    const MeshData* data;
+  };
+  std::vector<RayMesh> ray_meshes_;
 };
 
 }  // namespace redline

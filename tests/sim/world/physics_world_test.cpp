@@ -6,6 +6,9 @@
 
 #include <memory>
 
+#include "sim/track/track.h"
+#include "test_track.h"
+
 namespace redline {
 namespace {
 
@@ -50,4 +53,62 @@ TEST(PhysicsWorld, TouchingPairsLeavesOutBodiesApart) {
 }
 
 }  // namespace
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+// A ray the way Bullet's world casts it, for comparison.
+RayHit bulletRay(PhysicsWorld& world, const btVector3& from, const btVector3& to) {
+  btCollisionWorld::ClosestRayResultCallback ray(from, to);
+  world.dynamics().rayTest(from, to, ray);
+  return {ray.hasHit(), ray.m_closestHitFraction, ray.m_hitPointWorld, ray.m_hitNormalWorld};
+}
+
+}  // namespace
+
+// The nearby-triangle rays give Bullet's own hits bit for bit: over the whole test loop, rays
+// down onto the road at many offsets (the quads' diagonals and the edges included) and
+// sideways into the walls, moving on by a few centimetres at a time as a car does.
+TEST(PhysicsWorld, NearbyTriangleRaysHitWhatBulletsRaysHit) {
+  const Track& track = test::shortLoop();
+  PhysicsWorld world;
+  addTrackToWorld(world, track);
+  NearbyTriangles near;
+  const Centerline& line = track.centerline;
+  int compared = 0, hits = 0;
+  for (int i = 0; i < line.size(); ++i) {
+    const CenterlinePoint& p = line[i];
+    const CenterlinePoint& q = line[i + 1];
+    for (double f = 0; f < 1; f += 0.13) {
+      for (double left = -p.half_width_m - 1; left <= p.half_width_m + 1; left += 0.37) {
+        const double x = p.position.x + f * (q.position.x - p.position.x) + left * p.left.x;
+        const double y = p.position.y + f * (q.position.y - p.position.y) + left * p.left.y;
+        const double z = p.position.z + f * (q.position.z - p.position.z);
+        const btVector3 down_from(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z + 0.6));
+        const btVector3 down_to(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z - 0.2));
+        const btVector3 side_to = down_from + btVector3(static_cast<btScalar>(3 * p.left.x), static_cast<btScalar>(3 * p.left.y), -0.3f);
+        for (const btVector3& to : {down_to, side_to}) {
+          btVector3 low = down_from, high = down_from;
+          low.setMin(to);
+          high.setMax(to);
+          world.gatherNearby(low, high, near);
+          const RayHit ours = world.rayTest(down_from, to, nullptr, near);
+          const RayHit bullets = bulletRay(world, down_from, to);
+          ASSERT_EQ(ours.hit, bullets.hit) << i << ' ' << f << ' ' << left;
+          ++compared;
+          if (!ours.hit) continue;
+          ++hits;
+          ASSERT_EQ(ours.fraction, bullets.fraction) << i << ' ' << f << ' ' << left;
+          for (int k = 0; k < 3; ++k) {
+            ASSERT_EQ(ours.point[k], bullets.point[k]) << i << ' ' << f << ' ' << left;
+            ASSERT_EQ(ours.normal[k], bullets.normal[k]) << i << ' ' << f << ' ' << left;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, compared / 2);
+}
+
 }  // namespace redline
