@@ -45,3 +45,11 @@ if(REDLINE_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Micro-benchmarks (libbenchmark-dev), where it is installed; never part of ctest.
+find_package(benchmark QUIET)
+option(REDLINE_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${benchmark_FOUND})
+if(REDLINE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
