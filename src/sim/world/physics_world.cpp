@@ -16,9 +16,10 @@ namespace redline {
 namespace {
 
 // How far the box of a car's nearby triangles reaches beyond the rays that asked for it (m). At
-// 300 km/h a car moves 35 cm a tick, so its list is refreshed about once in eight ticks; a larger
-// box lists more triangles for every ray to try.
-constexpr btScalar kNearbyMarginM = 3;
+// 300 km/h a car moves 35 cm a tick, so its list is refreshed about once in four ticks; a larger
+// box lists more triangles for every ray to try. 0.75, 1.5 and 3 m timed within the machine's
+// noise of each other (BM_WheelRaysNearby); 1.5 m keeps both the refreshes and the lists short.
+constexpr btScalar kNearbyMarginM = 1.5;
 
 // The BVH's leaves overlapping a box, in the order its walks visit them.
 struct CollectTriangles final : btNodeOverlapCallback {
