@@ -122,21 +122,23 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
     // a car as fast as mine, pulling out gains nothing and puts two cars side by side.
     const double line_there = r.speed_mps[static_cast<std::size_t>(c.wrap(index + static_cast<int>(gap / spacing)))];
     // Nor into a braking zone or a bend: off its line in a corner the car is on a tighter path
-    // than the profile's speed allows, and runs wide.
-    double slowest_ahead = 1e9, tightest_ahead = 0;
-    for (int i = 0, n = static_cast<int>((gap + kPassRoomS * speed) / spacing); i <= n; ++i) {
-      const std::size_t j = static_cast<std::size_t>(c.wrap(index + i));
-      slowest_ahead = std::min(slowest_ahead, r.speed_mps[j]);
-      tightest_ahead = std::max(tightest_ahead, std::fabs(r.curvature[j]));
-    }
+    // than the profile's speed allows, and runs wide. (Looked at only when the rest would pass:
+    // the scan of the next 4 s of line is most of the AI's time, and nearly always unneeded.)
+    auto clearRoad = [&] {
+      double slowest_ahead = 1e9, tightest_ahead = 0;
+      for (int i = 0, n = static_cast<int>((gap + kPassRoomS * speed) / spacing); i <= n; ++i) {
+        const std::size_t j = static_cast<std::size_t>(c.wrap(index + i));
+        slowest_ahead = std::min(slowest_ahead, r.speed_mps[j]);
+        tightest_ahead = std::max(tightest_ahead, std::fabs(r.curvature[j]));
+      }
+      return slowest_ahead > kPassNoBrakeShare * speed && tightest_ahead < settings_.pass_max_curvature_per_m;
+    };
     const bool held_up = t.speed_mps < line_there - kHeldUpMps && gap < wanted_gap + kPassFromM;
-    const bool clear_road = slowest_ahead > kPassNoBrakeShare * speed &&
-                            tightest_ahead < settings_.pass_max_curvature_per_m;
     // A pass under way (pulled out towards its side) goes on into the braking zone rather than
     // swerve back onto the line there; the bounds and the yield rule see it through.
     const bool under_way = pass * shift_m_ > 0 && std::fabs(shift_m_) > kPassUnderWayM;
     held_up_now = held_up_now || held_up;
-    if (held_up && (under_way || (clear_road && held_up_s_ >= kHeldUpForS)) && !taken(my_lateral + pass, t)) {
+    if (held_up && (under_way || (held_up_s_ >= kHeldUpForS && clearRoad())) && !taken(my_lateral + pass, t)) {
       wanted_shift += pass;
     }
   }
