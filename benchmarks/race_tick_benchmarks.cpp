@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -114,7 +115,7 @@ void BM_WheelRaysNearby(benchmark::State& state) {
       high.setMax(to[i]);
       high.setMax(from[i]);
     }
-    world.gatherNearby(low, high, near);
+    world.gatherNearby(low, high, nullptr, near);
     for (std::size_t i = 0; i < from.size(); ++i) sum += world.rayTest(from[i], to[i], nullptr, near).fraction;
     s = s + kStepM < track.centerline.length() ? s + kStepM : 0;
   }
@@ -168,7 +169,9 @@ void BM_AiDrive(benchmark::State& state) {
     s.position = alongLap(c, at, 0.5);
     s.forward_speed_mps = 55;
     s.velocity = {55 * p.tangent.x, 55 * p.tangent.y, 0};
-    for (TrafficCar& t : traffic) t.lap_distance_m = std::fmod(at + 10.0 + (&t - traffic.data()) * 11.0, c.length());
+    for (std::size_t k = 0; k < traffic.size(); ++k) {
+      traffic[k].lap_distance_m = std::fmod(at + 10.0 + 11.0 * static_cast<double>(k), c.length());
+    }
     benchmark::DoNotOptimize(driver.drive(s, index, at, traffic, 1.0 / 240));
     at = at + kStepM < c.length() ? at + kStepM : 0;
   }

@@ -94,7 +94,7 @@ void SimVehicle::castWheels() {
     }
   }
   PhysicsWorld& world = body_.world();
-  world.gatherNearby(low, high, nearby_);
+  world.gatherNearby(low, high, &body, nearby_);
   for (std::size_t i = 0; i < 4; ++i) {
     const SimWheelPlacement& place = placement_[i];
     const SuspensionSettings& s = axleSuspension(settings_, place.front);

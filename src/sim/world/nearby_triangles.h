@@ -21,6 +21,11 @@ struct NearbyTriangles {
   bool valid = false;
   /// Per static mesh of the world (in the order they were added), its triangles in the box.
   std::vector<std::vector<int>> triangles;
+  /// This tick's rays' box (m), and whether every body but the car and the meshes stays clear
+  /// of it in the broadphase: then no ray inside it need ask the broadphase at all.
+  btVector3 rays_low{0, 0, 0};
+  btVector3 rays_high{0, 0, 0};
+  bool others_clear = false;
 };
 
 }  // namespace redline

@@ -21,6 +21,11 @@ namespace {
 // noise of each other (BM_WheelRaysNearby); 1.5 m keeps both the refreshes and the lists short.
 constexpr btScalar kNearbyMarginM = 1.5;
 
+bool inBox(const btVector3& low, const btVector3& high, const btVector3& p) {
+  return p.x() >= low.x() && p.y() >= low.y() && p.z() >= low.z() && p.x() <= high.x() &&
+         p.y() <= high.y() && p.z() <= high.z();
+}
+
 // The BVH's leaves overlapping a box, in the order its walks visit them.
 struct CollectTriangles final : btNodeOverlapCallback {
   explicit CollectTriangles(std::vector<int>& out) : out_(out) {}
@@ -173,10 +178,13 @@ PhysicsWorld::touchingPairs() const {
   return pairs;
 }
 
-void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, NearbyTriangles& near) const {
+void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, const btCollisionObject* ignore,
+                                NearbyTriangles& near) const {
+  near.rays_low = low;
+  near.rays_high = high;
+  near.others_clear = !anotherBodyNear(low, high, ignore);
   const bool covered = near.valid && near.triangles.size() == ray_meshes_.size() &&
-                       low.x() >= near.low.x() && low.y() >= near.low.y() && low.z() >= near.low.z() &&
-                       high.x() <= near.high.x() && high.y() <= near.high.y() && high.z() <= near.high.z();
+                       inBox(near.low, near.high, low) && inBox(near.low, near.high, high);
   if (covered) return;
   const btVector3 margin(kNearbyMarginM, kNearbyMarginM, kNearbyMarginM);
   near.low = low - margin;
@@ -193,6 +201,30 @@ void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, Nea
     CollectTriangles collect(near.triangles[m]);
     mesh.shape->getOptimizedBvh()->reportAabbOverlappingNodex(&collect, local_low, local_high);
   }
+}
+
+bool PhysicsWorld::anotherBodyNear(const btVector3& low, const btVector3& high,
+                                   const btCollisionObject* ignore) const {
+  // Clear of every other body's volume by a centimetre, far beyond the rounding of the
+  // broadphase's own ray-box test, the box meets none of them: a wheel ray seldom comes near
+  // another car.
+  const btVector3 clear(0.01f, 0.01f, 0.01f);
+  const btVector3 box_low = low - clear, box_high = high + clear;
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int o = 0; o < objects.size(); ++o) {
+    const btCollisionObject* object = objects[o];
+    if (object == ignore) continue;
+    bool mesh = false;
+    for (const RayMesh& m : ray_meshes_) mesh = mesh || m.body == object;
+    if (mesh) continue;
+    // The broadphase is a btDbvtBroadphase (the constructor's), whose proxies hold their leaf.
+    const auto* proxy = static_cast<const btDbvtProxy*>(object->getBroadphaseHandle());
+    if (proxy == nullptr || proxy->leaf == nullptr ||
+        TestAabbAgainstAabb2(box_low, box_high, proxy->leaf->volume.Mins(), proxy->leaf->volume.Maxs())) {
+      return true;
+    }
+  }
+  return false;
 }
 
 RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const btCollisionObject* ignore,
@@ -213,29 +245,14 @@ RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const b
     const std::vector<RayMesh>& meshes_;
   };
   RayPastMeshes result(from, to, ignore, ray_meshes_);
-  // The broadphase hands the ray test only the bodies whose volume in its tree the ray meets.
-  // Where the ray's box stays clear of every other body's volume (by a centimetre, far beyond
-  // the rounding of the broadphase's own ray-box test), it would hand over none, and its walk
-  // of the tree is skipped: a wheel ray seldom comes near another car.
-  const btVector3 clear(0.01f, 0.01f, 0.01f);
-  btVector3 box_low = from, box_high = from;
-  box_low.setMin(to);
-  box_high.setMax(to);
-  box_low -= clear;
-  box_high += clear;
-  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
-  bool near_another = false;
-  for (int o = 0; o < objects.size() && !near_another; ++o) {
-    const btCollisionObject* object = objects[o];
-    if (object == ignore) continue;
-    bool mesh = false;
-    for (const RayMesh& m : ray_meshes_) mesh = mesh || m.body == object;
-    if (mesh) continue;
-    // The broadphase is a btDbvtBroadphase (the constructor's), whose proxies hold their leaf.
-    const auto* proxy = static_cast<const btDbvtProxy*>(object->getBroadphaseHandle());
-    near_another = proxy == nullptr || proxy->leaf == nullptr ||
-                   TestAabbAgainstAabb2(box_low, box_high, proxy->leaf->volume.Mins(), proxy->leaf->volume.Maxs());
-  }
+  // The broadphase hands the ray test only the bodies whose volume in its tree the ray meets:
+  // where none comes near the ray's box, it would hand over none, and its walk is skipped.
+  // gatherNearby asked once for the car's four rays; a ray inside their box needs no more.
+  const bool inside_rays_box = inBox(near.rays_low, near.rays_high, from) && inBox(near.rays_low, near.rays_high, to);
+  btVector3 ray_box_low = from, ray_box_high = from;
+  ray_box_low.setMin(to);
+  ray_box_high.setMax(to);
+  const bool near_another = inside_rays_box && near.others_clear ? false : anotherBodyNear(ray_box_low, ray_box_high, ignore);
   if (near_another) world_->rayTest(from, to, result);
 
   for (std::size_t m = 0; m < ray_meshes_.size() && m < near.triangles.size(); ++m) {

@@ -62,16 +62,27 @@ class PhysicsWorld {
   touchingPairs() const;
 
   /// Makes `near` hold the static meshes' triangles around the box `low`..`high` (the rays a car
-  /// is about to cast), unless it already covers that box.
-  void gatherNearby(const btVector3& low, const btVector3& high, NearbyTriangles& near) const;
+  /// is about to cast), unless it already covers that box, and notes whether any body but
+  /// `ignore` (the car) and the meshes comes near that box this tick.
+  void gatherNearby(const btVector3& low, const btVector3& high, const btCollisionObject* ignore,
+                    NearbyTriangles& near) const;
 
-  /// The closest hit of the ray `from`..`to` on anything but `ignore`: the hit that
+  /// The closest hit of the ray `from`..`to` on anything but `ignore` (the car gatherNearby was
+  /// told of): the hit that
   /// dynamics().rayTest with a ClosestRayResultCallback gives, bit for bit, but with the static
   /// meshes' triangles taken from `near` (which must cover the ray: gatherNearby) rather than
   /// from a walk of their BVHs. The other bodies (cars, terrain) go through the broadphase as
   /// before, and first; the meshes follow, as the broadphase's fixed set followed its moving one.
   [[nodiscard]] RayHit rayTest(const btVector3& from, const btVector3& to,
                                const btCollisionObject* ignore, const NearbyTriangles& near) const;
+
+ private:
+  /// Whether any body but `ignore` and the meshes has a broadphase volume within a centimetre
+  /// of the box `low`..`high`.
+  [[nodiscard]] bool anotherBodyNear(const btVector3& low, const btVector3& high,
+                                     const btCollisionObject* ignore) const;
+
+ public:
 
   /// One tick: Bullet's stepSimulation(dt, 0) integrates exactly `dt_s` once.
   void step(double dt_s);

@@ -92,7 +92,7 @@ TEST(PhysicsWorld, NearbyTriangleRaysHitWhatBulletsRaysHit) {
           btVector3 low = down_from, high = down_from;
           low.setMin(to);
           high.setMax(to);
-          world.gatherNearby(low, high, near);
+          world.gatherNearby(low, high, nullptr, near);
           const RayHit ours = world.rayTest(down_from, to, nullptr, near);
           const RayHit bullets = bulletRay(world, down_from, to);
           ASSERT_EQ(ours.hit, bullets.hit) << i << ' ' << f << ' ' << left;
