@@ -30,6 +30,7 @@ add_library(redline_sim STATIC
   world/physics_world.cpp
   world/proving_ground.cpp
   world/triangle_mesh.cpp
+  world/region_cached_mesh_shape.cpp
   world/heightfield.cpp
   track/spline.cpp
   track/centerline.cpp

@@ -10,6 +10,7 @@
 
 #include "core/units.h"
 #include "sim/world/heightfield.h"
+#include "sim/world/region_cached_mesh_shape.h"
 #include "sim/world/triangle_mesh.h"
 
 namespace redline {
@@ -70,9 +71,6 @@ struct PhysicsWorld::MeshData {
   std::vector<btScalar> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> array;
-  /// Each triangle's BVH leaf box, quantized as the BVH holds it (min x y z, max x y z): the
-  /// test its walks cull a leaf with, for rayTest to cull the nearby triangles the same way.
-  std::vector<std::array<unsigned short, 6>> leaf_boxes;
 };
 
 PhysicsWorld::~PhysicsWorld() {
@@ -106,22 +104,10 @@ btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& mesh, double fricti
       static_cast<int>(mesh.triangles.size()), data->indices.data(), 3 * static_cast<int>(sizeof(int)),
       static_cast<int>(mesh.vertices.size()), data->vertices.data(),
       3 * static_cast<int>(sizeof(btScalar)));
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(data->array.get(), true);
+  // The chassis boxes' contacts with the mesh ask it for the triangles in a box every tick; it
+  // answers from cached regions, the same triangles in the same order (region_cached_mesh_shape.h).
+  auto shape = std::make_unique<RegionCachedMeshShape>(data->array.get(), data->vertices, data->indices);
   btBvhTriangleMeshShape* mesh_shape = shape.get();
-  data->leaf_boxes.resize(mesh.triangles.size());
-  // The build fills the first 2n - 1 nodes (a binary tree over n leaves); the array holds one
-  // more, zeroed, which reads as a leaf of triangle 0 with an empty box.
-  const QuantizedNodeArray& nodes = shape->getOptimizedBvh()->getQuantizedNodeArray();
-  const int built = std::min(nodes.size(), 2 * static_cast<int>(mesh.triangles.size()) - 1);
-  for (int n = 0; n < built; ++n) {
-    const btQuantizedBvhNode& node = nodes[n];
-    if (!node.isLeafNode()) continue;
-    std::array<unsigned short, 6>& box = data->leaf_boxes[static_cast<std::size_t>(node.getTriangleIndex())];
-    for (std::size_t k = 0; k < 3; ++k) {
-      box[k] = node.m_quantizedAabbMin[k];
-      box[3 + k] = node.m_quantizedAabbMax[k];
-    }
-  }
   meshes_.push_back(std::move(data));
   btTransform at;
   at.setIdentity();
@@ -276,7 +262,8 @@ RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const b
     bvh.quantizeWithClamp(q_high, ray_high, 1);
     const std::vector<btScalar>& vertices = mesh.data->vertices;
     const std::vector<int>& indices = mesh.data->indices;
-    const auto& boxes = mesh.data->leaf_boxes;
+    // addStaticMesh makes every mesh a RegionCachedMeshShape, which keeps the leaf boxes.
+    const auto& boxes = static_cast<const RegionCachedMeshShape*>(mesh.shape)->leafBoxes();
     for (const int triangle : near.triangles[m]) {
       const std::array<unsigned short, 6>& box = boxes[static_cast<std::size_t>(triangle)];
       if (!testQuantizedAabbAgainstQuantizedAabb(q_low, q_high, &box[0], &box[3])) continue;

@@ -5,8 +5,10 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
+#include <vector>
 
 #include "sim/track/track.h"
+#include "sim/world/region_cached_mesh_shape.h"
 #include "test_track.h"
 
 namespace redline {
@@ -109,6 +111,65 @@ TEST(PhysicsWorld, NearbyTriangleRaysHitWhatBulletsRaysHit) {
     }
   }
   EXPECT_GT(hits, compared / 2);
+}
+
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+// What a triangle callback was handed, in order.
+struct RecordTriangles final : btTriangleCallback {
+  void processTriangle(btVector3* triangle, int part, int index) override {
+    seen.push_back({index, part, triangle[0], triangle[1], triangle[2]});
+  }
+  struct Seen {
+    int index, part;
+    btVector3 a, b, c;
+    bool operator==(const Seen& o) const {
+      return index == o.index && part == o.part && a == o.a && b == o.b && c == o.c;
+    }
+  };
+  std::vector<Seen> seen;
+};
+
+}  // namespace
+
+// The region cache hands a box query the BVH walk's own triangles, in its order: boxes the size
+// of a car's, moving along the lap a few centimetres at a time, and now and then jumping.
+TEST(RegionCachedMeshShape, HandsOverWhatTheBvhWalkHandsOver) {
+  const Track& track = test::shortLoop();
+  std::vector<btScalar> vertices;
+  std::vector<int> indices;
+  for (const Vec3& v : track.collision.vertices) {
+    vertices.insert(vertices.end(), {static_cast<btScalar>(v.x), static_cast<btScalar>(v.y), static_cast<btScalar>(v.z)});
+  }
+  for (const auto& t : track.collision.triangles) {
+    for (std::uint32_t i : t) indices.push_back(static_cast<int>(i));
+  }
+  btTriangleIndexVertexArray array(static_cast<int>(track.collision.triangles.size()), indices.data(),
+                                   3 * static_cast<int>(sizeof(int)), static_cast<int>(track.collision.vertices.size()),
+                                   vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
+  const RegionCachedMeshShape shape(&array, vertices, indices);
+  const Centerline& line = track.centerline;
+  int queries = 0, nonempty = 0;
+  for (int i = 0; i < 3 * line.size(); ++i) {
+    const CenterlinePoint& p = line[(i * 7) % line.size()];  // Jumps, then comes back.
+    for (double left : {-4.0, 0.0, 3.5}) {
+      const btVector3 centre(static_cast<btScalar>(p.position.x + left * p.left.x),
+                             static_cast<btScalar>(p.position.y + left * p.left.y),
+                             static_cast<btScalar>(p.position.z + 0.6));
+      const btVector3 half(2.6f, 2.6f, 0.8f);
+      RecordTriangles ours, bullets;
+      shape.processAllTriangles(&ours, centre - half, centre + half);
+      shape.btBvhTriangleMeshShape::processAllTriangles(&bullets, centre - half, centre + half);
+      ASSERT_EQ(ours.seen.size(), bullets.seen.size()) << i;
+      ASSERT_TRUE(ours.seen == bullets.seen) << i;
+      ++queries;
+      nonempty += bullets.seen.empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(nonempty, queries / 2);
 }
 
 }  // namespace redline
