@@ -48,7 +48,8 @@ class PhysicsWorld {
   btRigidBody& addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& where,
                          double friction);
 
-  /// Adds a static triangle mesh (btBvhTriangleMeshShape), copying its data.
+  /// Adds a static triangle mesh (a btBvhTriangleMeshShape that caches its box queries:
+  /// region_cached_mesh_shape.h), copying its data.
   btRigidBody& addStaticMesh(const TriangleMesh& mesh, double friction);
 
   /// Adds a static terrain (btHeightfieldTerrainShape), copying its heights.
@@ -68,13 +69,16 @@ class PhysicsWorld {
                     NearbyTriangles& near) const;
 
   /// The closest hit of the ray `from`..`to` on anything but `ignore` (the car gatherNearby was
-  /// told of): the hit that
-  /// dynamics().rayTest with a ClosestRayResultCallback gives, bit for bit, but with the static
-  /// meshes' triangles taken from `near` (which must cover the ray: gatherNearby) rather than
-  /// from a walk of their BVHs. The other bodies (cars, terrain) go through the broadphase as
-  /// before, and first; the meshes follow, as the broadphase's fixed set followed its moving one.
+  /// told of): the hit that dynamics().rayTest with a ClosestRayResultCallback gives, bit for
+  /// bit, but with the static meshes' triangles taken from `near` (which must cover the ray:
+  /// gatherNearby) rather than from a walk of their BVHs. The other bodies (cars, terrain) go
+  /// through the broadphase as before, and first; the meshes follow, as the broadphase's fixed
+  /// set followed its moving one.
   [[nodiscard]] RayHit rayTest(const btVector3& from, const btVector3& to,
                                const btCollisionObject* ignore, const NearbyTriangles& near) const;
+
+  /// One tick: Bullet's stepSimulation(dt, 0) integrates exactly `dt_s` once.
+  void step(double dt_s);
 
  private:
   /// Whether any body but `ignore` and the meshes has a broadphase volume within a centimetre
@@ -82,12 +86,6 @@ class PhysicsWorld {
   [[nodiscard]] bool anotherBodyNear(const btVector3& low, const btVector3& high,
                                      const btCollisionObject* ignore) const;
 
- public:
-
-  /// One tick: Bullet's stepSimulation(dt, 0) integrates exactly `dt_s` once.
-  void step(double dt_s);
-
- private:
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
