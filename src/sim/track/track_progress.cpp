@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hypot_bound.h"
+
 namespace redline {
 
 TrackProgress::TrackProgress(const Centerline& centerline, const ProgressSettings& settings,
@@ -53,8 +55,9 @@ std::optional<LapRecord> TrackProgress::update(const Vec3& position, const Vec3&
 
   int next = line.nearestNear(position, index_, settings_.search_window);
   const CenterlinePoint& near = line[next];
-  const double off = std::hypot(position.x - near.position.x, position.y - near.position.y);
-  const bool jumped = off > settings_.lost_distance_m;
+  const double dx = position.x - near.position.x, dy = position.y - near.position.y;
+  // hypot only where the sum of squares cannot tell (core/hypot_bound.h): the same answer.
+  const bool jumped = !withinBound(dx, dy, settings_.lost_distance_m) && std::hypot(dx, dy) > settings_.lost_distance_m;
   if (jumped) next = line.nearest(position);
 
   const double new_distance = line.lapDistance(next, position);

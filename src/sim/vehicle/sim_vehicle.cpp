@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/hypot_bound.h"
 #include "core/units.h"
@@ -134,12 +135,19 @@ void SimVehicle::computeLoads() {
   const btVector3 f = basis.getColumn(1);
   const btVector3 r = basis.getColumn(0);
   const btVector3 com = body.getWorldTransform().getOrigin();
+  double cos_sin_of = std::numeric_limits<double>::quiet_NaN(), cos_delta = 1, sin_delta = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     Contact& c = contact_[i];
     if (!c.hit) continue;
     const double delta = steer_[i];
-    const btVector3 heading = f * static_cast<btScalar>(std::cos(delta)) +
-                              r * static_cast<btScalar>(std::sin(delta));
+    // The two front wheels share one angle and the rear ones have none: cos and sin once for
+    // the pair (the same values; libm's are pure), and for zero their exact 1 and 0.
+    if (!(delta == cos_sin_of)) {
+      cos_sin_of = delta;
+      cos_delta = delta == 0.0 ? 1.0 : std::cos(delta);
+      sin_delta = delta == 0.0 ? delta : std::sin(delta);  // sin(±0) is ±0.
+    }
+    const btVector3 heading = f * static_cast<btScalar>(cos_delta) + r * static_cast<btScalar>(sin_delta);
     const btVector3 n = toBt(c.normal);
     const btVector3 x = (heading - n * heading.dot(n)).normalized();
     const btVector3 y = x.cross(n);
