@@ -24,7 +24,7 @@ endfunction()
 
 redline_layering_probe(sim_includes_sim redline_sim "")
 redline_layering_probe(sim_includes_render redline_sim "render/frustum.h")
-redline_layering_probe(sim_includes_app redline_sim "app/huge_pages.h")
+redline_layering_probe(sim_includes_app redline_sim "app/cli/common_options.h")
 redline_layering_probe(sim_includes_assets redline_sim "assets/car_loader.h")
 redline_layering_probe(core_includes_sim redline_core "sim/driver_input.h")
 redline_layering_probe(input_includes_input_sdl redline_input "SDL.h")

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "core/hypot_bound.h"
 #include "core/units.h"
 #include "sim/aero/aero.h"
 #include "sim/suspension/suspension.h"
@@ -23,16 +25,6 @@ constexpr double kLowSpeedDampingRatio = 0.7;
 constexpr double kSensorMinSpeedMps = 3.0;
 // The transient slips are held within this multiple of the sliding onset (tire_slip.h).
 constexpr double kSlipLimitOverOnset = 3.0;
-
-// A ray that ignores the car that casts it.
-struct RayIgnoringSelf : btCollisionWorld::ClosestRayResultCallback {
-  RayIgnoringSelf(const btVector3& from, const btVector3& to, const btCollisionObject* self)
-      : ClosestRayResultCallback(from, to), self_(self) {}
-  bool needsCollision(btBroadphaseProxy* proxy) const override {
-    return proxy->m_clientObject != self_ && ClosestRayResultCallback::needsCollision(proxy);
-  }
-  const btCollisionObject* self_;
-};
 
 const SuspensionSettings& axleSuspension(const CarSettings& car, bool front) {
   return front ? car.sim.front_suspension : car.sim.rear_suspension;
@@ -89,25 +81,38 @@ void SimVehicle::castWheels() {
   const btVector3 com = t.getOrigin();
   const btVector3 v = body.getLinearVelocity();
   const btVector3 w = body.getAngularVelocity();
+  std::array<btVector3, 4> mounts, tos;
+  std::array<double, 4> reaches{};
+  btVector3 low = t.getOrigin(), high = t.getOrigin();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const SimWheelPlacement& place = placement_[i];
+    mounts[i] = t * toBt(place.mount);
+    reaches[i] = axleSuspension(settings_, place.front).rest_length_m + place.radius_m;
+    tos[i] = mounts[i] - up * static_cast<btScalar>(reaches[i]);
+    for (const btVector3& end : {mounts[i], tos[i]}) {
+      low.setMin(end);
+      high.setMax(end);
+    }
+  }
+  PhysicsWorld& world = body_.world();
+  world.gatherNearby(low, high, &body, nearby_);
   for (std::size_t i = 0; i < 4; ++i) {
     const SimWheelPlacement& place = placement_[i];
     const SuspensionSettings& s = axleSuspension(settings_, place.front);
     Contact& c = contact_[i];
-    const btVector3 mount = t * toBt(place.mount);
-    const double reach = s.rest_length_m + place.radius_m;
-    const btVector3 to = mount - up * static_cast<btScalar>(reach);
-    RayIgnoringSelf ray(mount, to, &body);
-    body_.world().dynamics().rayTest(mount, to, ray);
-    c.hit = ray.hasHit();
+    const btVector3& mount = mounts[i];
+    const double reach = reaches[i];
+    const RayHit ray = world.rayTest(mount, tos[i], &body, nearby_);
+    c.hit = ray.hit;
     if (!c.hit) {
       c.compression_m = 0;
       c.compression_rate_mps = 0;
       continue;
     }
-    const double length = ray.m_closestHitFraction * reach - place.radius_m;
+    const double length = ray.fraction * reach - place.radius_m;
     c.compression_m = s.rest_length_m - length;
-    c.point = toVec3(ray.m_hitPointWorld);
-    c.normal = toVec3(ray.m_hitNormalWorld.normalized());
+    c.point = toVec3(ray.point);
+    c.normal = toVec3(ray.normal.normalized());
     // The mount moving down compresses the spring (the ground is static).
     c.compression_rate_mps = -(v + w.cross(mount - com)).dot(up);
   }
@@ -130,12 +135,19 @@ void SimVehicle::computeLoads() {
   const btVector3 f = basis.getColumn(1);
   const btVector3 r = basis.getColumn(0);
   const btVector3 com = body.getWorldTransform().getOrigin();
+  double cos_sin_of = std::numeric_limits<double>::quiet_NaN(), cos_delta = 1, sin_delta = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     Contact& c = contact_[i];
     if (!c.hit) continue;
     const double delta = steer_[i];
-    const btVector3 heading = f * static_cast<btScalar>(std::cos(delta)) +
-                              r * static_cast<btScalar>(std::sin(delta));
+    // The two front wheels share one angle and the rear ones have none: cos and sin once for
+    // the pair (the same values; libm's are pure), and for zero their exact 1 and 0.
+    if (!(delta == cos_sin_of)) {
+      cos_sin_of = delta;
+      cos_delta = delta == 0.0 ? 1.0 : std::cos(delta);
+      sin_delta = delta == 0.0 ? delta : std::sin(delta);  // sin(±0) is ±0.
+    }
+    const btVector3 heading = f * static_cast<btScalar>(cos_delta) + r * static_cast<btScalar>(sin_delta);
     const btVector3 n = toBt(c.normal);
     const btVector3 x = (heading - n * heading.dot(n)).normalized();
     const btVector3 y = x.cross(n);
@@ -170,6 +182,7 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
 
   const double pedal = std::max(static_cast<double>(in.brake), hold_brake ? 1.0 : 0.0);
   std::array<double, 4> cx{}, cy{}, grip{}, stiff_x{}, stiff_y{}, onset{};
+  std::array<TireAtLoad, 4> at_load{};  // The load holds for the tick's substeps.
   for (std::size_t i = 0; i < 4; ++i) {
     const bool front = i < 2;
     const double bias = front ? car.brakes.front_bias : 1.0 - car.brakes.front_bias;
@@ -183,8 +196,9 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
       // Critical-ish damping of the tire's low-speed spring k = C/σ on the wheel's share of mass.
       const double mass = c.load_N / units::kGravity;
       const double fade = std::clamp(1.0 - std::fabs(c.vx) / kLowSpeedDampingFadeMps, 0.0, 1.0);
-      stiff_x[i] = longitudinalStiffness(tire, c.load_N);
-      stiff_y[i] = corneringStiffness(tire, c.load_N);
+      at_load[i] = tireAtLoad(tire, c.load_N);
+      stiff_x[i] = at_load[i].longitudinal_stiffness_N;
+      stiff_y[i] = at_load[i].cornering_stiffness_N_per_rad;
       onset[i] = slidingOnset(tire, c.load_N);
       const double kx = stiff_x[i] / tire.longitudinal_relaxation_m;
       const double ky = stiff_y[i] / tire.lateral_relaxation_m;
@@ -223,10 +237,10 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
       slip_[i].update(surface, c.vx, c.vy, tire.longitudinal_relaxation_m,
                       tire.lateral_relaxation_m, h);
       slip_[i].limitTo(stiff_x[i], stiff_y[i], kSlipLimitOverOnset * onset[i]);
-      const TireForce f = brushForce(tire, c.load_N, slip_[i].kappa(), slip_[i].tanAlpha());
+      const TireForce f = brushForce(tire, at_load[i], slip_[i].kappa(), slip_[i].tanAlpha());
       double fx = f.fx_N - cx[i] * (c.vx - surface);
       double fy = f.fy_N - cy[i] * c.vy;
-      const double magnitude = std::hypot(fx, fy);
+      const double magnitude = withinBound(fx, fy, grip[i]) ? 0.0 : std::hypot(fx, fy);
       if (magnitude > grip[i]) {
         fx *= grip[i] / magnitude;
         fy *= grip[i] / magnitude;

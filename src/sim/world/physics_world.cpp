@@ -1,15 +1,58 @@
 #include "sim/world/physics_world.h"
 
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/units.h"
 #include "sim/world/heightfield.h"
+#include "sim/world/region_cached_mesh_shape.h"
 #include "sim/world/triangle_mesh.h"
 
 namespace redline {
+namespace {
+
+// How far the box of a car's nearby triangles reaches beyond the rays that asked for it (m). At
+// 300 km/h a car moves 35 cm a tick, so its list is refreshed about once in four ticks; a larger
+// box lists more triangles for every ray to try. 0.75, 1.5 and 3 m timed within the machine's
+// noise of each other (BM_WheelRaysNearby); 1.5 m keeps both the refreshes and the lists short.
+constexpr btScalar kNearbyMarginM = 1.5;
+
+bool inBox(const btVector3& low, const btVector3& high, const btVector3& p) {
+  return p.x() >= low.x() && p.y() >= low.y() && p.z() >= low.z() && p.x() <= high.x() &&
+         p.y() <= high.y() && p.z() <= high.z();
+}
+
+// The BVH's leaves overlapping a box, in the order its walks visit them.
+struct CollectTriangles final : btNodeOverlapCallback {
+  explicit CollectTriangles(std::vector<int>& out) : out_(out) {}
+  void processNode(int /*part*/, int triangle) override { out_.push_back(triangle); }
+  std::vector<int>& out_;
+};
+
+// Hands a triangle's hit to the ray's result as btCollisionWorld::rayTestSingleInternal's own
+// BridgeTriangleRaycastCallback does for a btBvhTriangleMeshShape, so the result is the same.
+struct TriangleHits final : btTriangleRaycastCallback {
+  TriangleHits(const btVector3& from_local, const btVector3& to_local,
+               btCollisionWorld::RayResultCallback& result, const btCollisionObject* object)
+      : btTriangleRaycastCallback(from_local, to_local, result.m_flags), result_(result), object_(object) {}
+  btScalar reportHit(const btVector3& normal_local, btScalar fraction, int part, int triangle) override {
+    btCollisionWorld::LocalShapeInfo info;
+    info.m_shapePart = part;
+    info.m_triangleIndex = triangle;
+    const btVector3 normal_world = object_->getWorldTransform().getBasis() * normal_local;
+    btCollisionWorld::LocalRayResult hit(object_, &info, normal_world, fraction);
+    return result_.addSingleResult(hit, true);
+  }
+  btCollisionWorld::RayResultCallback& result_;
+  const btCollisionObject* object_;
+};
+
+}  // namespace
 
 PhysicsWorld::PhysicsWorld()
     : config_(std::make_unique<btDefaultCollisionConfiguration>()),
@@ -61,11 +104,16 @@ btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& mesh, double fricti
       static_cast<int>(mesh.triangles.size()), data->indices.data(), 3 * static_cast<int>(sizeof(int)),
       static_cast<int>(mesh.vertices.size()), data->vertices.data(),
       3 * static_cast<int>(sizeof(btScalar)));
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(data->array.get(), true);
+  // The chassis boxes' contacts with the mesh ask it for the triangles in a box every tick; it
+  // answers from cached regions, the same triangles in the same order (region_cached_mesh_shape.h).
+  auto shape = std::make_unique<RegionCachedMeshShape>(data->array.get(), data->vertices, data->indices);
+  btBvhTriangleMeshShape* mesh_shape = shape.get();
   meshes_.push_back(std::move(data));
   btTransform at;
   at.setIdentity();
-  return addStatic(std::move(shape), at, friction);
+  btRigidBody& body = addStatic(std::move(shape), at, friction);
+  ray_meshes_.push_back({&body, mesh_shape, meshes_.back().get()});
+  return body;
 }
 
 btRigidBody& PhysicsWorld::addHeightfield(const Heightfield& terrain, double friction) {
@@ -114,6 +162,125 @@ PhysicsWorld::touchingPairs() const {
     }
   }
   return pairs;
+}
+
+void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, const btCollisionObject* ignore,
+                                NearbyTriangles& near) const {
+  near.rays_low = low;
+  near.rays_high = high;
+  near.others_clear = !anotherBodyNear(low, high, ignore);
+  const bool covered = near.valid && near.triangles.size() == ray_meshes_.size() &&
+                       inBox(near.low, near.high, low) && inBox(near.low, near.high, high);
+  if (covered) return;
+  const btVector3 margin(kNearbyMarginM, kNearbyMarginM, kNearbyMarginM);
+  near.low = low - margin;
+  near.high = high + margin;
+  near.valid = true;
+  near.triangles.resize(ray_meshes_.size());
+  for (std::size_t m = 0; m < ray_meshes_.size(); ++m) {
+    const RayMesh& mesh = ray_meshes_[m];
+    // The box in the mesh's own frame (the identity, as addStaticMesh places them), grown to
+    // hold it whatever the frame.
+    btVector3 local_low, local_high;
+    btTransformAabb(near.low, near.high, 0, mesh.body->getWorldTransform().inverse(), local_low, local_high);
+    near.triangles[m].clear();
+    CollectTriangles collect(near.triangles[m]);
+    mesh.shape->getOptimizedBvh()->reportAabbOverlappingNodex(&collect, local_low, local_high);
+  }
+}
+
+bool PhysicsWorld::anotherBodyNear(const btVector3& low, const btVector3& high,
+                                   const btCollisionObject* ignore) const {
+  // Clear of every other body's volume by a centimetre, far beyond the rounding of the
+  // broadphase's own ray-box test, the box meets none of them: a wheel ray seldom comes near
+  // another car.
+  const btVector3 clear(0.01f, 0.01f, 0.01f);
+  const btVector3 box_low = low - clear, box_high = high + clear;
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int o = 0; o < objects.size(); ++o) {
+    const btCollisionObject* object = objects[o];
+    if (object == ignore) continue;
+    bool mesh = false;
+    for (const RayMesh& m : ray_meshes_) mesh = mesh || m.body == object;
+    if (mesh) continue;
+    // The broadphase is a btDbvtBroadphase (the constructor's), whose proxies hold their leaf.
+    const auto* proxy = static_cast<const btDbvtProxy*>(object->getBroadphaseHandle());
+    if (proxy == nullptr || proxy->leaf == nullptr ||
+        TestAabbAgainstAabb2(box_low, box_high, proxy->leaf->volume.Mins(), proxy->leaf->volume.Maxs())) {
+      return true;
+    }
+  }
+  return false;
+}
+
+RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const btCollisionObject* ignore,
+                             const NearbyTriangles& near) const {
+  // Everything but `ignore` and the meshes `near` covers, through the broadphase as before.
+  struct RayPastMeshes final : btCollisionWorld::ClosestRayResultCallback {
+    RayPastMeshes(const btVector3& ray_from, const btVector3& ray_to, const btCollisionObject* skip,
+                  const std::vector<RayMesh>& meshes)
+        : ClosestRayResultCallback(ray_from, ray_to), skip_(skip), meshes_(meshes) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      if (proxy->m_clientObject == skip_) return false;
+      for (const RayMesh& mesh : meshes_) {
+        if (proxy->m_clientObject == mesh.body) return false;
+      }
+      return ClosestRayResultCallback::needsCollision(proxy);
+    }
+    const btCollisionObject* skip_;
+    const std::vector<RayMesh>& meshes_;
+  };
+  RayPastMeshes result(from, to, ignore, ray_meshes_);
+  // The broadphase hands the ray test only the bodies whose volume in its tree the ray meets:
+  // where none comes near the ray's box, it would hand over none, and its walk is skipped.
+  // gatherNearby asked once for the car's four rays; a ray inside their box needs no more.
+  const bool inside_rays_box = inBox(near.rays_low, near.rays_high, from) && inBox(near.rays_low, near.rays_high, to);
+  btVector3 ray_box_low = from, ray_box_high = from;
+  ray_box_low.setMin(to);
+  ray_box_high.setMax(to);
+  const bool near_another = inside_rays_box && near.others_clear ? false : anotherBodyNear(ray_box_low, ray_box_high, ignore);
+  if (near_another) world_->rayTest(from, to, result);
+
+  for (std::size_t m = 0; m < ray_meshes_.size() && m < near.triangles.size(); ++m) {
+    // The broadphase stops once a hit is at the ray's very start; so does this.
+    if (result.m_closestHitFraction == btScalar(0)) break;
+    const RayMesh& mesh = ray_meshes_[m];
+    if (!result.ClosestRayResultCallback::needsCollision(mesh.body->getBroadphaseHandle())) continue;
+    // As rayTestSingleInternal: the ray in the mesh's frame, tried against each triangle.
+    const btTransform to_mesh = mesh.body->getWorldTransform().inverse();
+    const btVector3 from_local = to_mesh * from, to_local = to_mesh * to;
+    TriangleHits hits(from_local, to_local, result, mesh.body);
+    hits.m_hitFraction = result.m_closestHitFraction;
+    // The ray's box quantized as btQuantizedBvh::walkStacklessQuantizedTreeAgainstRay does; a
+    // leaf whose box misses it is one that walk never hands to the triangle test either.
+    btVector3 ray_low = from_local, ray_high = from_local;
+    ray_low.setMin(to_local);
+    ray_high.setMax(to_local);
+    const btOptimizedBvh& bvh = *mesh.shape->getOptimizedBvh();
+    unsigned short q_low[3], q_high[3];
+    bvh.quantizeWithClamp(q_low, ray_low, 0);
+    bvh.quantizeWithClamp(q_high, ray_high, 1);
+    const std::vector<btScalar>& vertices = mesh.data->vertices;
+    const std::vector<int>& indices = mesh.data->indices;
+    // addStaticMesh makes every mesh a RegionCachedMeshShape, which keeps the leaf boxes.
+    const auto& boxes = static_cast<const RegionCachedMeshShape*>(mesh.shape)->leafBoxes();
+    for (const int triangle : near.triangles[m]) {
+      const std::array<unsigned short, 6>& box = boxes[static_cast<std::size_t>(triangle)];
+      if (!testQuantizedAabbAgainstQuantizedAabb(q_low, q_high, &box[0], &box[3])) continue;
+      btVector3 corners[3];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const auto v = 3 * static_cast<std::size_t>(indices[3 * static_cast<std::size_t>(triangle) + k]);
+        corners[k] = btVector3(vertices[v], vertices[v + 1], vertices[v + 2]);
+      }
+      hits.processTriangle(corners, 0, triangle);
+    }
+  }
+  RayHit hit;
+  hit.hit = result.hasHit();
+  hit.fraction = result.m_closestHitFraction;
+  hit.point = result.m_hitPointWorld;
+  hit.normal = result.m_hitNormalWorld;
+  return hit;
 }
 
 void PhysicsWorld::step(double dt_s) { world_->stepSimulation(static_cast<btScalar>(dt_s), 0); }
