@@ -3,5 +3,5 @@
 #include "app/cli/common_options.h"
 
 namespace redline {
-bool layeringProbeSimSeesApp() { return tunablesWithHugePages(nullptr).has_value(); }
+bool layeringProbeSimSeesApp() { return CommonOptions{}.json; }
 }  // namespace redline
