@@ -104,7 +104,7 @@ bool take(std::string_view& in, std::vector<T>& v) {
   in.remove_prefix(sizeof n);
   if (n > in.size() / sizeof(T)) return false;
   v.resize(static_cast<std::size_t>(n));
-  std::memcpy(v.data(), in.data(), v.size() * sizeof(T));
+  if (n > 0) std::memcpy(v.data(), in.data(), v.size() * sizeof(T));  // An empty vector's data() may be null.
   in.remove_prefix(v.size() * sizeof(T));
   return true;
 }
