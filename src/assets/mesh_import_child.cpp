@@ -235,7 +235,14 @@ Result<TriangleMesh> importInChild(const std::filesystem::path& file, const Mesh
   std::string_view in(reply);
   const auto kind = static_cast<std::uint8_t>(in.front());
   in.remove_prefix(1);
-  if (kind == kAssimpError) return Error{fail.file, 0, "", fail.expected, std::string(in)};
+  if (kind == kAssimpError) {
+    // assimp reports its reader's std::bad_alloc by the exception's name alone.
+    std::string why(in);
+    if (why.find("bad_alloc") != std::string::npos) {
+      why = "assimp ran out of memory reading it (over " + std::to_string(limits.address_space_bytes >> 30) + " GiB)";
+    }
+    return Error{fail.file, 0, "", fail.expected, why};
+  }
   TriangleMesh mesh;
   if (kind != kMeshFollows || !take(in, mesh.vertices) || !take(in, mesh.triangles) || !take(in, mesh.colours) ||
       !in.empty()) {
