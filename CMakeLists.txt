@@ -16,6 +16,9 @@ endif()
 
 option(REDLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REDLINE_TESTS "Build the test suite" ON)
+# libFuzzer executables of the loaders (tests/fuzz, scripts/fuzz): clang only, and only the
+# layers they need, so SDL, GL and the game are not built.
+option(REDLINE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang++-14)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
@@ -29,6 +32,19 @@ if(REDLINE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(REDLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REDLINE_FUZZ needs clang (scripts/fuzz uses clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage for the fuzzer in every library the harnesses link, not just in the harnesses.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Debian's toml++ is a shared library the fuzzer cannot see into; header-only, the parser is
+  # compiled (and instrumented) with the loaders.
+  set_target_properties(tomlplusplus::tomlplusplus PROPERTIES INTERFACE_COMPILE_OPTIONS "-DTOML_HEADER_ONLY=1")
+endif()
+
 # Where the shipped data (cars, later tracks) lives when running from the build tree.
 set(REDLINE_DATA_DIR "${CMAKE_SOURCE_DIR}/data" CACHE PATH "Directory holding cars/ and tracks/")
 
@@ -37,6 +53,10 @@ add_subdirectory(src/sim)
 add_subdirectory(src/assets)
 add_subdirectory(src/input)
 add_subdirectory(src/audio)
+if(REDLINE_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(src/render)
 add_subdirectory(src/ui)
 add_subdirectory(src/app)

@@ -112,3 +112,5 @@ if(Python3_FOUND)
   add_test(NAME docs.CommentsCiteHeadingsThatExist
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${CMAKE_SOURCE_DIR})
 endif()
+# The loaders' fuzz harnesses, each run over its seed corpus and its regressions (tests/fuzz).
+add_subdirectory(fuzz)

@@ -1,0 +1,42 @@
+# Fuzz harnesses (docs/design.md, "Fuzzing"): one LLVMFuzzerTestOneInput per loader, built two
+# ways from the same file. In the normal and sanitizer builds, each is a ctest test that runs its
+# seed corpus and its regressions (replay_corpus_main.cpp); with REDLINE_FUZZ (clang-14,
+# scripts/fuzz), each is a libFuzzer executable, <target>_fuzzer.
+set(REDLINE_FUZZ_CORPUS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set(REDLINE_FUZZ_REGRESSIONS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+
+# The settings reader lives in the app, which pulls in SDL and GL; its two files need only the
+# layers below the app, so the harness compiles them itself.
+add_library(redline_fuzz_settings STATIC ${CMAKE_SOURCE_DIR}/src/app/settings/settings_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/io/feedback_choice.cpp)
+target_link_libraries(redline_fuzz_settings PUBLIC redline_assets redline_input redline_audio
+  PRIVATE tomlplusplus::tomlplusplus)
+redline_warnings(redline_fuzz_settings)
+
+function(redline_fuzz_target name)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cpp)
+  if(REDLINE_FUZZ)
+    add_executable(${name}_fuzzer ${source})
+    target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+    set(exe ${name}_fuzzer)
+  else()
+    add_executable(${name}_corpus ${source} replay_corpus_main.cpp)
+    set(exe ${name}_corpus)
+    add_test(NAME fuzz_corpus.${name}
+             COMMAND ${exe} ${REDLINE_FUZZ_CORPUS_DIR}/${name} ${REDLINE_FUZZ_REGRESSIONS_DIR}/${name})
+    set_tests_properties(fuzz_corpus.${name} PROPERTIES TIMEOUT 300)
+  endif()
+  target_link_libraries(${exe} PRIVATE ${ARGN})
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  redline_warnings(${exe})
+endfunction()
+
+redline_fuzz_target(car_toml redline_assets)
+redline_fuzz_target(track_spec redline_assets)
+redline_fuzz_target(centerline_csv redline_assets)
+redline_fuzz_target(heightmap redline_assets)
+redline_fuzz_target(replay redline_assets)
+redline_fuzz_target(ghost redline_assets)
+redline_fuzz_target(settings redline_fuzz_settings)
+redline_fuzz_target(records_db redline_assets)
+redline_fuzz_target(mesh_import redline_assets)

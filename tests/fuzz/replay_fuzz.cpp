@@ -1,0 +1,79 @@
+// Fuzzes the replay decoder (assets/records/replay_file.h) on bytes held in memory.
+// Every input is decoded twice: as it is, and with its last 8 bytes replaced by the checksum of
+// the rest, so that the fuzzer gets past the checksum into the fields and inputs behind it.
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "assets/records/content_hash.h"
+#include "assets/records/replay_file.h"
+#include "fuzz_support.h"
+
+using namespace redline;
+
+namespace {
+
+bool sameInput(const DriverInput& a, const DriverInput& b) {
+  return std::bit_cast<std::uint32_t>(a.steer) == std::bit_cast<std::uint32_t>(b.steer) &&
+         std::bit_cast<std::uint32_t>(a.throttle) == std::bit_cast<std::uint32_t>(b.throttle) &&
+         std::bit_cast<std::uint32_t>(a.brake) == std::bit_cast<std::uint32_t>(b.brake) &&
+         std::bit_cast<std::uint32_t>(a.clutch) == std::bit_cast<std::uint32_t>(b.clutch) &&
+         a.handbrake == b.handbrake && a.gear == b.gear;
+}
+
+bool sameLapTimes(const Replay& a, const Replay& b) {
+  if (a.lap_times_s.size() != b.lap_times_s.size()) return false;
+  for (std::size_t car = 0; car < a.lap_times_s.size(); ++car) {
+    const auto& x = a.lap_times_s[car];
+    const auto& y = b.lap_times_s[car];
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (std::bit_cast<std::uint64_t>(x[k]) != std::bit_cast<std::uint64_t>(y[k])) return false;
+    }
+  }
+  return true;
+}
+
+void decodeAndCheck(std::string_view bytes) {
+  const Result<Replay> decoded = decodeReplay(bytes, "fuzz/run.rlr");
+  if (!decoded) {
+    fuzz::checkOneLine(decoded.error());
+    return;
+  }
+  const Replay& r = decoded.value();
+  fuzz::check(r.cars >= 1 && r.cars <= 64, "cars in [1, 64]");
+  fuzz::check(r.laps >= 1 && r.laps <= 1000, "laps in [1, 1000]");
+  fuzz::check(r.tick_hz >= 1, "tick_hz >= 1");
+  fuzz::check(r.inputs.size() % static_cast<std::size_t>(r.cars) == 0, "whole ticks of inputs");
+  fuzz::check(r.lap_times_s.size() == static_cast<std::size_t>(r.cars), "one lap list per car");
+  for (const auto& laps : r.lap_times_s) fuzz::check(laps.size() <= static_cast<std::size_t>(r.laps), "at most laps lap times");
+  for (const DriverInput& in : r.inputs) fuzz::check(in.gear <= GearRequest::Neutral, "a known gear request");
+  // What was decoded must survive its own encoding: the recorder writes what the reader reads.
+  const Result<Replay> again = decodeReplay(encodeReplay(r), "fuzz/again.rlr");
+  if (!again) fuzz::fail("a decoded replay re-encodes to a readable one", again.error().message());
+  const Replay& a = again.value();
+  fuzz::check(a.track == r.track && a.track_hash == r.track_hash && a.car == r.car && a.car_toml == r.car_toml &&
+                  a.model == r.model && a.laps == r.laps && a.cars == r.cars && a.tick_hz == r.tick_hz &&
+                  a.rolling_start == r.rolling_start && a.seed == r.seed && a.state_hash == r.state_hash,
+              "the re-encoded replay's header is the same");
+  fuzz::check(a.inputs.size() == r.inputs.size(), "the re-encoded replay has the same inputs");
+  for (std::size_t k = 0; k < r.inputs.size(); ++k) {
+    if (!sameInput(a.inputs[k], r.inputs[k])) fuzz::fail("inputs round-trip bit for bit", "input " + std::to_string(k));
+  }
+  fuzz::check(sameLapTimes(a, r), "lap times round-trip bit for bit");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes = fuzz::asText(data, size);
+  decodeAndCheck(bytes);
+  if (size >= 8) {
+    std::string fixed(bytes);
+    std::uint64_t sum = contentHash(std::string_view(fixed).substr(0, size - 8));
+    for (std::size_t i = 0; i < 8; ++i, sum >>= 8) fixed[size - 8 + i] = static_cast<char>(sum & 0xff);
+    decodeAndCheck(fixed);
+  }
+  return 0;
+}
