@@ -1,6 +1,6 @@
 // The main() that turns a libFuzzer harness into an ordinary test (docs/design.md, "Fuzzing"):
-// every file under the directories given (the seed corpus, the regressions) goes through
-// LLVMFuzzerTestOneInput once, in name order. A broken invariant aborts, and the test fails;
+// every file under the directories given (the seed corpus, the regressions), and every file
+// given, goes through LLVMFuzzerTestOneInput once, in name order. A broken invariant aborts, and the test fails;
 // so does finding no input at all, which would be a test that cannot fail.
 #include <algorithm>
 #include <cstddef>
@@ -18,14 +18,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 int main(int argc, char** argv) {
   std::vector<std::filesystem::path> files;
   for (int i = 1; i < argc; ++i) {
-    const std::filesystem::path dir = argv[i];
+    const std::filesystem::path arg = argv[i];
     std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-      // A target may have no regressions yet; its seed corpus is checked by the count below.
-      std::fprintf(stderr, "replay_corpus: %s: no such directory, skipped\n", dir.c_str());
+    if (std::filesystem::is_regular_file(arg, ec)) {
+      files.push_back(arg);  // One input, as a fuzzer's crash file is reproduced.
       continue;
     }
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!std::filesystem::is_directory(arg, ec)) {
+      // A target may have no regressions yet; its seed corpus is checked by the count below.
+      std::fprintf(stderr, "replay_corpus: %s: no such file or directory, skipped\n", arg.c_str());
+      continue;
+    }
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(arg)) {
       if (entry.is_regular_file() && entry.path().filename().string().front() != '.') files.push_back(entry.path());
     }
   }
