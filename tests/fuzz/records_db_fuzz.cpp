@@ -26,8 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     Result<LapStore> store = LapStore::open(file.path(), LapStore::Mode::ExistingOnly, "--db");
     if (!store) {
-      fuzz::checkOneLine(store.error());
+      // The promise about the player's file comes first: a message is only a message.
       fuzz::check(file.read() == bytes, "a refused database is left exactly as it was", store.error().message());
+      fuzz::checkOneLine(store.error());
     } else {
       checkRead(store.value().allLaps());
       checkRead(store.value().leaderboard({"Greeble City", false}));
