@@ -57,6 +57,10 @@ void decodeAndCheck(std::string_view bytes) {
                   a.model == r.model && a.laps == r.laps && a.cars == r.cars && a.tick_hz == r.tick_hz &&
                   a.rolling_start == r.rolling_start && a.seed == r.seed && a.state_hash == r.state_hash,
               "the re-encoded replay's header is the same");
+  // The writer writes the newest format, in which a version 1 file's unknown ending is a race run
+  // to its end (replay_file.cpp's encodeReplay).
+  const ReplayEnding ending = r.ending == ReplayEnding::Unknown ? ReplayEnding::RaceOver : r.ending;
+  fuzz::check(a.ending == ending, "the re-encoded replay ends the same way");
   fuzz::check(a.inputs.size() == r.inputs.size(), "the re-encoded replay has the same inputs");
   for (std::size_t k = 0; k < r.inputs.size(); ++k) {
     if (!sameInput(a.inputs[k], r.inputs[k])) fuzz::fail("inputs round-trip bit for bit", "input " + std::to_string(k));
