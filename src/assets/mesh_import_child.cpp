@@ -19,6 +19,17 @@
 #include <utility>
 #include <vector>
 
+// ASan reserves terabytes of shadow memory, so under it the child gets no address-space limit.
+// gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature (clang 14 defines no macro, and
+// an ASan child under RLIMIT_AS deadlocks reporting its first failed allocation).
+#if defined(__SANITIZE_ADDRESS__)
+#define REDLINE_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define REDLINE_UNDER_ASAN 1
+#endif
+#endif
+
 namespace redline {
 namespace {
 
@@ -143,7 +154,7 @@ void* readAndEncode(void* arg) {
   }
   const rlimit cpu{static_cast<rlim_t>(limits.cpu_s), static_cast<rlim_t>(limits.cpu_s)};
   setrlimit(RLIMIT_CPU, &cpu);
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(REDLINE_UNDER_ASAN)
   const rlimit as{static_cast<rlim_t>(limits.address_space_bytes), static_cast<rlim_t>(limits.address_space_bytes)};
   setrlimit(RLIMIT_AS, &as);
 #endif

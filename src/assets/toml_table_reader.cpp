@@ -7,7 +7,52 @@
 
 namespace redline {
 
+namespace {
+
+// The first line holding a byte above 0x7F outside a string or a comment, or 0 when there is none.
+// TOML 1.0 allows non-ASCII text only in strings and comments (bare keys are A-Z, a-z, 0-9, '-'
+// and '_'), and toml++ 3.3.0 reaches __builtin_unreachable on some such bytes elsewhere (`peak_μ =
+// 1.0`: its upstream issue 190), so they are refused before it parses.
+int lineOfNonAsciiOutsideStrings(std::string_view text) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.substr(i, 3) == std::string(3, c);
+      const std::string_view close = multi ? std::string_view(c == '"' ? "\"\"\"" : "\'\'\'") : text.substr(i, 1);
+      i += multi ? 3 : 1;
+      for (; i < text.size(); ++i) {
+        if (text[i] == '\n') {
+          if (!multi) {  // A one-line string left open: toml++ reports it; the newline is counted above.
+            --i;
+            break;
+          }
+          ++line;
+        } else if (c == '"' && text[i] == '\\') {
+          if (i + 1 < text.size() && text[i + 1] == '\n') ++line;
+          ++i;  // The escaped character, a quote included.
+        } else if (text.substr(i, close.size()) == close) {
+          i += close.size() - 1;
+          break;
+        }
+      }
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      return line;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::optional<Error> parseToml(std::string_view text, const std::string& path, toml::table& root) {
+  if (const int line = lineOfNonAsciiOutsideStrings(text); line > 0) {
+    return Error{path, line, "", "valid TOML (a character outside ASCII belongs in a quoted string or a comment)", ""};
+  }
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {

@@ -205,3 +205,20 @@ TEST(CarLoader, MissingTable) {
 }
 
 }  // namespace redline
+
+namespace redline {
+
+TEST(CarLoader, TextOutsideAsciiIsRefusedOutsideStringsAndCommentsOnly) {
+  // toml++ 3.3.0 reached __builtin_unreachable on `peak_μ = 1.0`; TOML 1.0's bare keys are ASCII.
+  const std::string car = mutated("mass_kg = 1564.89", "mass_kg = 1564.89\npeak_\xCE\xBC = 1.0");
+  const Error e = errorOf(car);
+  EXPECT_EQ(e.line, lineOf(car, "peak_\xCE\xBC"));
+  EXPECT_NE(e.expected.find("outside ASCII"), std::string::npos) << e.message();
+  // In a string (the car's name), a comment or a multi-line string it is fine.
+  EXPECT_TRUE(parseCarToml(mutated("mass_kg = 1564.89", "mass_kg = 1564.89 # Zo\xC3\xAB's"), "ok.toml").ok());
+  const std::string named = mutated("name = \"Audi R8 4.2 FSI quattro (2008)\"", "name = \"Audi R8 \\\"Zo\xC3\xAB\\\" '\"");
+  const Result<CarSettings> r = parseCarToml(named, "ok.toml");
+  EXPECT_TRUE(r.ok()) << r.error().message();
+}
+
+}  // namespace redline
