@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "sim/world/bvh_leaves.h"
 #include "sim/world/heightfield.h"
 #include "sim/world/region_cached_mesh_shape.h"
 #include "sim/world/triangle_mesh.h"
@@ -22,17 +23,7 @@ namespace {
 // noise of each other (BM_WheelRaysNearby); 1.5 m keeps both the refreshes and the lists short.
 constexpr btScalar kNearbyMarginM = 1.5;
 
-bool inBox(const btVector3& low, const btVector3& high, const btVector3& p) {
-  return p.x() >= low.x() && p.y() >= low.y() && p.z() >= low.z() && p.x() <= high.x() &&
-         p.y() <= high.y() && p.z() <= high.z();
-}
 
-// The BVH's leaves overlapping a box, in the order its walks visit them.
-struct CollectTriangles final : btNodeOverlapCallback {
-  explicit CollectTriangles(std::vector<int>& out) : out_(out) {}
-  void processNode(int /*part*/, int triangle) override { out_.push_back(triangle); }
-  std::vector<int>& out_;
-};
 
 // Hands a triangle's hit to the ray's result as btCollisionWorld::rayTestSingleInternal's own
 // BridgeTriangleRaycastCallback does for a btBvhTriangleMeshShape, so the result is the same.
@@ -170,7 +161,7 @@ void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, con
   near.rays_high = high;
   near.others_clear = !anotherBodyNear(low, high, ignore);
   const bool covered = near.valid && near.triangles.size() == ray_meshes_.size() &&
-                       inBox(near.low, near.high, low) && inBox(near.low, near.high, high);
+                       insideBox(near.low, near.high, low) && insideBox(near.low, near.high, high);
   if (covered) return;
   const btVector3 margin(kNearbyMarginM, kNearbyMarginM, kNearbyMarginM);
   near.low = low - margin;
@@ -184,7 +175,7 @@ void PhysicsWorld::gatherNearby(const btVector3& low, const btVector3& high, con
     btVector3 local_low, local_high;
     btTransformAabb(near.low, near.high, 0, mesh.body->getWorldTransform().inverse(), local_low, local_high);
     near.triangles[m].clear();
-    CollectTriangles collect(near.triangles[m]);
+    CollectBvhTriangles collect(near.triangles[m]);
     mesh.shape->getOptimizedBvh()->reportAabbOverlappingNodex(&collect, local_low, local_high);
   }
 }
@@ -234,7 +225,7 @@ RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const b
   // The broadphase hands the ray test only the bodies whose volume in its tree the ray meets:
   // where none comes near the ray's box, it would hand over none, and its walk is skipped.
   // gatherNearby asked once for the car's four rays; a ray inside their box needs no more.
-  const bool inside_rays_box = inBox(near.rays_low, near.rays_high, from) && inBox(near.rays_low, near.rays_high, to);
+  const bool inside_rays_box = insideBox(near.rays_low, near.rays_high, from) && insideBox(near.rays_low, near.rays_high, to);
   btVector3 ray_box_low = from, ray_box_high = from;
   ray_box_low.setMin(to);
   ray_box_high.setMax(to);

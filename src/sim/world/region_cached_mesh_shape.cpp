@@ -8,6 +8,8 @@
 
 #include <algorithm>
 
+#include "sim/world/bvh_leaves.h"
+
 namespace redline {
 namespace {
 
@@ -15,16 +17,7 @@ namespace {
 // tick, so its region lasts about four ticks.
 constexpr btScalar kRegionMarginM = 1.5;
 
-bool inBox(const btVector3& low, const btVector3& high, const btVector3& p) {
-  return p.x() >= low.x() && p.y() >= low.y() && p.z() >= low.z() && p.x() <= high.x() &&
-         p.y() <= high.y() && p.z() <= high.z();
-}
 
-struct CollectTriangles final : btNodeOverlapCallback {
-  explicit CollectTriangles(std::vector<int>& out) : out_(out) {}
-  void processNode(int /*part*/, int triangle) override { out_.push_back(triangle); }
-  std::vector<int>& out_;
-};
 
 }  // namespace
 
@@ -52,7 +45,7 @@ void RegionCachedMeshShape::processAllTriangles(btTriangleCallback* callback, co
                                                 const btVector3& aabbMax) const {
   Region* region = nullptr;
   for (Region& r : regions_) {
-    if (r.valid && inBox(r.low, r.high, aabbMin) && inBox(r.low, r.high, aabbMax)) {
+    if (r.valid && insideBox(r.low, r.high, aabbMin) && insideBox(r.low, r.high, aabbMax)) {
       region = &r;
       break;
     }
@@ -66,7 +59,7 @@ void RegionCachedMeshShape::processAllTriangles(btTriangleCallback* callback, co
     region->high = aabbMax + margin;
     region->valid = true;
     region->triangles.clear();
-    CollectTriangles collect(region->triangles);
+    CollectBvhTriangles collect(region->triangles);
     bvh_->reportAabbOverlappingNodex(&collect, region->low, region->high);
   }
   region->last_used = ++uses_;
