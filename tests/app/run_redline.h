@@ -34,8 +34,10 @@ inline std::filesystem::path scratch(const std::string& suite) { return scratchD
 
 /// `redline ARGS` with stdin closed and $XDG_DATA_HOME in `dir`; `env` ("NAME=value ...") is
 /// set for the command too.
-inline CommandRun runRedline(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " XDG_DATA_HOME=" + (dir / "xdg").string() + " " + REDLINE_BINARY + " " + args +
+/// `binary` is the redline executable to run (a copy, for a test that runs it as another user).
+inline CommandRun runRedline(const std::filesystem::path& dir, const std::string& args, const std::string& env = "",
+                             const std::string& binary = REDLINE_BINARY) {
+  const std::string cmd = env + " XDG_DATA_HOME=" + (dir / "xdg").string() + " " + binary + " " + args +
                           " >" + (dir / "out").string() + " 2>" + (dir / "err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};

@@ -151,10 +151,20 @@ TEST(HostileInput, AHeightmapThisUserCannotReadIsAnErrorNotACrash) {
   fs::copy_file(raw, dir() / "hills.raw", fs::copy_options::overwrite_existing);
   fs::permissions(dir() / "hills.raw", fs::perms::owner_write);  // No one may read it.
   const fs::path path = write("hill.toml", spec);
-  // Root reads any file, so as root the command runs as nobody, who can reach the scratch files.
+  // Root reads any file, so as root the command runs as nobody: a copy of the binary in the
+  // scratch folder, which nobody can reach wherever the checkout is (CI's may be under /root).
   const bool root = ::geteuid() == 0;
-  if (root) fs::permissions(dir(), fs::perms::all);
-  const CommandRun r = redline("track info " + path.string(), root ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "");
+  std::string binary = REDLINE_BINARY;
+  if (root) {
+    fs::permissions(dir(), fs::perms::all);
+    binary = (dir() / "redline_as_nobody").string();
+    fs::copy_file(REDLINE_BINARY, binary, fs::copy_options::overwrite_existing);
+    fs::permissions(binary, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                fs::perms::others_read | fs::perms::others_exec);
+  }
+  const CommandRun r = test::runRedline(dir(), "track info " + path.string(),
+                                        root ? "timeout 60 setpriv --reuid=65534 --regid=65534 --clear-groups env" : "timeout 60 env",
+                                        binary);
   expectRefused(r, "hills.raw");
   EXPECT_NE(r.err.find("no permission"), std::string::npos) << r.err;
 }
