@@ -136,9 +136,11 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
   if (rd.ok() && rolling > 1) rd.fail("rolling_start", "0 or 1", std::to_string(rolling));
   r.rolling_start = rolling == 1;
   // Version 1 ended its header here; version 2 says how the run ended.
-  // (Its little-endian format version, which openFile has checked is there.)
+  // Its little-endian format version, when the file is long enough to hold one; a shorter file has
+  // already failed openFile's read of it, and `rd` reports that.
   const auto byte = [&](std::size_t i) { return std::uint32_t{static_cast<unsigned char>(bytes[sizeof kReplayMagic + i])}; };
-  const std::uint32_t version = byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24;
+  const bool has_version = bytes.size() >= sizeof kReplayMagic + 4;
+  const std::uint32_t version = has_version ? byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24 : 0;
   r.ending = ReplayEnding::Unknown;
   if (version >= 2) {
     const std::uint8_t ending = rd.u8("ending");

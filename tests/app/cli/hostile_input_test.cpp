@@ -15,6 +15,8 @@
 #include <string>
 
 #include "app/run_redline.h"
+#include "app/settings/settings_file.h"
+#include "assets/records/ghost_file.h"
 #include "assets/records/replay_file.h"
 
 namespace redline {
@@ -75,6 +77,17 @@ TEST(HostileInput, ANamedPipeIsRefusedNotWaitedOn) {
                               "collision_mesh = \"collision.obj\"\ncenterline = \"centerline.csv\"\n");
   expectRefused(redline("track info " + spec.string()), "named pipe");
   (void)csv;
+}
+
+TEST(HostileInput, ANamedPipeAsSettingsOrGhostIsRefusedNotWaitedOn) {
+  // The game reads both at start; a FIFO in their place blocked it for ever.
+  const LoadedSettings settings = loadSettings(fifo("settings.toml"));
+  ASSERT_EQ(settings.warnings.size(), 1u);
+  EXPECT_NE(settings.warnings[0].find("named pipe"), std::string::npos) << settings.warnings[0];
+  EXPECT_EQ(settings.warnings[0].find('\n'), std::string::npos);
+  const Result<Ghost> ghost = readGhostFile(fifo("lap.rlg"));
+  ASSERT_FALSE(ghost);
+  EXPECT_EQ(ghost.error().got, "a named pipe (FIFO)");
 }
 
 TEST(HostileInput, HugeTrackCoordinatesAreRefusedQuickly) {

@@ -173,3 +173,16 @@ TEST(ReplayFile, WritesAtomicallyAndReadsBack) {
 }
 
 }  // namespace redline
+
+namespace redline {
+
+TEST(ReplayFile, AFileEndingInsideItsFormatVersionIsRefusedWithoutReadingPastIt) {
+  // "RLREPLAY" and three bytes: the reader looked for format 2's ending byte by the version it
+  // read from past the end of the bytes (the replay fuzzer's heap-buffer-overflow).
+  const std::string bytes = std::string(kReplayMagic, sizeof kReplayMagic) + "tes";
+  const Result<Replay> r = decodeReplay(bytes, "short.rlr");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().key, "format_version");
+}
+
+}  // namespace redline
