@@ -215,6 +215,17 @@ Result<LapStore> LapStore::open(const std::filesystem::path& path, Mode mode, co
     return Error{path.string(), 0, key, kExpectedDatabase,
                  "a database whose tables are not Redline's (user_version 1 without its laps and sectors columns)"};
   }
+  // Damage SQLite only finds when it writes (a page that does not parse) must be found by reading,
+  // before the journal mode below rewrites the header: quick_check reads every page and writes
+  // nothing (the records fuzzer's database with a broken first page was changed, then refused).
+  {
+    Statement check(raw, "PRAGMA quick_check(1)");
+    const bool ran = check.prepared() && check.step() == SQLITE_ROW;
+    if (!ran || check.text(0) != "ok") {
+      return Error{path.string(), 0, key, kExpectedDatabase,
+                   "a damaged SQLite database (" + (ran ? check.text(0) : std::string(sqlite3_errmsg(raw))) + ")"};
+    }
+  }
   // WAL: a writer appends to the log and readers keep reading, so `redline leaderboard` never
   // blocks a race that is storing a lap; and a commit is one append, so a crash mid-commit leaves
   // the last whole transaction. FULL sync makes "committed" mean on disk, power cut included;
