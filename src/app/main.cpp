@@ -7,7 +7,6 @@
 #include "app/cli/bench_command.h"
 #include "app/cli/common_options.h"
 #include "app/cli/drive_command.h"
-#include "app/game/huge_pages.h"
 #include "app/cli/leaderboard_command.h"
 #include "app/cli/play_command.h"
 #include "app/game/process_clock.h"
@@ -105,9 +104,6 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
   render_cmd->add_option("--submit-parts", render.submit_parts, "Runs the scene is flushed to the rasteriser in (default 8)")
       ->check(CLI::Range(1, 64));
-  bool no_thread_placement = false;
-  render_cmd->add_flag("--no-thread-placement", no_thread_placement,
-                       "Leave llvmpipe's threads where the scheduler puts them");
   render_cmd->add_flag("--shader-smoothing", render.shader_smoothing,
                        "Run the smoothing pass as a shader on a software rasteriser too");
 
@@ -183,8 +179,6 @@ int main(int argc, char** argv) {
       render.shadows = !no_shadows;
       render.antialias = !no_aa;
       render.occlusion = !no_occlusion;
-      render.place_threads = !no_thread_placement;
-      reexecWithHugePages(argv);  // The scene's meshes: see huge_pages.h.
       return runRenderCommand(render, common);
     }
     if (replay_cmd->parsed()) {
@@ -220,7 +214,6 @@ int main(int argc, char** argv) {
         }
       }
     }
-    reexecWithHugePages(argv);
     return runPlayCommand(play, common);
   } catch (const std::exception& e) {
     // Our bug, not the user's: say so plainly rather than crash.

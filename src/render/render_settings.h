@@ -34,9 +34,6 @@ struct RenderSettings {
   /// llvmpipe at 1280×720 on two cores, 8 runs against 1 took the slow frames' time (p95) from
   /// 23.5 to 21.4 ms and the median from 18.1 to 17.7 (medians of five alternating runs).
   int submit_parts = 8;
-  /// Hold llvmpipe's threads and this one to CPUs so that they do not queue behind each other
-  /// (raster_placement.h; `redline render --no-thread-placement` to compare). It changes no pixel.
-  bool place_threads = true;
   int shadow_map_px = 1024;     ///< Shadow map side (texels).
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
 };

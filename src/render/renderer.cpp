@@ -219,8 +219,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
 
   const char* gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   if (gl_renderer != nullptr && softwareRasteriser(gl_renderer)) {
-    // One thread for each CPU this process may use, made before the placement below holds this
-    // thread to one of them: the filter's threads inherit the CPUs of the thread that makes them.
+    // One thread for each CPU this process may use.
     const std::size_t allowed = allowedCpus().size();
     const std::size_t cpus = allowed > 0 ? allowed : std::thread::hardware_concurrency();
     cpu_smoothing_ = std::make_unique<SmoothingFilter>(static_cast<int>(std::clamp<std::size_t>(cpus, 1, 8)));
@@ -233,7 +232,6 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
   }
-  placement_ = RasterPlacement::forThisProcess(gl_renderer != nullptr ? gl_renderer : "");
   program_ = linkProgram(kVertex, kFragment);
   unshadowed_program_ = linkProgram(kVertex, kUnshadowedFragment);
   shadow_program_ = linkProgram(kShadowVertex, kShadowFragment);
@@ -618,8 +616,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   const Mat4 view_projection = cam.projection * cam.view;
   const Frustum frustum(view_projection);
   FrameStats stats;
-  RasterPlacement* const place = s.place_threads ? placement_.get() : nullptr;
-  if (!s.place_threads && placement_) placement_->release();
 
   // Shadow map: a square of the ground ahead of the car seen from the sun. The centre is snapped
   // to whole texels in the sun's view so that the shadows' edges do not crawl as the car moves.
@@ -694,7 +690,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   drawCar(car, mode, model, stats);
   // From here to the smoothing pass this thread sets up the scene while the rasteriser shades
   // what it has been handed (the car's draw above waited for the shadow map).
-  if (place != nullptr) place->issuing();
   // Not for --naive: with its 1.6 million triangles this thread's setup is the bottleneck, and
   // the rasteriser's threads working beside it only take its cores (10.9 fps in one run, 8.3
   // in eight).
@@ -738,20 +733,19 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(empty_vao_);
     if (cpu_smooth) {
-      smoothOnCpu(width, height, place, stats);
+      smoothOnCpu(width, height, stats);
     } else {
-      smoothByShader(width, height, sky_clear, place, stats);
+      smoothByShader(width, height, sky_clear, stats);
     }
     glEnable(GL_DEPTH_TEST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);
-  if (place != nullptr) place->waiting();  // What follows (the HUD, the swap) ends in a wait.
   return stats;
 }
 
-void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats) {
+void Renderer::smoothByShader(int width, int height, bool sky_clear, FrameStats& stats) {
   glBindTexture(GL_TEXTURE_2D, scene_colour_);
   if (sky_clear) {
     // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
@@ -767,7 +761,6 @@ void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlace
     bands[static_cast<std::size_t>(3 * b + 1)] = 2.0f * static_cast<float>(skyline_.bandX1(b)) / static_cast<float>(width) - 1.0f;
     bands[static_cast<std::size_t>(3 * b + 2)] = 2.0f * static_cast<float>(skyline_.top(b)) / static_cast<float>(height) - 1.0f;
   }
-  if (place != nullptr) place->waiting();  // The pass's draw waits for the scene.
   glUseProgram(fxaa_bands_program_);
   glUniform1i(glGetUniformLocation(fxaa_bands_program_, "u_colour"), 0);
   glUniform3fv(glGetUniformLocation(fxaa_bands_program_, "u_bands"), n, bands.data());
@@ -775,7 +768,7 @@ void Renderer::smoothByShader(int width, int height, bool sky_clear, RasterPlace
   ++stats.draw_calls;
 }
 
-void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameStats& stats) {
+void Renderer::smoothOnCpu(int width, int height, FrameStats& stats) {
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const int spans = SmoothingFilter::changedSpans(width);
   read_back_.resize(pixels);
@@ -786,7 +779,6 @@ void Renderer::smoothOnCpu(int width, int height, RasterPlacement* place, FrameS
   const int top = SmoothingFilter::rowsWritten(bands_, width, height);
   stats.smoothed_on_cpu = true;
   if (top == 0) return;
-  if (place != nullptr) place->waiting();  // Reading the scene back waits for it.
   // The rows the filter reads (those below the highest skyline, and one more for its taps), read
   // back in pieces while the filter's other threads smooth those already in: the read-back
   // converts the window's BGRX to RGBA pixel by pixel, on this thread alone (0.95 ms a frame at

@@ -26,7 +26,7 @@
 #include "render/chunked_mesh.h"
 #include "render/ghost_car.h"
 #include "render/occlusion_culler.h"
-#include "render/raster_placement.h"
+#include "render/allowed_cpus.h"
 #include "render/skyline.h"
 #include "render/smoothing_filter.h"
 #include "render/render_settings.h"
@@ -53,8 +53,6 @@ class Renderer {
   /// Triangles in the whole scene at full detail: static geometry plus one car.
   [[nodiscard]] std::size_t sceneTriangles() const;
 
-  /// Whether the last frame held llvmpipe's threads to CPUs (raster_placement.h).
-  [[nodiscard]] bool threadsPlaced() const { return placement_ != nullptr && placement_->placed(); }
 
   /// Whether the smoothing pass runs on the CPU where RenderSettings::cpu_smoothing asks for it:
   /// GL_RENDERER names a software rasteriser.
@@ -89,15 +87,14 @@ class Renderer {
   void drawMirror(const VehicleState& car, int width, int height, bool occlusion, FrameStats& stats);
   /// The smoothing pass from scene_colour_ into the bound framebuffer, below the skyline: by the
   /// shader, or on the CPU (cpu_smoothing_) and then copied.
-  void smoothByShader(int width, int height, bool sky_clear, RasterPlacement* place, FrameStats& stats);
-  void smoothOnCpu(int width, int height, RasterPlacement* place, FrameStats& stats);
+  void smoothByShader(int width, int height, bool sky_clear, FrameStats& stats);
+  void smoothOnCpu(int width, int height, FrameStats& stats);
   // In ghost_car.cpp.
   void drawGhosts(std::span<const GhostPose> ghosts, const VehicleState& player, GLint model_location,
                   FrameStats& stats);
 
   CarSettings car_;
   /// Null where the rasteriser is not llvmpipe or the plan does not apply.
-  std::unique_ptr<RasterPlacement> placement_;
   CarMeshes car_meshes_;
   ChunkedMesh scene_;
   GLuint scene_vao_ = 0, scene_vbo_ = 0;

@@ -9,7 +9,6 @@
 #include "app/cli/car_selection.h"
 #include "app/game/game_session.h"
 #include "app/game/gl_window.h"
-#include "app/game/huge_pages.h"
 #include "app/cli/result_json.h"
 #include "app/game/screenshot.h"
 #include "render/interpolate.h"
@@ -75,7 +74,6 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.mirror = r.mirror;
   settings.occlusion = r.occlusion;
   settings.submit_parts = r.submit_parts;
-  settings.place_threads = r.place_threads;
   settings.sky_clear = !r.smooth_sky;
   settings.cpu_smoothing = !r.shader_smoothing;
   bool smoothed_on_cpu = false;
@@ -126,8 +124,6 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   j["camera"] = cameraModeName(*camera);
   j["naive"] = r.naive;
-  j["threads_placed"] = renderer.threadsPlaced();
-  j["malloc_huge_pages"] = mallocHugePages();
   j["smoothing_on_cpu"] = smoothed_on_cpu;
   if (options.json) {
     std::cout << jsonLine(j) << '\n';

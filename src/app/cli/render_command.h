@@ -23,7 +23,6 @@ struct RenderOptions {
   bool smooth_sky = false;    ///< --smooth-sky: the smoothing pass over the whole screen.
   double warmup_s = 3.0;      ///< --warmup-s: the AI's lap driven (s) before the first frame.
   int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
-  bool place_threads = true;  ///< --no-thread-placement: RenderSettings::place_threads off.
   bool shader_smoothing = false;  ///< --shader-smoothing: RenderSettings::cpu_smoothing off.
 };
 

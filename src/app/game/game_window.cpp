@@ -109,7 +109,7 @@ SessionChoice choiceFor(const CommonOptions& options) {
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
                                  std::string& why_no_window) {
-  // From the first line of main(), both processes where it ran itself again (huge_pages.h).
+  // From the first line of main().
   const auto started = processStart();
   Result<std::unique_ptr<Stage>> loaded = loadStage(options, game.competition);
   if (!loaded) {

@@ -22,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "app/game/huge_pages.h"
 #include "scratch_dir.h"
 
 namespace redline {
@@ -216,48 +215,6 @@ TEST(RenderOffscreen, HandingTheSceneOverInRunsDrawsEveryChunkAndChangesNoPixel)
 
 bool hasKey(const std::string& json, const std::string& key, bool value) {
   return json.find("\"" + key + "\":" + (value ? "true" : "false")) != std::string::npos;
-}
-
-TEST(RenderOffscreen, HoldingTheRasterisersThreadsToCpusChangesNoPixel) {
-  // raster_placement.h: the threads move between CPUs during the frame; what they draw may not.
-  const RenderedPair r = renderWithAndWithout("placed", "--no-hud --warmup-s 80", "--no-hud --warmup-s 80 --no-thread-placement");
-  if (r.skipped) GTEST_SKIP() << r.why;
-  EXPECT_TRUE(hasKey(r.json_b, "threads_placed", false)) << r.json_b;
-  // Held wherever the plan surely applies: llvmpipe with its default one thread per CPU, the CPUs
-  // online all this process may use (so Mesa's count and the plan's agree), and at least two.
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  const bool affinity = sched_getaffinity(0, sizeof set, &set) == 0;
-  const long online = sysconf(_SC_NPROCESSORS_ONLN);
-  const bool applies = r.json.find("llvmpipe") != std::string::npos && std::getenv("LP_NUM_THREADS") == nullptr &&
-                       affinity && CPU_COUNT(&set) == online && online >= 2;
-  if (applies) {
-    EXPECT_TRUE(hasKey(r.json, "threads_placed", true)) << r.json;
-  }
-}
-
-TEST(RenderOffscreen, RunningItselfAgainForHugePagesChangesNoPixel) {
-  // huge_pages.h: `render` runs itself again with malloc's huge pages asked for; a GLIBC_TUNABLES
-  // that names the tunable already is left alone. The frame is the same either way.
-  const RenderedPair r = renderWithAndWithout("huge", "--no-hud", "--no-hud", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0");
-  if (r.skipped) GTEST_SKIP() << r.why;
-  EXPECT_TRUE(hasKey(r.json_b, "malloc_huge_pages", false)) << r.json_b;
-  // Asked for wherever it applies: this test is built as the program is (sanitizers and all).
-  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
-  const std::string enabled((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  const char* preload = std::getenv("LD_PRELOAD");
-#if defined(__SANITIZE_ADDRESS__)
-  const bool sanitized = true;
-#else
-  const bool sanitized = false;
-#endif
-  // A tunable set here already is inherited as it is; otherwise the program asks where it may.
-  const bool expected = tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr
-                            ? mallocHugePages()
-                            : !sanitized && transparentHugePagesOffered(enabled) &&
-                                  (preload == nullptr || std::strstr(preload, "vgpreload") == nullptr);
-  EXPECT_TRUE(hasKey(r.json, "malloc_huge_pages", expected)) << r.json;
 }
 
 TEST(RenderOffscreen, TheSmoothingPassOnTheCpuGivesTheShadersFrame) {
