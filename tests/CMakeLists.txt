@@ -50,7 +50,7 @@ redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/vehicle/sim_vehicle_test.cpp
   sim/simulation_test.cpp)
 redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp
-  sim/scenarios/rollover_scenarios_test.cpp)
+  sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)
 redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp
   sim/ai/speed_profile_test.cpp sim/ai/difficulty_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)

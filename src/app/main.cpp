@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");
-  test_cmd->add_option("scenario", test_name, "accel|brake|skidpad|topspeed|drift|fishhook|lanechange|stepsteer|soak-rollover|all")
+  test_cmd->add_option("scenario", test_name, "accel|brake|skidpad|topspeed|drift|fishhook|lanechange|stepsteer|ingear|soak-rollover|all")
       ->required()
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(kTestNames), std::end(kTestNames))));
   int soak_sequences = 1000;

@@ -52,6 +52,7 @@ add_library(redline_sim STATIC
   scenarios/proving_ground_rig.cpp
   scenarios/accel.cpp
   scenarios/topspeed.cpp
+  scenarios/in_gear.cpp
   scenarios/brake.cpp
   scenarios/skidpad.cpp
   scenarios/drift.cpp

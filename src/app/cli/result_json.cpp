@@ -76,6 +76,19 @@ Json toJson(const TopSpeedResult& r, const std::string& car, const std::string& 
   return j;
 }
 
+Json toJson(const InGearResult& r, const std::string& car, const std::string& model) {
+  Json j = header("ingear", car, model);
+  j["t_50_70_mph_4th_s"] = rounded(r.fourth_50_70_mph.time_s, 2);
+  j["t_110_130_mph_6th_s"] = rounded(r.sixth_110_130_mph.time_s, 2);
+  // The engine speeds at the marks: where on the torque curve each figure was measured.
+  j["rpm_50_mph_4th"] = rounded(r.fourth_50_70_mph.rpm_from, 0);
+  j["rpm_70_mph_4th"] = rounded(r.fourth_50_70_mph.rpm_to, 0);
+  j["rpm_110_mph_6th"] = rounded(r.sixth_110_130_mph.rpm_from, 0);
+  j["rpm_130_mph_6th"] = rounded(r.sixth_110_130_mph.rpm_to, 0);
+  j["state_hash"] = toHex64(r.state_hash);
+  return j;
+}
+
 Json toJson(const DriftResult& r, const std::string& car, const std::string& model) {
   Json j = header("drift", car, model);
   j["max_body_slip_deg"] = rounded(r.max_body_slip_deg, 2);

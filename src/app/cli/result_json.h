@@ -10,6 +10,7 @@
 #include "sim/scenarios/brake.h"
 #include "sim/scenarios/drift.h"
 #include "sim/scenarios/fishhook.h"
+#include "sim/scenarios/in_gear.h"
 #include "sim/scenarios/lane_change.h"
 #include "sim/scenarios/skidpad.h"
 #include "sim/scenarios/step_steer.h"
@@ -27,6 +28,7 @@ Json toJson(const DriftResult& r, const std::string& car, const std::string& mod
 Json toJson(const FishhookResult& r, const std::string& car, const std::string& model);
 Json toJson(const LaneChangeResult& r, const std::string& car, const std::string& model);
 Json toJson(const StepSteerResult& r, const std::string& car, const std::string& model);
+Json toJson(const InGearResult& r, const std::string& car, const std::string& model);
 
 /// `v` rounded to `digits` decimals, for reading (the state_hash carries the exact state);
 /// none: null.

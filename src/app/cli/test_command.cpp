@@ -19,8 +19,9 @@ Json runTestScenario(const std::string& name, const CarSettings& car, VehicleMod
   if (name == "fishhook") return toJson(runFishhook(car, options), car.id, m);
   if (name == "lanechange") return toJson(runLaneChange(car, options), car.id, m);
   if (name == "stepsteer") return toJson(runStepSteer(car, options), car.id, m);
+  if (name == "ingear") return toJson(runInGearTests(car, options), car.id, m);
   Json all;
-  for (const char* each : {"accel", "brake", "skidpad", "topspeed", "drift"}) {
+  for (const char* each : {"accel", "brake", "skidpad", "topspeed", "drift", "ingear"}) {
     all[each] = runTestScenario(each, car, model);
   }
   return all;

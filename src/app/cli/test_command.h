@@ -1,5 +1,5 @@
 #pragma once
-// `redline test accel|brake|skidpad|topspeed|drift|fishhook|lanechange|stepsteer|all`: the proving-ground scenarios.
+// `redline test accel|brake|skidpad|topspeed|drift|fishhook|lanechange|stepsteer|ingear|all`: the proving-ground scenarios.
 
 #include <string>
 
@@ -10,10 +10,10 @@
 
 namespace redline {
 
-inline const char* const kTestNames[] = {"accel", "brake", "skidpad", "topspeed", "drift", "fishhook", "lanechange", "stepsteer", "soak-rollover", "all"};
+inline const char* const kTestNames[] = {"accel", "brake", "skidpad", "topspeed", "drift", "fishhook", "lanechange", "stepsteer", "ingear", "soak-rollover", "all"};
 
-/// Runs scenario `name` and returns its JSON object. "all" runs accel, brake, skidpad, topspeed
-/// and drift, keyed by name (not fishhook, lanechange and stepsteer; soak-rollover is its own
+/// Runs scenario `name` and returns its JSON object. "all" runs accel, brake, skidpad, topspeed,
+/// drift and ingear, keyed by name (not fishhook, lanechange and stepsteer; soak-rollover is its own
 /// command, runSoakRolloverCommand).
 Json runTestScenario(const std::string& name, const CarSettings& car, VehicleModel model);
 
