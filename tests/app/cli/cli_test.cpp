@@ -173,6 +173,21 @@ TEST(Cli, TestAllHasEveryScenario) {
   EXPECT_TRUE(j["drift"].contains("max_body_slip_deg"));
   EXPECT_TRUE(j["drift"]["recovered"].is_boolean());
   EXPECT_EQ(j["accel"]["test"], "accel");
+  EXPECT_TRUE(j["ingear"].contains("t_110_130_mph_6th_s"));
+}
+
+TEST(Cli, TestIngearPrintsBothInGearTimes) {
+  // shared/CLI.md: {"t_50_70_mph_4th_s":..,"t_110_130_mph_6th_s":..}, on either model.
+  for (const char* model : {"sim", "classic"}) {
+    const CommandRun r = redline(std::string("test ingear --model ") + model + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["test"], "ingear");
+    EXPECT_EQ(j["model"], model);
+    ASSERT_TRUE(j["t_50_70_mph_4th_s"].is_number()) << model;
+    ASSERT_TRUE(j["t_110_130_mph_6th_s"].is_number()) << model;
+    EXPECT_GT(j["t_110_130_mph_6th_s"].get<double>(), j["t_50_70_mph_4th_s"].get<double>());
+  }
 }
 
 TEST(Cli, BenchReportsStepsPerSecondAndTheBaselineRatio) {
