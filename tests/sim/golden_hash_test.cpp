@@ -34,6 +34,7 @@
 #include "sim/race/race.h"
 #include "sim/scenarios/accel.h"
 #include "sim/scenarios/brake.h"
+#include "sim/scenarios/in_gear.h"
 #include "sim/scenarios/skidpad.h"
 #include "test_car.h"
 
@@ -80,6 +81,13 @@ TEST(GoldenHash, SkidpadSim) {
 }
 TEST(GoldenHash, SkidpadClassic) {
   EXPECT_EQ(hex(runSkidpad(test::shippedR8(), kClassic).state_hash), "0x16661bd7a1b6e130");
+}
+// `redline test ingear [--model classic] --json`'s state_hash: both in-gear runs.
+TEST(GoldenHash, InGearSim) {
+  EXPECT_EQ(hex(runInGearTests(test::shippedR8(), kSim).state_hash), "0xe0861708d82c98f4");
+}
+TEST(GoldenHash, InGearClassic) {
+  EXPECT_EQ(hex(runInGearTests(test::shippedR8(), kClassic).state_hash), "0x8740e9c5b44fea0a");
 }
 
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
