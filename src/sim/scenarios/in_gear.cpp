@@ -48,12 +48,18 @@ InGearRun runInGear(const CarSettings& car, const ScenarioOptions& options, int 
   ProvingGroundRig rig(held, options);
   rig.settle();
   selectGear(rig, gear);
-  runUpStraight(rig, from_mps - kRunUpBelowMps, kRunUpHoldS);
 
   InGearRun run;
   run.gear = gear;
   run.from_mps = from_mps;
   run.to_mps = to_mps;
+  if (rig.state().gear != gear) {
+    // A car without this gear (a five-speed asked for 6th) has no such figure.
+    run.min_gear = run.max_gear = rig.state().gear;
+    run.state_hash = rig.stateHash();
+    return run;
+  }
+  runUpStraight(rig, from_mps - kRunUpBelowMps, kRunUpHoldS);
   run.min_gear = run.max_gear = rig.state().gear;
   std::optional<double> started_s;
   double last_t = rig.time(), last_v = rig.state().forward_speed_mps;

@@ -60,6 +60,15 @@ TEST(InGearScenario, AnEngineTooWeakForTheGearNeverStopsTheClock) {
   EXPECT_FALSE(run.time_s.has_value());
 }
 
+TEST(InGearScenario, ACarWithoutTheGearHasNoFigureForIt) {
+  CarSettings car = test::shippedR8();
+  car.gearbox.forward_ratios.pop_back();  // A five-speed.
+  const InGearResult r = runInGearTests(car, kSim);
+  EXPECT_TRUE(r.fourth_50_70_mph.time_s.has_value());
+  EXPECT_FALSE(r.sixth_110_130_mph.time_s.has_value());
+  EXPECT_EQ(r.sixth_110_130_mph.max_gear, 5);
+}
+
 TEST(InGearScenario, TheSameRunHashesTheSame) {
   EXPECT_EQ(runInGearTests(test::shippedR8(), kSim).state_hash,
             runInGearTests(test::shippedR8(), kSim).state_hash);
