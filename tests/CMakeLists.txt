@@ -53,6 +53,11 @@ redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES 
   sim/scenarios/rollover_scenarios_test.cpp)
 redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp
   sim/ai/speed_profile_test.cpp sim/ai/difficulty_test.cpp)
+# The quasi-steady-state lap-time simulation: hand-made cars and paths with closed-form answers,
+# and the shipped R8's values read from its file.
+redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
+  sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
+  sim/laptime/laptime_car_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.

@@ -42,6 +42,11 @@ add_library(redline_sim STATIC
   ai/speed_profile.cpp
   ai/ai_driver.cpp
   ai/difficulty.cpp
+  laptime/lap_path.cpp
+  laptime/laptime_car.cpp
+  laptime/wheel_drive.cpp
+  laptime/grip_limits.cpp
+  laptime/laptime_solver.cpp
   race/race.cpp
   race/race_field.cpp
   race/race_control.cpp

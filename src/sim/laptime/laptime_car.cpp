@@ -1,0 +1,132 @@
+#include "sim/laptime/laptime_car.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/units.h"
+#include "sim/engine/torque_curve.h"
+#include "sim/tire/brush_tire.h"
+
+namespace redline {
+namespace {
+
+// Equation 1 sampled this finely is within 0.1 N·m of the parabola between samples.
+constexpr double kPolynomialSampleRpm = 250;
+
+std::vector<TorquePoint> fullLoadCurve(const EngineSettings& engine, VehicleModel model) {
+  if (model == VehicleModel::Sim || engine.torque_source == TorqueSource::Table) return engine.torque_curve;
+  std::vector<TorquePoint> curve;
+  for (double rpm = engine.idle_rpm; rpm < engine.limiter_rpm; rpm += kPolynomialSampleRpm) {
+    curve.push_back({rpm, polynomialTorqueNm(engine.polynomial, rpm)});
+  }
+  curve.push_back({engine.limiter_rpm, polynomialTorqueNm(engine.polynomial, engine.limiter_rpm)});
+  return curve;
+}
+
+Error carError(const std::string& key, const std::string& expected, double got) {
+  Error e;
+  e.key = key;
+  e.expected = expected;
+  e.got = std::to_string(got);
+  return e;
+}
+
+bool positive(double x) { return x > 0 && std::isfinite(x); }
+
+}  // namespace
+
+LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
+  LapTimeCar c;
+  c.mass_kg = car.chassis.totalMassKg();
+  c.front_weight_fraction = car.chassis.front_weight_fraction;
+  c.cg_height_m = car.chassis.cg_height_m;
+  c.wheelbase_m = car.chassis.wheelbase_m;
+
+  c.torque_curve = fullLoadCurve(car.engine, model);
+  c.idle_rpm = car.engine.idle_rpm;
+  c.launch_rpm = std::max(car.clutch.launch_rpm, car.engine.idle_rpm);
+  c.limiter_rpm = car.engine.limiter_rpm;
+  c.top_gear_rpm_cap = car.gearbox.top_gear_rpm_cap;
+  c.gear_ratios = car.gearbox.forward_ratios;
+  c.final_drive = car.gearbox.final_drive;
+  c.driveline_efficiency = car.gearbox.efficiency;
+  switch (car.drivetrain.layout) {
+    case DriveLayout::RearWheel: c.front_drive_share = 0; break;
+    case DriveLayout::FrontWheel: c.front_drive_share = 1; break;
+    case DriveLayout::AllWheel: c.front_drive_share = car.drivetrain.front_drive_fraction; break;
+  }
+  c.wheel_radius_m = c.front_drive_share >= 1 ? car.front_wheel.rolling_radius_m : car.rear_wheel.rolling_radius_m;
+
+  const double weight_N = c.mass_kg * units::kGravity;
+  const double front_share = c.front_weight_fraction;
+  if (model == VehicleModel::Sim) {
+    const double mu_front = peakMu(car.front_tire, 0.5 * front_share * weight_N);
+    const double mu_rear = peakMu(car.rear_tire, 0.5 * (1 - front_share) * weight_N);
+    c.mu = front_share * mu_front + (1 - front_share) * mu_rear;
+  } else {
+    const ClassicSettings& k = car.classic;
+    c.mu = std::min({k.friction_front.grip_mu, k.friction_rear.grip_mu, k.friction_front.drop_above_g,
+                     k.friction_rear.drop_above_g});
+  }
+  c.rolling_resistance = front_share * car.front_tire.rolling_resistance_coefficient +
+                         (1 - front_share) * car.rear_tire.rolling_resistance_coefficient;
+  c.brake_torque_Nm = car.brakes.max_torque_Nm;
+  c.brake_front_bias = car.brakes.front_bias;
+  c.brake_radius_m = 0.5 * (car.front_wheel.rolling_radius_m + car.rear_wheel.rolling_radius_m);
+
+  c.drag_area_m2 = car.aero.drag_coefficient * car.aero.frontal_area_m2;
+  c.lift_area_m2 = car.aero.downforce_coefficient * car.aero.frontal_area_m2;
+  c.air_density_kg_m3 = car.aero.air_density_kg_m3;
+  c.downforce_front_share = model == VehicleModel::Sim ? car.sim.downforce_front_fraction : front_share;
+  return c;
+}
+
+Result<bool> checkLapTimeCar(const LapTimeCar& car) {
+  const std::pair<const char*, double> positives[] = {
+      {"mass_kg", car.mass_kg},          {"wheel_radius_m", car.wheel_radius_m},
+      {"final_drive", car.final_drive},  {"driveline_efficiency", car.driveline_efficiency},
+      {"mu", car.mu},                    {"limiter_rpm", car.limiter_rpm},
+      {"wheelbase_m", car.wheelbase_m},  {"air_density_kg_m3", car.air_density_kg_m3},
+      {"brake_radius_m", car.brake_radius_m}};
+  for (const auto& [key, value] : positives) {
+    if (!positive(value)) return carError(std::string("car.") + key, "a finite number > 0", value);
+  }
+  if (car.torque_curve.empty()) {
+    Error e;
+    e.key = "car.torque_curve";
+    e.expected = "at least one (rpm, N·m) point";
+    e.got = "none";
+    return e;
+  }
+  if (car.gear_ratios.empty()) {
+    Error e;
+    e.key = "car.gear_ratios";
+    e.expected = "at least one forward gear";
+    e.got = "none";
+    return e;
+  }
+  for (std::size_t i = 0; i < car.gear_ratios.size(); ++i) {
+    if (!positive(car.gear_ratios[i])) {
+      return carError("car.gear_ratios[" + std::to_string(i) + "]", "a ratio > 0", car.gear_ratios[i]);
+    }
+  }
+  const std::pair<const char*, double> shares[] = {{"front_weight_fraction", car.front_weight_fraction},
+                                                   {"front_drive_share", car.front_drive_share},
+                                                   {"brake_front_bias", car.brake_front_bias},
+                                                   {"downforce_front_share", car.downforce_front_share}};
+  for (const auto& [key, value] : shares) {
+    if (!(value >= 0 && value <= 1)) return carError(std::string("car.") + key, "a share from 0 to 1", value);
+  }
+  const std::pair<const char*, double> non_negative[] = {{"cg_height_m", car.cg_height_m},
+                                                         {"rolling_resistance", car.rolling_resistance},
+                                                         {"brake_torque_Nm", car.brake_torque_Nm},
+                                                         {"drag_area_m2", car.drag_area_m2},
+                                                         {"lift_area_m2", car.lift_area_m2}};
+  for (const auto& [key, value] : non_negative) {
+    if (!(value >= 0 && std::isfinite(value))) return carError(std::string("car.") + key, "a finite number >= 0", value);
+  }
+  return true;
+}
+
+}  // namespace redline

@@ -1,0 +1,74 @@
+#pragma once
+// The car as a quasi-steady-state lap-time simulation sees it: a point mass with the engine's
+// full-load curve through every gear, drag and downforce, one tire grip μ, axle loads that shift
+// with acceleration (for the driven axle's traction and the brakes' balance) and a brake limit.
+// Built from a car file's own values (lapTimeCarFor); every field says where it comes from.
+
+#include <vector>
+
+#include "core/error.h"
+#include "sim/engine/engine_settings.h"
+#include "sim/vehicle/car_settings.h"
+#include "sim/vehicle/vehicle_model.h"
+
+namespace redline {
+
+struct LapTimeCar {
+  // Body.
+  double mass_kg = 0;                  ///< Car and driver (kg): chassis.mass_kg + driver_mass_kg.
+  double front_weight_fraction = 0.5;  ///< Static front axle load / total (-): chassis.
+  double cg_height_m = 0;              ///< Centre of mass above the road (m): chassis.
+  double wheelbase_m = 0;              ///< Front to rear axle (m): chassis.
+
+  // Engine and driveline.
+  std::vector<TorquePoint> torque_curve;  ///< Full-load crank torque (rpm, N·m): the engine's table
+                                          ///< (sim model) or equation 1 sampled (classic model).
+  double idle_rpm = 0;                 ///< No gear is used below this, but 1st (rev/min): engine.
+  double launch_rpm = 0;               ///< Below it in 1st the clutch slips with the engine held
+                                       ///< here (rev/min): clutch.launch_rpm.
+  double limiter_rpm = 0;              ///< No gear is used above this (rev/min): engine.limiter_rpm
+                                       ///< (top gear: the lower of it and gearbox.top_gear_rpm_cap).
+  double top_gear_rpm_cap = 0;         ///< (rev/min): gearbox.top_gear_rpm_cap.
+  std::vector<double> gear_ratios;     ///< Forward gears, 1st first (-): gearbox.ratios.
+  double final_drive = 0;              ///< Axle ratio (-): gearbox.final_drive.
+  double driveline_efficiency = 1;     ///< Wheel torque / crank torque × ratio (-): gearbox.efficiency.
+  double wheel_radius_m = 0;           ///< Driven wheels' rolling radius (m): the rear wheels' for
+                                       ///< rear and all-wheel drive, the front's for front drive.
+  double front_drive_share = 0;        ///< Share of the drive at the front axle (-): drivetrain
+                                       ///< (RWD 0, FWD 1, AWD front_drive_fraction).
+
+  // Tires and brakes.
+  double mu = 1;                       ///< Peak tire friction at the static load (-): see lapTimeCarFor.
+  double rolling_resistance = 0;       ///< Rolling resistance / load (-): tires, load-weighted.
+  double brake_torque_Nm = 0;          ///< All four brakes at full pedal (N·m): brakes.max_torque_Nm.
+  double brake_front_bias = 0.5;       ///< Front share of the brake torque (-): brakes.front_bias.
+  double brake_radius_m = 0;           ///< Mean rolling radius the brake torque acts at (m): wheels.
+
+  // Air.
+  double drag_area_m2 = 0;             ///< Cd·A (m²): aero.drag_coefficient × frontal_area_m2.
+  double lift_area_m2 = 0;             ///< Downforce Cl·A (m²): aero.downforce_coefficient × frontal_area_m2.
+  double air_density_kg_m3 = 1.2;      ///< ρ (kg/m³): aero.air_density_kg_m3.
+  double downforce_front_share = 0.5;  ///< Share of the downforce on the front axle (-): the sim
+                                       ///< model's sim.downforce_front_fraction; the classic
+                                       ///< model's acts at the centre of mass (the weight's split).
+
+  [[nodiscard]] double dragN(double speed_mps) const {
+    return 0.5 * air_density_kg_m3 * drag_area_m2 * speed_mps * speed_mps;
+  }
+  [[nodiscard]] double downforceN(double speed_mps) const {
+    return 0.5 * air_density_kg_m3 * lift_area_m2 * speed_mps * speed_mps;
+  }
+};
+
+/// The car file's values as `model` drives them. μ: the sim model's brush tire reaches its peak,
+/// μ(Fz) = peak_mu·(1 − load_sensitivity·(Fz/Fz0 − 1)), where the whole patch slides; each
+/// axle's μ is taken at its static wheel load (car and driver) and the two are averaged weighted
+/// by those loads. The classic model's friction step grips up to grip_mu but drops the axle to
+/// its sliding value above drop_above_g of lateral acceleration: μ is the least of the four.
+LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model);
+
+/// The car can be driven: mass, radii, ratios, μ and efficiency > 0, a torque curve. An Error
+/// names the first bad field.
+Result<bool> checkLapTimeCar(const LapTimeCar& car);
+
+}  // namespace redline
