@@ -83,6 +83,10 @@ redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
 redline_cli_test(app_tests)
+# `track laptime` run as a user runs it (it only runs the binary: no layer to link).
+redline_test(app_laptime_cli_tests LINKS redline_core nlohmann_json::nlohmann_json
+  SOURCES app/cli/track_laptime_command_test.cpp)
+redline_cli_test(app_laptime_cli_tests)
 # Issue 21's hostile-user inputs, each through the binary under a time limit (SQLite directly, to
 # make the databases it must refuse).
 redline_test(hostile_input_tests LINKS redline_app SQLite::SQLite3 SOURCES app/cli/hostile_input_test.cpp)

@@ -1,0 +1,88 @@
+#include "app/cli/track_laptime_command.h"
+
+#include <iostream>
+
+#include "app/cli/car_selection.h"
+#include "app/cli/result_json.h"
+#include "core/units.h"
+#include "sim/ai/racing_line.h"
+#include "sim/laptime/laptime_solver.h"
+#include "sim/laptime/wheel_drive.h"
+
+namespace redline {
+namespace {
+
+int reportBadInput(const Error& e) {
+  std::cerr << "redline: " << e.message() << '\n';
+  return kExitBadInput;
+}
+
+// The line the lap is driven on. The racing line lets the car's edge meet the road's edge: its
+// centre keeps half the body's width from the edge, the closest a car on the road can be.
+LapPath pathFor(const Track& track, const CarSettings& car, bool racing) {
+  if (!racing) return lapPathFromCenterline(track.centerline);
+  const RacingLine line = computeRacingLine(track.centerline, 0.5 * car.chassis.body_width_m);
+  return lapPathFromRacingLine(line, track.centerline);
+}
+
+// Each sector's time: the lap cut into `sectors` equal runs of points (the centre line's points
+// are evenly spaced and the racing line's follow them one for one).
+Json sectorTimes(const LapTimeResult& lap, int sectors) {
+  Json out = Json::array();
+  const int n = static_cast<int>(lap.elapsed_s.size());
+  double previous = 0;
+  for (int s = 1; s <= sectors; ++s) {
+    const double at = s == sectors ? lap.lap_time_s : lap.elapsed_s[static_cast<std::size_t>(s * n / sectors)];
+    out.push_back({{"sector", s}, {"time_s", rounded(at - previous)}});
+    previous = at;
+  }
+  return out;
+}
+
+}  // namespace
+
+int runTrackLaptime(const std::string& track_name, const std::string& line, const CommonOptions& options) {
+  if (line != "racing" && line != "centre") {
+    return reportBadInput(Error{"", 0, "--line", "racing or centre", "'" + line + "'"});
+  }
+  const Result<VehicleModel> model = selectedModel(options);
+  if (!model) return reportBadInput(model.error());
+  const Result<CarSettings> car = loadSelectedCar(options);
+  if (!car) return reportBadInput(car.error());
+  const Result<Track> track = loadSelectedTrack(track_name);
+  if (!track) return reportBadInput(track.error());
+
+  const LapTimeCar sim_car = lapTimeCarFor(car.value(), model.value());
+  const Result<LapTimeResult> lap = simulateLap(pathFor(track.value(), car.value(), line == "racing"), sim_car);
+  if (!lap) return reportBadInput(lap.error());
+  const LapTimeResult& r = lap.value();
+  const TopSpeed top = flatTopSpeed(sim_car);
+
+  Json j;
+  j["track"] = track.value().name;
+  j["car"] = car.value().id;
+  j["model"] = modelName(model.value());
+  j["line"] = line;
+  j["lap_time_s"] = rounded(r.lap_time_s);
+  j["length_m"] = rounded(r.length_m, 1);
+  j["max_speed_kmh"] = rounded(units::mpsToKmh(r.max_speed_mps), 1);
+  j["min_speed_kmh"] = rounded(units::mpsToKmh(r.min_speed_mps), 1);
+  j["mean_speed_kmh"] = rounded(units::mpsToKmh(r.length_m / r.lap_time_s), 1);
+  j["mu"] = rounded(sim_car.mu);
+  j["flat_top_speed_kmh"] = rounded(units::mpsToKmh(top.speed_mps), 1);
+  j["flat_top_speed_limit"] = top.rev_limited ? "rev_limit" : "drag";
+  j["corner_limited_share"] = rounded(r.corner_share);
+  j["power_limited_share"] = rounded(r.power_share);
+  j["traction_limited_share"] = rounded(r.traction_share);
+  j["brake_limited_share"] = rounded(r.brake_share);
+  j["rev_limited_share"] = rounded(r.rev_limit_share);
+  j["sectors"] = sectorTimes(r, std::max(1, track.value().sectors));
+  if (options.json) {
+    std::cout << jsonLine(j) << '\n';
+  } else {
+    std::cout << "track laptime\n" << toText(j);
+  }
+  return kExitOk;
+}
+
+}  // namespace redline

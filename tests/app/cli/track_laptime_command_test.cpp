@@ -1,0 +1,57 @@
+// `redline track laptime`, run as a user runs it: the JSON keys of the lap-time simulation and
+// its exit codes.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/run_redline.h"
+
+namespace redline {
+namespace {
+
+using test::CommandRun;
+
+CommandRun redline(const std::string& args) {
+  return test::runRedline(test::scratch("track_laptime_command_test"), args);
+}
+
+TEST(TrackLaptimeCli, GreebleCityGivesTheLapTimeKeys) {
+  const CommandRun r = redline("track laptime greeble_city --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"lap_time_s", "line", "max_speed_kmh", "min_speed_kmh"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["line"], "racing");
+  EXPECT_GT(j["lap_time_s"].get<double>(), 0);
+  EXPECT_GT(j["max_speed_kmh"].get<double>(), j["min_speed_kmh"].get<double>());
+  // A lap is its length over its mean speed.
+  EXPECT_NEAR(j["mean_speed_kmh"].get<double>() / 3.6 * j["lap_time_s"].get<double>(),
+              j["length_m"].get<double>(), 0.01 * j["length_m"].get<double>());
+}
+
+TEST(TrackLaptimeCli, TheCentreLineIsNoFasterThanTheRacingLine) {
+  const CommandRun racing = redline("track laptime greeble_city --line racing --json");
+  const CommandRun centre = redline("track laptime greeble_city --line centre --json");
+  ASSERT_EQ(racing.code, 0) << racing.err;
+  ASSERT_EQ(centre.code, 0) << centre.err;
+  const auto r = nlohmann::json::parse(racing.out), c = nlohmann::json::parse(centre.out);
+  EXPECT_EQ(c["line"], "centre");
+  EXPECT_LT(r["lap_time_s"].get<double>(), c["lap_time_s"].get<double>());
+}
+
+TEST(TrackLaptimeCli, BadInputIsExitTwoWithOneLine) {
+  const CommandRun unknown = redline("track laptime nosuchtrack --json");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(test::lines(unknown.err), 1) << unknown.err;
+  EXPECT_NE(unknown.err.find("--track"), std::string::npos) << unknown.err;
+  const CommandRun line = redline("track laptime greeble_city --line diagonal --json");
+  EXPECT_EQ(line.code, 2);
+  EXPECT_NE(line.err.find("--line"), std::string::npos) << line.err;
+  EXPECT_EQ(redline("track laptime greeble_city --model hovercraft --json").code, 2);
+  EXPECT_EQ(redline("track laptime greeble_city --car nosuchcar --json").code, 2);
+}
+
+}  // namespace
+}  // namespace redline
