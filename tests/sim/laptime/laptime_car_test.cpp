@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/units.h"
+#include "sim/laptime/grip_limits.h"
+#include "sim/laptime/laptime_solver.h"
+#include "sim/laptime/wheel_drive.h"
 #include "sim/tire/brush_tire.h"
 #include "test_car.h"
 
@@ -48,6 +51,37 @@ TEST(LapTimeCar, BadValuesNameTheirField) {
   const Result<bool> bad = checkLapTimeCar(c);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message().find("brake_front_bias"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+// The R8 on a 20 km level straight from rest: it leaves at its rear axle's traction limit (1st
+// gear's pull, 17 kN, is more than the rear tires hold) and ends at the speed where its pull
+// meets drag and rolling resistance.
+TEST(LapTimeCar, TheR8LeavesAtItsTractionLimitAndEndsAtItsFlatTopSpeed) {
+  const LapTimeCar car = lapTimeCarFor(test::shippedR8(), VehicleModel::Sim);
+  LapPath straight;
+  straight.curvature.assign(20001, 0.0);
+  straight.step_m.assign(20001, 1.0);
+  straight.closed = false;
+  const Result<LapTimeResult> run = simulateLap(straight, car);
+  ASSERT_TRUE(run) << run.error().message();
+  const LapTimeResult& r = run.value();
+  const double launch = (tractionLimitN(car, PathPoint{}, 0) - rollingResistanceN(car, 0)) / car.mass_kg;
+  EXPECT_LT(tractionLimitN(car, PathPoint{}, 0), bestGearDrive(car, 0).force_N);
+  EXPECT_NEAR(r.speed_mps[1] * r.speed_mps[1] / 2, launch, 0.002 * launch);
+  EXPECT_EQ(r.limit[1], SpeedLimit::Traction);
+  const TopSpeed top = flatTopSpeed(car);
+  EXPECT_FALSE(top.rev_limited);
+  EXPECT_NEAR(r.max_speed_mps, top.speed_mps, 0.001 * top.speed_mps);
+  // Where it ends, pull and resistance balance in 6th.
+  EXPECT_EQ(bestGearDrive(car, top.speed_mps).gear, 6);
+  EXPECT_NEAR(bestGearDrive(car, top.speed_mps).force_N,
+              car.dragN(top.speed_mps) + rollingResistanceN(car, top.speed_mps), 1.0);
 }
 
 }  // namespace
