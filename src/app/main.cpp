@@ -176,11 +176,13 @@ int main(int argc, char** argv) {
   CLI::App* build_cmd = track_cmd->add_subcommand("build", "Write collision.dae, visual.obj, centerline.csv");
   build_cmd->add_option("spec", spec_path, "Track spec .toml")->required();
   build_cmd->add_option("--out", out_dir, "Directory to write to")->required();
-  std::string laptime_track, laptime_line = "racing";
+  LaptimeOptions laptime;
   CLI::App* laptime_cmd =
       track_cmd->add_subcommand("laptime", "Quasi-steady-state lap time of the car on a track's racing or centre line");
-  laptime_cmd->add_option("track", laptime_track, "Track name or spec path (default: the default track)");
-  laptime_cmd->add_option("--line", laptime_line, "racing (minimum curvature) or centre")->capture_default_str();
+  laptime_cmd->add_option("track", laptime.track, "Track name or spec path (default: the default track)");
+  laptime_cmd->add_option("--line", laptime.line, "racing (the AI's line) or centre")->capture_default_str();
+  laptime_cmd->add_option("--edge-margin-m", laptime.edge_margin_m,
+                          "Racing line: closest the car's centre comes to the road's edge (m; default half its width)");
 
   try {
     app.parse(argc, argv);
@@ -225,9 +227,7 @@ int main(int argc, char** argv) {
     if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
-    if (laptime_cmd->parsed()) {
-      return runTrackLaptime(laptime_track.empty() ? common.track : laptime_track, laptime_line, common);
-    }
+    if (laptime_cmd->parsed()) return runTrackLaptime(laptime, common);
     play.fps_cap_given = fps_cap->count() > 0;
     // `redline` alone opens the main menu; `redline play` goes straight to the track.
     play.menu = !play_cmd->parsed();

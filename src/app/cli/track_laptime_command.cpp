@@ -1,6 +1,8 @@
 #include "app/cli/track_laptime_command.h"
 
+#include <cmath>
 #include <iostream>
+#include <string>
 
 #include "app/cli/car_selection.h"
 #include "app/cli/result_json.h"
@@ -17,11 +19,11 @@ int reportBadInput(const Error& e) {
   return kExitBadInput;
 }
 
-// The line the lap is driven on. The racing line lets the car's edge meet the road's edge: its
-// centre keeps half the body's width from the edge, the closest a car on the road can be.
-LapPath pathFor(const Track& track, const CarSettings& car, bool racing) {
+// The line the lap is driven on. By default the racing line lets the car's edge meet the road's
+// edge: its centre keeps half the body's width from the edge, the closest a car on the road can be.
+LapPath pathFor(const Track& track, bool racing, double edge_margin_m) {
   if (!racing) return lapPathFromCenterline(track.centerline);
-  const RacingLine line = computeRacingLine(track.centerline, 0.5 * car.chassis.body_width_m);
+  const RacingLine line = computeRacingLine(track.centerline, edge_margin_m);
   return lapPathFromRacingLine(line, track.centerline);
 }
 
@@ -41,19 +43,24 @@ Json sectorTimes(const LapTimeResult& lap, int sectors) {
 
 }  // namespace
 
-int runTrackLaptime(const std::string& track_name, const std::string& line, const CommonOptions& options) {
+int runTrackLaptime(const LaptimeOptions& laptime, const CommonOptions& options) {
+  const std::string& line = laptime.line;
   if (line != "racing" && line != "centre") {
     return reportBadInput(Error{"", 0, "--line", "racing or centre", "'" + line + "'"});
+  }
+  if (laptime.edge_margin_m && !(*laptime.edge_margin_m >= 0 && std::isfinite(*laptime.edge_margin_m))) {
+    return reportBadInput(Error{"", 0, "--edge-margin-m", "a distance >= 0 (m)", std::to_string(*laptime.edge_margin_m)});
   }
   const Result<VehicleModel> model = selectedModel(options);
   if (!model) return reportBadInput(model.error());
   const Result<CarSettings> car = loadSelectedCar(options);
   if (!car) return reportBadInput(car.error());
-  const Result<Track> track = loadSelectedTrack(track_name);
+  const Result<Track> track = loadSelectedTrack(laptime.track.empty() ? options.track : laptime.track);
   if (!track) return reportBadInput(track.error());
 
   const LapTimeCar sim_car = lapTimeCarFor(car.value(), model.value());
-  const Result<LapTimeResult> lap = simulateLap(pathFor(track.value(), car.value(), line == "racing"), sim_car);
+  const double margin_m = laptime.edge_margin_m.value_or(0.5 * car.value().chassis.body_width_m);
+  const Result<LapTimeResult> lap = simulateLap(pathFor(track.value(), line == "racing", margin_m), sim_car);
   if (!lap) return reportBadInput(lap.error());
   const LapTimeResult& r = lap.value();
   const TopSpeed top = flatTopSpeed(sim_car);
@@ -63,6 +70,7 @@ int runTrackLaptime(const std::string& track_name, const std::string& line, cons
   j["car"] = car.value().id;
   j["model"] = modelName(model.value());
   j["line"] = line;
+  if (line == "racing") j["edge_margin_m"] = rounded(margin_m);
   j["lap_time_s"] = rounded(r.lap_time_s);
   j["length_m"] = rounded(r.length_m, 1);
   j["max_speed_kmh"] = rounded(units::mpsToKmh(r.max_speed_mps), 1);

@@ -24,6 +24,7 @@ TEST(TrackLaptimeCli, GreebleCityGivesTheLapTimeKeys) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["line"], "racing");
+  EXPECT_NEAR(j["edge_margin_m"].get<double>(), 1.904 / 2, 0.001);  // Half the R8's body width.
   EXPECT_GT(j["lap_time_s"].get<double>(), 0);
   EXPECT_GT(j["max_speed_kmh"].get<double>(), j["min_speed_kmh"].get<double>());
   // A lap is its length over its mean speed.
@@ -49,6 +50,9 @@ TEST(TrackLaptimeCli, BadInputIsExitTwoWithOneLine) {
   const CommandRun line = redline("track laptime greeble_city --line diagonal --json");
   EXPECT_EQ(line.code, 2);
   EXPECT_NE(line.err.find("--line"), std::string::npos) << line.err;
+  const CommandRun margin = redline("track laptime greeble_city --edge-margin-m -1 --json");
+  EXPECT_EQ(margin.code, 2);
+  EXPECT_NE(margin.err.find("--edge-margin-m"), std::string::npos) << margin.err;
   EXPECT_EQ(redline("track laptime greeble_city --model hovercraft --json").code, 2);
   EXPECT_EQ(redline("track laptime greeble_city --car nosuchcar --json").code, 2);
 }
