@@ -57,7 +57,7 @@ redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai
 # and the shipped R8's values read from its file.
 redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
-  sim/laptime/laptime_car_test.cpp)
+  sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.

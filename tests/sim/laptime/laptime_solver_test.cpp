@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
@@ -168,6 +169,42 @@ TEST(LapTimeSolver, AClimbTheCarCannotMakeIsAnError) {
   const Result<LapTimeResult> run = simulateLap(hill, car);
   ASSERT_FALSE(run);
   EXPECT_NE(run.error().message().find("stops"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+TEST(LapTimeSolver, TheLapIsTheSameWhereverThePathStarts) {
+  LapTimeCar car = test::roundNumberCar();
+  car.drag_area_m2 = 0.8;
+  const LapPath path = test::stadiumPath(600, 35);
+  const Result<LapTimeResult> lap = simulateLap(path, car);
+  ASSERT_TRUE(lap) << lap.error().message();
+  for (std::size_t shift : {1u, 137u, 700u}) {
+    LapPath turned = path;
+    std::rotate(turned.curvature.begin(), turned.curvature.begin() + static_cast<std::ptrdiff_t>(shift),
+                turned.curvature.end());
+    std::rotate(turned.step_m.begin(), turned.step_m.begin() + static_cast<std::ptrdiff_t>(shift), turned.step_m.end());
+    const Result<LapTimeResult> again = simulateLap(turned, car);
+    ASSERT_TRUE(again) << again.error().message();
+    EXPECT_NEAR(again.value().lap_time_s, lap.value().lap_time_s, 1e-9 * lap.value().lap_time_s) << shift;
+    EXPECT_NEAR(again.value().speed_mps[0], lap.value().speed_mps[shift], 1e-9) << shift;
+  }
+}
+
+TEST(LapTimeSolver, AClimbTakesGravitysShareFromTheAcceleration) {
+  const LapTimeCar car = test::roundNumberCar();
+  LapPath hill = test::straightPath(100);
+  const double grade = 0.2;
+  hill.grade.assign(hill.curvature.size(), grade);
+  const Result<LapTimeResult> run = simulateLap(hill, car);
+  ASSERT_TRUE(run) << run.error().message();
+  // a = F/m − g·sin(atan 0.2) over the first metre.
+  const double a = 4.0 - units::kGravity * grade / std::sqrt(1 + grade * grade);
+  EXPECT_NEAR(run.value().speed_mps[1] * run.value().speed_mps[1] / 2, a, 1e-9);
 }
 
 }  // namespace
