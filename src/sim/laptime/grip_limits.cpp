@@ -76,13 +76,16 @@ double tractionLimitN(const LapTimeCar& car, const PathPoint& p, double v) {
                   axleBound(car.mu * load.rear_N, (1 - d) - transfer));
 }
 
-double brakeLimitN(const LapTimeCar& car, const PathPoint& p, double v) {
+double brakeGripLimitN(const LapTimeCar& car, const PathPoint& p, double v) {
   const AxleLoads load = axleLoads(car, p, v);
   const double transfer = car.mu * car.cg_height_m / car.wheelbase_m;
   const double b = car.brake_front_bias;
-  const double tires = std::min(axleBound(car.mu * load.front_N, b - transfer),
-                                axleBound(car.mu * load.rear_N, (1 - b) + transfer));
-  return std::min(tires, car.brake_torque_Nm / car.brake_radius_m);
+  return std::min(axleBound(car.mu * load.front_N, b - transfer),
+                  axleBound(car.mu * load.rear_N, (1 - b) + transfer));
+}
+
+double brakeLimitN(const LapTimeCar& car, const PathPoint& p, double v) {
+  return std::min(brakeGripLimitN(car, p, v), car.brake_torque_Nm / car.brake_radius_m);
 }
 
 }  // namespace redline

@@ -36,9 +36,12 @@ double ellipseShare(const LapTimeCar& car, const PathPoint& p, double speed_mps)
 /// with A_f, A_r the axle loads at constant speed (weight share and downforce share).
 double tractionLimitN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
-/// The most the brakes slow the car by before an axle locks (N), braking moving F·h/L forward
-/// and the torque split front_brake_bias : rest, and never more than the brakes' torque:
-///   front  b·F ≤ μ·(A_f + F·h/L)      rear  (1 − b)·F ≤ μ·(A_r − F·h/L)     F ≤ T_max / r
+/// The most the tires slow the car by before an axle locks (N), braking moving F·h/L forward
+/// and the brakes' torque split front_brake_bias : rest:
+///   front  b·F ≤ μ·(A_f + F·h/L)      rear  (1 − b)·F ≤ μ·(A_r − F·h/L)
+double brakeGripLimitN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
+
+/// The same, never more than the brakes' torque at the road, F ≤ T_max / r (N).
 double brakeLimitN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
 }  // namespace redline

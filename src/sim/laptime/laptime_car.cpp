@@ -57,6 +57,11 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
     case DriveLayout::AllWheel: c.front_drive_share = car.drivetrain.front_drive_fraction; break;
   }
   c.wheel_radius_m = c.front_drive_share >= 1 ? car.front_wheel.rolling_radius_m : car.rear_wheel.rolling_radius_m;
+  if (model == VehicleModel::Sim) {
+    c.engine_inertia_kg_m2 = car.engine.inertia_kg_m2;
+    const auto wheel = [](const WheelSettings& w) { return w.inertia_kg_m2 / (w.rolling_radius_m * w.rolling_radius_m); };
+    c.wheels_equivalent_mass_kg = 2 * wheel(car.front_wheel) + 2 * wheel(car.rear_wheel);
+  }
 
   const double weight_N = c.mass_kg * units::kGravity;
   const double front_share = c.front_weight_fraction;
@@ -122,6 +127,8 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
                                                          {"rolling_resistance", car.rolling_resistance},
                                                          {"brake_torque_Nm", car.brake_torque_Nm},
                                                          {"drag_area_m2", car.drag_area_m2},
+                                                         {"engine_inertia_kg_m2", car.engine_inertia_kg_m2},
+                                                         {"wheels_equivalent_mass_kg", car.wheels_equivalent_mass_kg},
                                                          {"lift_area_m2", car.lift_area_m2}};
   for (const auto& [key, value] : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) return carError(std::string("car.") + key, "a finite number >= 0", value);

@@ -1,7 +1,8 @@
 #pragma once
 // The car as a quasi-steady-state lap-time simulation sees it: a point mass with the engine's
-// full-load curve through every gear, drag and downforce, one tire grip μ, axle loads that shift
-// with acceleration (for the driven axle's traction and the brakes' balance) and a brake limit.
+// full-load curve through every gear, the spin inertia the engine must also accelerate, drag and
+// downforce, one tire grip μ, axle loads that shift with acceleration (for the driven axle's
+// traction and the brakes' balance) and a brake limit.
 // Built from a car file's own values (lapTimeCarFor); every field says where it comes from.
 
 #include <vector>
@@ -36,6 +37,13 @@ struct LapTimeCar {
                                        ///< rear and all-wheel drive, the front's for front drive.
   double front_drive_share = 0;        ///< Share of the drive at the front axle (-): drivetrain
                                        ///< (RWD 0, FWD 1, AWD front_drive_fraction).
+  /// Crank, flywheel and clutch (kg·m²): engine.inertia_kg_m2 for the sim model; 0 for the
+  /// classic model, whose rpm follows the road speed with no inertia of its own.
+  double engine_inertia_kg_m2 = 0;
+  /// The four wheels' spin inertia as mass on the road, Σ I/r² (kg): wheels' inertia_kg_m2 and
+  /// rolling_radius_m for the sim model; 0 for the classic model (btRaycastVehicle's wheels have
+  /// no spin inertia).
+  double wheels_equivalent_mass_kg = 0;
 
   // Tires and brakes.
   double mu = 1;                       ///< Peak tire friction at the static load (-): see lapTimeCarFor.

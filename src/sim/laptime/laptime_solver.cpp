@@ -36,24 +36,36 @@ double slopeAccel(const LapPath& path, std::size_t i) {
 }
 
 // One forward step from point i at speed v over step i: the speed reached at i + 1 and what
-// held the car back.
+// held the car back. The engine's pull also spins up the wheels and itself (rotatingMassKg);
+// the tires' grip pushes the body alone, the engine supplying the spin on top:
+//   a = min((F_engine − R + m·g_s) / (m + m_rot),  (F_traction·e − R) / m + g_s)
+// with R drag and rolling, g_s gravity along the road.
 std::pair<double, SpeedLimit> accelerate(const LapTimeCar& car, const LapPath& path, std::size_t i, double v) {
   const PathPoint p = pointAt(path, i);
   const WheelDrive drive = bestGearDrive(car, v);
-  const double traction = tractionLimitN(car, p, v) * ellipseShare(car, p, v);
-  const double force = std::min(drive.force_N, traction);
+  const double resist = car.dragN(v) + rollingResistanceN(car, v);
+  const double slope = slopeAccel(path, i);
+  const double engine = (drive.force_N - resist + car.mass_kg * slope) / (car.mass_kg + rotatingMassKg(car, drive));
+  const double tires = (tractionLimitN(car, p, v) * ellipseShare(car, p, v) - resist) / car.mass_kg + slope;
   const SpeedLimit limit =
-      drive.gear == 0 ? SpeedLimit::RevLimit : (drive.force_N <= traction ? SpeedLimit::Power : SpeedLimit::Traction);
-  const double a = (force - car.dragN(v) - rollingResistanceN(car, v)) / car.mass_kg + slopeAccel(path, i);
+      drive.gear == 0 ? SpeedLimit::RevLimit : (engine <= tires ? SpeedLimit::Power : SpeedLimit::Traction);
+  const double a = std::min(engine, tires);
   return {std::sqrt(std::max(0.0, v * v + 2 * a * path.step_m[i])), limit};
 }
 
-// One backward step: the fastest speed at point i from which the car brakes to v at i + 1.
+// One backward step: the fastest speed at point i from which the car brakes to v at i + 1. The
+// tires' grip slows the body (the brakes' torque stops the wheels' spin besides); the brakes'
+// torque, where it is what limits, slows the body and the wheels' spin together. The engine is
+// taken as declutched: its friction and its inertia, both small beside the brakes, are left out.
+//   d = min((F_brake,tires·e + R) / m − g_s,  (T/r + R − m·g_s) / (m + m_wheels))
 double brakeBack(const LapTimeCar& car, const LapPath& path, std::size_t i, double v_next) {
   const PathPoint p = pointAt(path, i + 1 < path.curvature.size() ? i + 1 : 0);
-  const double brake = brakeLimitN(car, p, v_next) * ellipseShare(car, p, v_next);
-  const double d =
-      (brake + car.dragN(v_next) + rollingResistanceN(car, v_next)) / car.mass_kg - slopeAccel(path, i);
+  const double resist = car.dragN(v_next) + rollingResistanceN(car, v_next);
+  const double slope = slopeAccel(path, i);
+  const double tires = (brakeGripLimitN(car, p, v_next) * ellipseShare(car, p, v_next) + resist) / car.mass_kg - slope;
+  const double torque = (car.brake_torque_Nm / car.brake_radius_m + resist - car.mass_kg * slope) /
+                        (car.mass_kg + car.wheels_equivalent_mass_kg);
+  const double d = std::min(tires, torque);
   return std::sqrt(std::max(0.0, v_next * v_next + 2 * d * path.step_m[i]));
 }
 

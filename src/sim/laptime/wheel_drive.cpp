@@ -29,9 +29,19 @@ WheelDrive bestGearDrive(const LapTimeCar& car, double speed_mps) {
     const double engine_rpm = g == 1 ? std::max(rpm, car.launch_rpm) : rpm;
     const double force = tableTorqueNm(car.torque_curve, engine_rpm) * ratio * car.driveline_efficiency /
                          car.wheel_radius_m;
-    if (force > best.force_N) best = {force, g, engine_rpm};
+    if (force > best.force_N) best = {force, g, engine_rpm, engine_rpm > rpm};
   }
   return best;
+}
+
+double rotatingMassKg(const LapTimeCar& car, const WheelDrive& drive) {
+  double mass = car.wheels_equivalent_mass_kg;
+  if (drive.gear > 0 && !drive.clutch_slipping) {
+    const double ratio = car.gear_ratios[static_cast<std::size_t>(drive.gear - 1)] * car.final_drive;
+    mass += car.driveline_efficiency * car.engine_inertia_kg_m2 * ratio * ratio /
+            (car.wheel_radius_m * car.wheel_radius_m);
+  }
+  return mass;
 }
 
 double rollingResistanceN(const LapTimeCar& car, double speed_mps) {

@@ -209,3 +209,34 @@ TEST(LapTimeSolver, AClimbTakesGravitysShareFromTheAcceleration) {
 
 }  // namespace
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+TEST(LapTimeSolver, TheEngineAlsoSpinsUpItselfAndTheWheels) {
+  LapTimeCar car = test::roundNumberCar();
+  car.engine_inertia_kg_m2 = 1.0;       // 1 × 4² / 0.5² = 64 kg on the road.
+  car.wheels_equivalent_mass_kg = 36;
+  const Result<LapTimeResult> run = simulateLap(test::straightPath(100), car);
+  ASSERT_TRUE(run) << run.error().message();
+  EXPECT_NEAR(run.value().speed_mps[1] * run.value().speed_mps[1] / 2, 4000.0 / (1000 + 64 + 36), 1e-9);
+}
+
+TEST(LapTimeSolver, WeakBrakesAlsoStopTheWheelsSpin) {
+  LapTimeCar car = test::roundNumberCar();
+  car.brake_torque_Nm = 1000;           // 2000 N at the road, far below the tires' 14.7 kN.
+  car.wheels_equivalent_mass_kg = 60;
+  const LapPath path = test::stadiumPath(1000, 20);
+  const Result<LapTimeResult> lap = simulateLap(path, car);
+  ASSERT_TRUE(lap) << lap.error().message();
+  const LapTimeResult& r = lap.value();
+  double hardest = 0;
+  for (std::size_t i = 0; i < path.curvature.size(); ++i) {
+    const std::size_t j = (i + 1) % path.curvature.size();
+    hardest = std::max(hardest, (r.speed_mps[i] * r.speed_mps[i] - r.speed_mps[j] * r.speed_mps[j]) / (2 * path.step_m[i]));
+  }
+  EXPECT_NEAR(hardest, 2000.0 / (1000 + 60), 1e-9);
+}
+
+}  // namespace
+}  // namespace redline

@@ -68,3 +68,24 @@ TEST(WheelDrive, PicksTheGearWithTheMostPullWithinTheRevLimits) {
 
 }  // namespace
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+TEST(WheelDrive, SpinInertiaIsEtaIRatioSquaredOverRadiusSquaredPlusTheWheels) {
+  LapTimeCar car = twoGearCar();
+  car.engine_inertia_kg_m2 = 0.2;
+  car.wheels_equivalent_mass_kg = 40;
+  const WheelDrive second = bestGearDrive(car, 40);  // 1st would be at 7640 rpm, past 7000.
+  ASSERT_EQ(second.gear, 2);
+  ASSERT_FALSE(second.clutch_slipping);
+  // 0.9 × 0.2 × (1.5 × 2)² / 0.3² = 18 kg.
+  EXPECT_NEAR(rotatingMassKg(car, second), 40 + 18, 1e-9);
+  // From rest the clutch slips: the engine does not spin up with the wheels.
+  const WheelDrive launch = bestGearDrive(car, 0);
+  ASSERT_TRUE(launch.clutch_slipping);
+  EXPECT_DOUBLE_EQ(rotatingMassKg(car, launch), 40);
+}
+
+}  // namespace
+}  // namespace redline
