@@ -183,6 +183,7 @@ int main(int argc, char** argv) {
   laptime_cmd->add_option("--line", laptime.line, "racing (the AI's line) or centre")->capture_default_str();
   laptime_cmd->add_option("--edge-margin-m", laptime.edge_margin_m,
                           "Racing line: closest the car's centre comes to the road's edge (m; default half its width)");
+  laptime_cmd->add_option("--trace", laptime.trace, "Write the lap point by point (speed, gear, limit) to a CSV");
 
   try {
     app.parse(argc, argv);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/car_selection.h"
+#include "app/cli/laptime_trace.h"
 #include "app/cli/result_json.h"
 #include "core/units.h"
 #include "sim/ai/racing_line.h"
@@ -60,9 +61,13 @@ int runTrackLaptime(const LaptimeOptions& laptime, const CommonOptions& options)
 
   const LapTimeCar sim_car = lapTimeCarFor(car.value(), model.value());
   const double margin_m = laptime.edge_margin_m.value_or(0.5 * car.value().chassis.body_width_m);
-  const Result<LapTimeResult> lap = simulateLap(pathFor(track.value(), line == "racing", margin_m), sim_car);
+  const LapPath path = pathFor(track.value(), line == "racing", margin_m);
+  const Result<LapTimeResult> lap = simulateLap(path, sim_car);
   if (!lap) return reportBadInput(lap.error());
   const LapTimeResult& r = lap.value();
+  if (!laptime.trace.empty()) {
+    if (const Result<bool> w = writeLaptimeTrace(laptime.trace, path, sim_car, r); !w) return reportBadInput(w.error());
+  }
   const TopSpeed top = flatTopSpeed(sim_car);
 
   Json j;

@@ -15,6 +15,7 @@ struct LaptimeOptions {
   /// The racing line's closest approach of the car's centre to the road's edge (m); none: half
   /// the car's body width, the car's edge at the road's edge.
   std::optional<double> edge_margin_m;
+  std::string trace;            ///< --trace FILE.csv: the lap point by point; empty: none.
 };
 
 int runTrackLaptime(const LaptimeOptions& laptime, const CommonOptions& options);

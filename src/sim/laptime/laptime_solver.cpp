@@ -112,6 +112,17 @@ Error stopsError(std::size_t i) {
 
 }  // namespace
 
+const char* speedLimitName(SpeedLimit limit) {
+  switch (limit) {
+    case SpeedLimit::Corner: return "corner";
+    case SpeedLimit::Power: return "power";
+    case SpeedLimit::Traction: return "traction";
+    case SpeedLimit::Brake: return "brake";
+    case SpeedLimit::RevLimit: return "rev_limit";
+  }
+  return "corner";
+}
+
 Result<LapTimeResult> simulateLap(const LapPath& path, const LapTimeCar& car) {
   if (const Result<bool> ok = checkLapPath(path); !ok) return ok.error();
   if (const Result<bool> ok = checkLapTimeCar(car); !ok) return ok.error();

@@ -21,6 +21,9 @@ namespace redline {
 /// What holds the car back at a point.
 enum class SpeedLimit { Corner, Power, Traction, Brake, RevLimit };
 
+/// "corner", "power", "traction", "brake", "rev_limit": as the JSON and the trace name them.
+const char* speedLimitName(SpeedLimit limit);
+
 struct LapTimeResult {
   double lap_time_s = 0;
   double length_m = 0;

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/run_redline.h"
 
@@ -40,6 +42,21 @@ TEST(TrackLaptimeCli, TheCentreLineIsNoFasterThanTheRacingLine) {
   const auto r = nlohmann::json::parse(racing.out), c = nlohmann::json::parse(centre.out);
   EXPECT_EQ(c["line"], "centre");
   EXPECT_LT(r["lap_time_s"].get<double>(), c["lap_time_s"].get<double>());
+}
+
+TEST(TrackLaptimeCli, TheTraceHasARowPerPointEndingAtTheLapTime) {
+  const std::filesystem::path csv = test::scratch("track_laptime_command_test") / "trace.csv";
+  const CommandRun r = redline("track laptime greeble_city --trace " + csv.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string text = test::slurp(csv);
+  EXPECT_EQ(text.rfind("distance_m,time_s,speed_kmh,gear,rpm,lat_g,long_g,curvature_1pm,limit\n", 0), 0u);
+  EXPECT_EQ(test::lines(text), 1001);  // Header and the centerline's 1000 points.
+  const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  const double last_time_s = std::stod(last.substr(last.find(',') + 1));
+  const double lap_s = nlohmann::json::parse(r.out)["lap_time_s"].get<double>();
+  EXPECT_GT(last_time_s, 0.98 * lap_s);
+  EXPECT_LT(last_time_s, lap_s);
+  EXPECT_EQ(redline("track laptime greeble_city --trace /nonexistent/dir/t.csv").code, 2);
 }
 
 TEST(TrackLaptimeCli, BadInputIsExitTwoWithOneLine) {
