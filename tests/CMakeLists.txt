@@ -53,6 +53,11 @@ redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES 
   sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)
 redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp
   sim/ai/speed_profile_test.cpp sim/ai/difficulty_test.cpp)
+# The quasi-steady-state lap-time simulation: hand-made cars and paths with closed-form answers,
+# and the shipped R8's values read from its file.
+redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
+  sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
+  sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.
@@ -78,6 +83,10 @@ redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
 redline_cli_test(app_tests)
+# `track laptime` run as a user runs it (it only runs the binary: no layer to link).
+redline_test(app_laptime_cli_tests LINKS redline_core nlohmann_json::nlohmann_json
+  SOURCES app/cli/track_laptime_command_test.cpp)
+redline_cli_test(app_laptime_cli_tests)
 # Issue 21's hostile-user inputs, each through the binary under a time limit (SQLite directly, to
 # make the databases it must refuse).
 redline_test(hostile_input_tests LINKS redline_app SQLite::SQLite3 SOURCES app/cli/hostile_input_test.cpp)
