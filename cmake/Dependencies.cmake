@@ -8,6 +8,7 @@ find_package(CLI11 REQUIRED)             # libcli11-dev
 find_package(nlohmann_json REQUIRED)     # nlohmann-json3-dev
 find_package(assimp REQUIRED)           # libassimp-dev: Collada, OBJ, 3DS, glTF meshes
 find_package(SQLite3 REQUIRED)           # libsqlite3-dev: lap records (CMake's own FindSQLite3)
+find_package(pugixml REQUIRED)           # libpugixml-dev: TORCS track XML (assets/track_import)
 
 # The game client (render, ui, app's window). All Debian 12 packages.
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)      # libsdl2-dev: window, GL context, events, controllers, haptics, audio
