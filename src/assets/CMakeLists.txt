@@ -9,7 +9,8 @@ add_library(redline_assets STATIC io/regular_file.cpp toml_table_reader.cpp car_
   records/lap_store.cpp records/ghost_file.cpp
   track_import/xml_text.cpp track_import/torcs_units.cpp track_import/torcs_track_xml.cpp
   track_import/torcs_profile.cpp track_import/torcs_segments.cpp track_import/torcs_centreline.cpp
-  track_import/torcs_lap_closure.cpp)
+  track_import/torcs_lap_closure.cpp track_import/tumftm_csv_writer.cpp track_import/imported_spec_writer.cpp
+  track_import/torcs_import.cpp)
 find_package(Threads REQUIRED)  # mesh_import_child reads on a thread with a large stack
 target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE Threads::Threads tomlplusplus::tomlplusplus assimp::assimp nlohmann_json::nlohmann_json
   SQLite::SQLite3 pugixml::pugixml)
