@@ -75,7 +75,7 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
 redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track_import/xml_text_test.cpp
   assets/track_import/torcs_track_xml_test.cpp assets/track_import/torcs_profile_test.cpp
   assets/track_import/torcs_geometry_test.cpp assets/track_import/torcs_import_test.cpp
-  assets/track_import/imported_spec_writer_test.cpp)
+  assets/track_import/imported_spec_writer_test.cpp assets/track_import/torcs_installed_tracks_test.cpp)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp
