@@ -38,17 +38,22 @@ Result<std::vector<TorcsCentrelinePoint>> closeTorcsLap(const std::vector<TorcsS
                                                         const TorcsClosureLimits& limits, const std::string& file,
                                                         int line, const std::string& key) {
   const TorcsClosure c = measureTorcsClosure(plans);
-  if (c.gap_m > limits.max_gap_m || std::fabs(c.z_gap_m) > limits.max_gap_m ||
-      std::fabs(c.heading_error_rad) > limits.max_heading_error_deg * kDeg) {
-    return Error{file, line, key,
-                 "segments that close the lap (the last one ending within " + fixed(limits.max_gap_m, 0) + " m and " +
-                     fixed(limits.max_heading_error_deg, 0) + " deg of the first one's start)",
-                 "an end " + fixed(c.gap_m, 2) + " m from the start, " + fixed(c.z_gap_m, 2) + " m above it, heading " +
-                     fixed(c.heading_error_rad / kDeg, 2) + " deg off"};
-  }
   const double length = torcsLapLength(plans);
   const double offset = -c.heading_error_rad / length;
   const TorcsPose end = torcsLapEnd(plans, offset);
+  // Bending the lap to close its heading moves its end (by about the heading miss times the
+  // lap's radius): what is left to shear off must be small too.
+  const double residual_m = std::hypot(end.x_m, end.y_m);
+  if (c.gap_m > limits.max_gap_m || std::fabs(c.z_gap_m) > limits.max_gap_m ||
+      std::fabs(c.heading_error_rad) > limits.max_heading_error_deg * kDeg || residual_m > limits.max_gap_m) {
+    std::string got = "an end " + fixed(c.gap_m, 2) + " m from the start, " + fixed(c.z_gap_m, 2) +
+                      " m above it, heading " + fixed(c.heading_error_rad / kDeg, 2) + " deg off";
+    if (residual_m > limits.max_gap_m) got += " (" + fixed(residual_m, 2) + " m once its heading is closed)";
+    return Error{file, line, key,
+                 "segments that close the lap (the last one ending within " + fixed(limits.max_gap_m, 0) + " m and " +
+                     fixed(limits.max_heading_error_deg, 0) + " deg of the first one's start)",
+                 got};
+  }
   std::vector<TorcsCentrelinePoint> points = sampleTorcsCentreline(plans, count, offset);
   for (TorcsCentrelinePoint& p : points) {
     const double f = p.s_m / length;

@@ -11,6 +11,9 @@
 //   2. position, height, banking: what still misses at the end, (dx, dy), dz and the banking's
 //      difference, is taken off each point in proportion to its distance from the start line,
 //      p(s) −= miss · s / L: a shear spread evenly over the lap.
+// Refused: a miss over the limits, or one whose heading, once closed by step 1, leaves the end
+// farther than the distance limit from the start (the bend moves the end by about the heading
+// miss times the lap's radius).
 
 #include <vector>
 
@@ -21,7 +24,7 @@ namespace redline {
 
 /// How far a lap may miss and still be closed (bigger is refused: the file is not a closed road).
 struct TorcsClosureLimits {
-  double max_gap_m = 5.0;              ///< Plan distance, and height difference, end to start.
+  double max_gap_m = 5.0;              ///< Plan distance (before and after the bend), and height, end to start.
   double max_heading_error_deg = 5.0;  ///< After whole turns are taken off.
 };
 

@@ -169,6 +169,22 @@ TEST(TorcsGeometry, AHeadingMissIsABendSpreadOverTheLap) {
   EXPECT_NEAR(kinkAtLine(plans), kinkAtLine(plansOf("rectangle.xml")), 0.1 * kDeg);
 }
 
+TEST(TorcsGeometry, AHeadingMissWhoseBendLeavesTooLargeAGapIsRefused) {
+  TorcsTrackXml t;
+  plansOf("rectangle.xml", &t);
+  t.segments[7].arc_rad->si = 93 * kDeg;  // 2.6 m and 3° off; 3.7 m off once the heading is closed.
+  const std::vector<TorcsSegmentPlan> plans = planTorcsSegments(t, resolveTorcsProfiles(t));
+  TorcsClosureLimits limits;
+  limits.max_gap_m = 3;
+  const Result<std::vector<TorcsCentrelinePoint>> closed = closeTorcsLap(plans, 100, limits, "f", 1, "k");
+  ASSERT_FALSE(closed.ok());
+  EXPECT_NE(closed.error().got.find("2.62 m from the start"), std::string::npos) << closed.error().message();
+  EXPECT_NE(closed.error().got.find("(3.73 m once its heading is closed)"), std::string::npos)
+      << closed.error().message();
+  limits.max_gap_m = 4;
+  EXPECT_TRUE(closeTorcsLap(plans, 100, limits, "f", 1, "k").ok());
+}
+
 TEST(TorcsGeometry, ALargeMissIsRefusedNamingTheFileAndTheSegments) {
   TorcsTrackXml t;
   const std::vector<TorcsSegmentPlan> plans = plansOf("bad_unclosed.xml", &t);
