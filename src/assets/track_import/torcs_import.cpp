@@ -21,8 +21,13 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // No circuit is longer than the Nordschleife's 20.8 km by much; 100 km is the world's width
 // (assets/world_bounds.h), and bounds the points written (50 000 at 2 m).
 constexpr double kMaxLapLengthM = 100000.0;
+// No circuit is shorter; a lap of a few metres is a file's mistake, not a road.
+constexpr double kMinLapLengthM = 50.0;
 // The fewest points a centreline may have (a spec's spline needs four).
 constexpr int kMinPoints = 8;
+// Profile steps of the whole lap: TORCS's tracks have a few thousand (spring: 22 km in 8 m steps).
+// The bound keeps a file of a million tiny segments of 10000 steps each from asking for billions.
+constexpr long long kMaxSteps = 2000000;
 
 /// Centres the plan view's bounding box on the origin and puts the lowest point at z = 0.
 void place(std::vector<TorcsCentrelinePoint>& points) {
@@ -60,10 +65,19 @@ std::string fixed(double v, int decimals) {
 Result<TorcsConvertedTrack> convertTorcsTrack(const TorcsTrackXml& track, const TorcsImportSettings& settings) {
   const std::vector<TorcsSegmentProfile> profiles = resolveTorcsProfiles(track);
   double nominal = 0;
-  for (const TorcsSegmentProfile& p : profiles) nominal += p.nominal_length_m;
-  if (nominal > kMaxLapLengthM) {
-    return Error{track.file, track.segments_line, track.segments_key, "a lap shorter than 100 km",
-                 fixed(nominal, 0) + " m"};
+  long long steps = 0;
+  for (const TorcsSegmentProfile& p : profiles) {
+    nominal += p.nominal_length_m;
+    steps += p.steps;
+  }
+  if (nominal > kMaxLapLengthM || nominal < kMinLapLengthM) {
+    return Error{track.file, track.segments_line, track.segments_key, "a lap 50 m to 100 km long",
+                 fixed(nominal, 1) + " m"};
+  }
+  if (steps > kMaxSteps) {
+    return Error{track.file, track.segments_line, track.segments_key,
+                 "at most " + std::to_string(kMaxSteps) + " profile steps in the lap (longer profil steps length)",
+                 std::to_string(steps)};
   }
   const std::vector<TorcsSegmentPlan> plans = planTorcsSegments(track, profiles);
   const double length = torcsLapLength(plans);

@@ -114,6 +114,29 @@ TEST(TorcsImport, PassesOnTheReadersErrors) {
   EXPECT_EQ(files.error().key, "Main Track/Track Segments/t1/radius");
 }
 
+std::string straights(int count, double lg_m, int steps) {
+  std::string xml = "<params><section name=\"Main Track\"><section name=\"Track Segments\">\n";
+  for (int i = 0; i < count; ++i) {
+    xml += "<section name=\"s" + std::to_string(i) + "\"><attstr name=\"type\" val=\"str\"/><attnum name=\"lg\" val=\"" +
+           std::to_string(lg_m) + "\"/><attnum name=\"profil steps\" val=\"" + std::to_string(steps) + "\"/></section>\n";
+  }
+  return xml + "</section></section></params>";
+}
+
+TEST(TorcsImport, RefusesALapTooShortOrOfTooManySteps) {
+  const Result<TorcsTrackXml> short_lap = parseTorcsTrackXml(straights(1, 10, 1), "short.xml");
+  ASSERT_TRUE(short_lap.ok()) << short_lap.error().message();
+  const Result<TorcsConvertedTrack> a = convertTorcsTrack(short_lap.value());
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.error().expected, "a lap 50 m to 100 km long");
+  EXPECT_EQ(a.error().line, 1);
+  const Result<TorcsTrackXml> stepped = parseTorcsTrackXml(straights(201, 1, 10000), "steps.xml");
+  ASSERT_TRUE(stepped.ok()) << stepped.error().message();
+  const Result<TorcsConvertedTrack> b = convertTorcsTrack(stepped.value());
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.error().got, "2010000");
+}
+
 TEST(TorcsImport, RefusesANameThatIsNotAFileStem) {
   for (const std::string name : {"", "../up", "a/b", ".hidden", "sp ace"}) {
     const Result<ImportedTrackFiles> files = importTorcsTrack(kDir + "rectangle.xml", freshDir("name"), name);
