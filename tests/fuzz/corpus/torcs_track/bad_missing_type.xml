@@ -1,0 +1,13 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- A bad TORCS track for Redline's import tests: segment s2 has no type. -->
+<params name="bad" type="trackdef" mode="mw">
+  <section name="Main Track">
+    <attnum name="width" unit="m" val="10"/>
+    <section name="Track Segments">
+      <section name="s1"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/></section>
+      <section name="s2">
+        <attnum name="lg" unit="m" val="100"/>
+      </section>
+    </section>
+  </section>
+</params>
