@@ -26,6 +26,17 @@ TorcsTrackXml track(std::vector<TorcsSegmentXml> segments, double width_m = 10) 
   return t;
 }
 
+TEST(TorcsProfile, ASegmentsOwnWidthHoldsForItAlone) {
+  std::vector<TorcsSegmentXml> s = {straight(100), straight(100), straight(100)};
+  s[1].width_m = n(16);
+  s[1].banking_end_rad = n(5 * kDeg);
+  const std::vector<TorcsSegmentProfile> p = resolveTorcsProfiles(track(s, 10));
+  EXPECT_DOUBLE_EQ(p[0].width_m, 10);
+  EXPECT_DOUBLE_EQ(p[1].width_m, 16);
+  EXPECT_NEAR(p[1].left.z1_m, std::tan(5 * kDeg) * 8, 1e-12);  // Its edges are its own width apart.
+  EXPECT_DOUBLE_EQ(p[2].width_m, 10);
+}
+
 TEST(TorcsProfile, HermiteMeetsItsEndsAndSlopes) {
   const TorcsEdgeProfile e{1.0, 3.0, 0.5, -0.25};
   EXPECT_DOUBLE_EQ(e.at(0), 1.0);
