@@ -23,11 +23,13 @@ struct Allowed {
   double hi;
   bool lo_open;
   const char* text;
+  bool hi_open = false;
 };
 
 // The ranges are what a road can be, not TORCS's (which takes anything): a 50 km straight or a
 // 100 km radius is no circuit's, a 100 % grade is 45°, and no banked oval leans 45°.
-constexpr Allowed kWidth{TorcsQuantity::Length, 0, 100, true, "a width in (0, 100] m"};
+// Open at 100 m as a spec's road_width_m is (assets/track_spec.cpp).
+constexpr Allowed kWidth{TorcsQuantity::Length, 0, 100, true, "a width in (0, 100) m", true};
 constexpr Allowed kStepLength{TorcsQuantity::Length, 0, 10000, false, "0 (no steps) or a length in [0.1, 10000] m"};
 // Shorter profile steps than this would only multiply the pieces a segment is built of.
 constexpr double kMinStepLengthM = 0.1;
@@ -82,7 +84,8 @@ class SectionReader {
       return std::nullopt;
     }
     const bool above = allowed.lo_open ? *si > allowed.lo : *si >= allowed.lo;
-    if (!above || *si > allowed.hi) {
+    const bool below = allowed.hi_open ? *si < allowed.hi : *si <= allowed.hi;
+    if (!above || !below) {
       fail(att, name, allowed.text, text + (unit.empty() ? "" : " " + unit));
       return std::nullopt;
     }

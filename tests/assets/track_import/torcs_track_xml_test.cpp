@@ -115,6 +115,17 @@ TEST(TorcsTrackXml, RefusesWhatIsNotATorcsTrack) {
   EXPECT_FALSE(missing.ok());
 }
 
+TEST(TorcsTrackXml, RefusesARoadAsWideAsASpecRefuses) {
+  const char* xml = R"(<params><section name="Main Track"><attnum name="width" unit="m" val="100"/>
+    <section name="Track Segments"><section name="a"><attstr name="type" val="str"/>
+    <attnum name="lg" val="100"/></section></section></section></params>)";
+  const Result<TorcsTrackXml> t = parseTorcsTrackXml(xml, "x.xml");
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.error().key, "Main Track/width");
+  EXPECT_EQ(t.error().expected, "a width in (0, 100) m");
+  EXPECT_EQ(t.error().got, "100 m");
+}
+
 TEST(TorcsTrackXml, RefusesAStringWhereANumberGoes) {
   const char* xml = R"(<params><section name="Main Track">
     <section name="Track Segments"><section name="a"><attstr name="type" val="str"/>
