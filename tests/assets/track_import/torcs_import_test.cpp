@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "assets/track_import/polyline_crossings.h"
 #include "assets/track_import/tumftm_test_csv.h"
+#include "sim/track/centerline.h"
 
 namespace redline {
 namespace {
@@ -77,6 +80,29 @@ TEST(TorcsImport, WritesTheRectanglesCsvAndSpec) {
   EXPECT_NE(spec.find("road_width_m = 10.000"), std::string::npos) << spec;
   EXPECT_NE(spec.find("sectors = 3\n"), std::string::npos) << spec;
   std::filesystem::remove_all(out.parent_path().parent_path());
+}
+
+TEST(TorcsImport, TheRectanglesCsvIsACenterlineThatDoesNotCrossItself) {
+  const std::filesystem::path out = freshDir("rect_line");
+  const Result<ImportedTrackFiles> files = importTorcsTrack(kDir + "rectangle.xml", out, "rect");
+  ASSERT_TRUE(files.ok()) << files.error().message();
+  const test::TumftmCsv csv = test::readTumftmCsv(files.value().centerline);
+  std::vector<Vec3> points;
+  std::vector<double> banking;
+  for (const TumftmRow& row : csv.rows) {
+    points.push_back({row.x_m, row.y_m, row.z_m});
+    banking.push_back(row.banking_deg * kPi / 180);
+  }
+  const Centerline line(points, 5, banking);
+  double max_k = 0;
+  for (int i = 0; i < line.size(); ++i) max_k = std::max(max_k, std::fabs(line[i].curvature));
+  EXPECT_NEAR(max_k, 1.0 / 50, 0.1 / 50);  // The turns' radius, 50 m.
+  EXPECT_TRUE(test::polylineCrossings(points).empty());
+  // And a figure of eight does cross: the rectangle's points with two sides swapped.
+  std::vector<Vec3> eight = points;
+  std::reverse(eight.begin() + static_cast<long>(eight.size() / 4), eight.begin() + static_cast<long>(3 * eight.size() / 4));
+  EXPECT_FALSE(test::polylineCrossings(eight).empty());
+  std::filesystem::remove_all(out);
 }
 
 TEST(TorcsImport, CsvRoundTripsTheConvertedPoints) {
