@@ -62,7 +62,7 @@ redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
 # The competition's pure parts: the lap delta, the lap buffer (ghost, delta, telemetry), race
 # control's state machine on a made-up field and the stuck hint.
 redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp
-  sim/race/race_control_test.cpp sim/race/stuck_hint_test.cpp)
+  sim/race/race_control_test.cpp sim/race/stuck_hint_test.cpp sim/race/stuck_watch_test.cpp)
 # The physics pinned: the canonical scenarios' and races' state hashes, as numbers in the test.
 redline_test(sim_golden_tests LINKS redline_sim redline_test_fixtures SOURCES sim/golden_hash_test.cpp)
 redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp

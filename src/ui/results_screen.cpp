@@ -38,7 +38,8 @@ void drawRaceTable(const ResultsRace& race) {
       } else if (row.gap_s && *row.gap_s > 0) {
         ImGui::Text("+%.3f", *row.gap_s);
       } else {
-        ImGui::TextUnformatted(row.position == 1 ? "winner" : "-");
+        // Until the race is over the first car is leading it, not its winner.
+        ImGui::TextUnformatted(row.position != 1 ? "-" : race.finished ? "winner" : "leader");
       }
       ImGui::TableNextColumn();
       const bool fastest = row.best_lap_s && race.fastest_lap_s && *row.best_lap_s == *race.fastest_lap_s;

@@ -44,6 +44,7 @@ int runReplayCommand(const std::string& path, const CommonOptions& options) {
   race.model = scene.value().model;
   race.tick_hz = replay.tick_hz;
   race.rolling_start = replay.rolling_start;
+  race.driven_by_person = replay.driven_by_person;
   const std::size_t cars = static_cast<std::size_t>(replay.cars);
   race.input_source = [&replay, cars](std::int64_t tick, std::vector<DriverInput>& inputs) {
     if (tick >= replay.ticks()) return false;

@@ -7,10 +7,12 @@
 
 namespace redline {
 
-GameSession::GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling)
+GameSession::GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling,
+                         bool player_is_person)
     : track_(&track), settings_(car) {
   SessionField alone;
   alone.rolling = rolling;
+  alone.player_is_person = player_is_person;
   start(car, model, alone);
   names_ = {"You"};
 }
@@ -47,6 +49,9 @@ void GameSession::start(const CarSettings& car, VehicleModel model, const Sessio
   o.race_control = field.race;
   o.laps = field.race ? field.race->laps : 0;  // One number: race control's rules.
   o.names = names_;
+  o.driven_by_person.assign(static_cast<std::size_t>(o.cars), false);
+  o.driven_by_person[player_] = field.player_is_person;
+  player_is_person_ = field.player_is_person;
   // The opponents' AI settings in grid order around the player's slot; the player's car keeps
   // the default AI (the autopilot).
   if (!field.ai.empty()) {

@@ -10,8 +10,9 @@
 // as a replay (replay.h): a one-car race with a standing start, which `redline replay`
 // re-simulates to the same state as long as the car was neither tuned nor reset by hand
 // (replayable()). A race with opponents is not (replayable() is false): its start lights hold
-// the cars and time lap 1 from lights out, which today's replay format does not carry. A car
-// stuck for 4 s is put back on the road as in the headless races (stuck_watch.h).
+// the cars and time lap 1 from lights out, which today's replay format does not carry. An AI
+// car stuck for 4 s is put back on the road as in the headless races; the player's only when
+// upset (stuck_watch.h), which the replay records (Replay::driven_by_person).
 
 #include <memory>
 #include <optional>
@@ -37,13 +38,18 @@ struct SessionField {
   bool rolling = false;              ///< Rolling start (the screenshots and benchmarks).
   /// Where set, a race to race control's rules (its laps and start are taken from here).
   std::optional<RaceControlSettings> race;
+  /// The player's car is driven by a person (false under the autopilot): the sim does not put
+  /// it back on the road for standing still (stuck_watch.h).
+  bool player_is_person = true;
 };
 
 class GameSession {
  public:
   /// `rolling`: start at the racing line's pace (the screenshots and benchmarks); otherwise a
   /// standing start on the grid. The player alone on the track.
-  GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling);
+  /// `player_is_person` as SessionField's.
+  GameSession(const Track& track, const CarSettings& car, VehicleModel model, bool rolling,
+              bool player_is_person = true);
   /// The player and `field.opponents` AI cars.
   GameSession(const Track& track, const CarSettings& car, VehicleModel model, const SessionField& field,
               const std::string& player_name);
@@ -93,6 +99,8 @@ class GameSession {
 
   /// The player's input of every tick so far, in order.
   [[nodiscard]] const std::vector<DriverInput>& inputs() const { return inputs_; }
+  /// Whether a person drives the player's car (SessionField::player_is_person).
+  [[nodiscard]] bool playerIsPerson() const { return player_is_person_; }
   /// The player's input of the last tick.
   [[nodiscard]] const DriverInput& lastInput() const { return car_inputs_[player_]; }
   /// The player's resets so far: by hand (resetCar) and when stuck or off the road.
@@ -120,6 +128,7 @@ class GameSession {
   const Track* track_;
   CarSettings settings_;
   std::unique_ptr<RaceField> field_;
+  bool player_is_person_ = true;  ///< SessionField's, kept for the session's replay.
   StuckHint stuck_hint_;  ///< The player's "Backspace: back on the road".
   std::size_t player_ = 0;
   std::vector<std::string> names_;

@@ -81,15 +81,18 @@ struct Stage {
   RaceSetup race;             ///< Race, time trial or practice, and the race's make-up.
   std::vector<std::array<float, 2>> map_line;  ///< The minimap's centerline.
   std::uint64_t sessions = 0;  ///< Sessions started: each race's lights hold from seed + this.
+  bool autopilot = false;      ///< --autopilot: the AI, not a person, drives the player's car.
 };
 
 // A new session of the stage's mode: in a race the player's car last on the grid behind the
 // opponents, under race control; otherwise alone.
 std::unique_ptr<GameSession> newSession(Stage& stage, const std::string& driver, std::uint64_t seed) {
+  const bool person = !stage.autopilot;
   const SessionSelection& s = stage.selection;
   const CarSettings& car = stage.tuned_before ? stage.tuned : s.car;
-  if (stage.race.mode != GameMode::Race) return std::make_unique<GameSession>(s.track, car, s.model, false);
+  if (stage.race.mode != GameMode::Race) return std::make_unique<GameSession>(s.track, car, s.model, false, person);
   SessionField field;
+  field.player_is_person = person;
   field.opponents = std::clamp(stage.race.opponents, 0, kMaxOpponents);
   field.ai = opponentAis(stage.race.difficulty, field.opponents);
   field.names = opponentNames(field.opponents);
@@ -174,6 +177,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   }
   std::unique_ptr<Stage> stage = std::move(loaded.value());
   stage->race = game.race;
+  stage->autopilot = game.autopilot;
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});  // settings.toml, then the devices.
   const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
@@ -402,6 +406,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
         const RaceSetup race_setup = stage->race;
         stage = std::move(other.value());
         stage->race = race_setup;
+        stage->autopilot = game.autopilot;
         startStage(*stage, io.assistPreset());
         accumulator = 0;
         player_flag_s = -1;

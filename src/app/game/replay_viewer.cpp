@@ -18,7 +18,9 @@ std::optional<Error> ReplayViewer::unviewable(const Replay& replay, const std::s
 ReplayViewer::ReplayViewer(const ReplayScene& scene) : scene_(&scene) { restart(); }
 
 void ReplayViewer::restart() {
-  session_ = std::make_unique<GameSession>(scene_->track, scene_->car, scene_->model, scene_->replay.rolling_start);
+  const std::vector<bool>& person = scene_->replay.driven_by_person;
+  session_ = std::make_unique<GameSession>(scene_->track, scene_->car, scene_->model, scene_->replay.rolling_start,
+                                           !person.empty() && person[0]);
   accumulator_ = 0;
 }
 

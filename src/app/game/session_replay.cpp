@@ -51,6 +51,7 @@ Replay sessionReplay(const GameSession& session, const SessionSource& source) {
   r.tick_hz = static_cast<int>(std::lround(1.0 / session.tickS()));
   r.rolling_start = false;
   r.ending = ReplayEnding::Stopped;  // Saved on quitting, wherever the car was.
+  r.driven_by_person = {session.playerIsPerson()};
   r.seed = source.seed;
   r.inputs = session.inputs();
   r.state_hash = session.stateHash();

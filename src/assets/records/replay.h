@@ -33,6 +33,10 @@ struct Replay {
   bool rolling_start = true;
   std::uint64_t seed = 0;
   ReplayEnding ending = ReplayEnding::RaceOver;
+  /// Per car: driven by a person (a game session) rather than the AI. The sim puts a person's
+  /// car back on the road only when it is upset (stuck_watch.h), so a replay must say whose it
+  /// was. Format version 3; empty (nobody) before it.
+  std::vector<bool> driven_by_person;
 
   /// Every car's input for every tick, tick after tick: inputs[tick * cars + car].
   std::vector<DriverInput> inputs;

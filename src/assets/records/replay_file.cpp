@@ -102,6 +102,9 @@ std::string encodeReplay(const Replay& r) {
   w.i32(r.tick_hz);
   w.u8(r.rolling_start ? 1 : 0);
   w.u8(static_cast<std::uint8_t>(r.ending == ReplayEnding::Stopped ? ReplayEnding::Stopped : ReplayEnding::RaceOver));
+  for (std::size_t car = 0; car < static_cast<std::size_t>(r.cars); ++car) {
+    w.u8(car < r.driven_by_person.size() && r.driven_by_person[car] ? 1 : 0);
+  }
   w.u64(r.seed);
   w.u64(static_cast<std::uint64_t>(r.ticks()));
   writeInputs(w, r);
@@ -146,6 +149,14 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
     const std::uint8_t ending = rd.u8("ending");
     if (rd.ok() && ending > 1) rd.fail("ending", "0 (the race ran to its end) or 1 (stopped)", std::to_string(ending));
     r.ending = ending == 1 ? ReplayEnding::Stopped : ReplayEnding::RaceOver;
+  }
+  // Version 3 says, per car, whether a person drove it.
+  if (version >= 3) {
+    for (int car = 0; car < r.cars && rd.ok(); ++car) {
+      const std::uint8_t person = rd.u8("driven_by_person");
+      if (rd.ok() && person > 1) rd.fail("driven_by_person", "0 (the AI) or 1 (a person)", std::to_string(person));
+      r.driven_by_person.push_back(person == 1);
+    }
   }
   r.seed = rd.u64("seed");
   const std::uint64_t ticks = rd.u64("ticks");

@@ -13,7 +13,7 @@
 namespace redline {
 
 inline constexpr char kReplayMagic[8] = {'R', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
-inline constexpr std::uint32_t kReplayFormatVersion = 2;  // 2 added `ending`
+inline constexpr std::uint32_t kReplayFormatVersion = 3;  // 2 added `ending`, 3 `driven_by_person`
 
 std::string encodeReplay(const Replay& replay);
 /// `path` is only used in messages.

@@ -25,6 +25,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
   field_options.ai = options.ai;
   field_options.race_control = options.race_control;
   field_options.names = options.names;
+  field_options.driven_by_person = options.driven_by_person;
   RaceField field(track, car, field_options);
   field.on_lap = options.on_lap;
 

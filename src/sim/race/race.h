@@ -61,6 +61,8 @@ struct RaceOptions {
   std::optional<RaceControlSettings> race_control;
   /// The drivers' names for race control; fieldNames() for those not given.
   std::vector<std::string> names;
+  /// Where true, car i was driven by a person (a game session replayed): FieldOptions.
+  std::vector<bool> driven_by_person;
 
   // Hooks for replays and records. The sim stays free of files: the app decides what to do with
   // what these see. All are optional; without them the race is the AI's, as before.

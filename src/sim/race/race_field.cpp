@@ -93,6 +93,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     const auto k = static_cast<std::size_t>(i);
     const AiSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
     e.driver = std::make_unique<AiDriver>(track.centerline, lineFor(ai), car, ai);
+    e.stuck = StuckWatch(k < options_.driven_by_person.size() && options_.driven_by_person[k]);
   }
   laps_.resize(entrants_.size());
   samples_.resize(entrants_.size());

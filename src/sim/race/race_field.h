@@ -48,6 +48,9 @@ struct FieldOptions {
   /// taken from `laps` and `rolling_start`.
   std::optional<RaceControlSettings> race_control;
   std::vector<std::string> names;  ///< The drivers' names for race control.
+  /// Where true, car i is driven by a person (the game's player, or a replay of one): it is
+  /// put back on the road only when on its side, never for standing still (stuck_watch.h).
+  std::vector<bool> driven_by_person;
 };
 
 class RaceField {
@@ -96,7 +99,7 @@ class RaceField {
     std::unique_ptr<TrackProgress> progress;
     std::unique_ptr<AiDriver> driver;
     CarRaceResult result;
-    StuckWatch stuck;  ///< Puts the car back on the road when stuck or upset.
+    StuckWatch stuck;  ///< Puts the car back on the road when stuck (the AI's) or upset.
     bool touching_wall = false;
     bool touching_car = false;
   };

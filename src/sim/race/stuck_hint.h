@@ -1,8 +1,9 @@
 #pragma once
 // When the player is told how to get out: the car barely moving (StuckWatch's 1 m/s) while the
 // throttle is held, for 1.5 s: against a wall or beached, the player is trying and getting
-// nowhere. The hint ("Backspace: back on the road") shows well before the automatic reset at
-// 4 s (stuck_watch.h), and goes as soon as the car moves or the throttle is let go.
+// nowhere. The hint ("Backspace: back on the road") is the way out: the sim does not put a
+// person's stopped car back by itself (stuck_watch.h). It goes as soon as the car moves or the
+// throttle is let go.
 
 #include "sim/driver_input.h"
 #include "sim/race/stuck_watch.h"

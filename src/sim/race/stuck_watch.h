@@ -2,6 +2,11 @@
 // When a car is put back on the road by itself: slower than 1 m/s, or on its side, for more
 // than 4 s (and not in the first 4 s of the run). The headless race and the game's session use
 // this one rule, so a session the game recorded re-simulates in `redline replay` exactly.
+//
+// A car a person drives is put back only when it is on its side. Stopped, it stays where it
+// is: its driver may be slow off the line, reversing out of a corner, or reading the hint
+// (stuck_hint.h) that Backspace puts it back. Putting it back for them would void the lap they
+// are on for a pause they chose.
 
 #include "sim/vehicle/vehicle_state.h"
 
@@ -13,9 +18,14 @@ class StuckWatch {
   static constexpr double kStuckAfterS = 4.0;
   static constexpr double kUpsetUpZ = 0.3;
 
+  StuckWatch() = default;
+  /// `driven_by_person`: put back only when upset, never for standing still.
+  explicit StuckWatch(bool driven_by_person) : driven_by_person_(driven_by_person) {}
+
   /// After each tick, with the run's time (s); true when the car should be reset now.
   bool update(const VehicleState& state, double now_s, double dt_s) {
-    stuck_s_ = (groundSpeedMps(state) < kStuckSpeedMps || state.up_z < kUpsetUpZ) ? stuck_s_ + dt_s : 0;
+    const bool slow = !driven_by_person_ && groundSpeedMps(state) < kStuckSpeedMps;
+    stuck_s_ = (slow || state.up_z < kUpsetUpZ) ? stuck_s_ + dt_s : 0;
     if (stuck_s_ > kStuckAfterS && now_s > kStuckAfterS) {
       stuck_s_ = 0;
       return true;
@@ -24,6 +34,7 @@ class StuckWatch {
   }
 
  private:
+  bool driven_by_person_ = false;
   double stuck_s_ = 0;
 };
 

@@ -50,6 +50,38 @@ TEST(SessionReplay, ReSimulatesInTheHeadlessRaceExactly) {
   EXPECT_EQ(r.cars[0].laps[0].time_s, replay.lap_times_s[0][0]);
 }
 
+// The player waits 10 s on the grid, then drives (the AI for them). The sim leaves a person's
+// stopped car where it is (stuck_watch.h), so the replay must say a person drove: re-simulated
+// as the AI's car it would have been put back on the road after 4 s, and the run differs.
+TEST(SessionReplay, SaysAPersonDroveAndReSimulatesAWaitOnTheGrid) {
+  GameSession session(shortLoop(), test::shippedR8(), VehicleModel::Sim, false);
+  const DriverInput waiting{};
+  for (int t = 0; t < 10 * 240; ++t) session.tick(&waiting);
+  for (int t = 0; t < 30 * 240; ++t) session.tick(nullptr);
+  const Replay replay = sessionReplay(session, SessionSource{"short", 0, "audi_r8", "", "sim", 0});
+  ASSERT_EQ(replay.driven_by_person, std::vector<bool>{true});
+  ASSERT_EQ(session.resets(), 0);
+  const auto resimulate = [&replay](std::vector<bool> person) {
+    RaceOptions race;
+    race.laps = replay.laps;
+    race.rolling_start = replay.rolling_start;
+    race.tick_hz = replay.tick_hz;
+    race.driven_by_person = std::move(person);
+    race.input_source = [&replay](std::int64_t tick, std::vector<DriverInput>& in) {
+      if (tick >= replay.ticks()) return false;
+      in.assign(1, replay.inputs[static_cast<std::size_t>(tick)]);
+      return true;
+    };
+    return runRace(shortLoop(), test::shippedR8(), race);
+  };
+  const RaceResult as_recorded = resimulate(replay.driven_by_person);
+  EXPECT_EQ(as_recorded.state_hash, replay.state_hash);
+  EXPECT_EQ(as_recorded.cars[0].resets, 0);
+  const RaceResult as_ai = resimulate({});
+  EXPECT_NE(as_ai.state_hash, replay.state_hash);
+  EXPECT_GE(as_ai.cars[0].resets, 1);
+}
+
 TEST(SessionReplay, TuningOrAResetByHandMakesASessionUnreplayable) {
   GameSession tuned(shortLoop(), test::shippedR8(), VehicleModel::Sim, false);
   EXPECT_TRUE(tuned.replayable());

@@ -1,4 +1,5 @@
 #include "assets/records/replay_file.h"
+#include "assets/records/content_hash.h"
 #include "scratch_dir.h"
 
 #include <gtest/gtest.h>
@@ -25,6 +26,7 @@ Replay sampleReplay() {
   r.tick_hz = 240;
   r.rolling_start = false;
   r.seed = 0xfedcba9876543210ULL;
+  r.driven_by_person = {true, false};
   // Values a text format would round or lose: negative zero, a denormal, a quiet NaN with a
   // payload, the float just above 0.1, and every gear request and handbrake state.
   const float nan_payload = std::bit_cast<float>(0x7fc01234u);
@@ -56,6 +58,14 @@ void expectSameBits(const DriverInput& a, const DriverInput& b) {
   EXPECT_EQ(a.gear, b.gear);
 }
 
+// The tick count follows the header: magic, version, four strings, the track hash, three
+// 32-bit numbers, the rolling-start and ending bytes, a person byte per car and the seed
+// (docs/design.md, "Replays").
+std::size_t ticksOffset(const Replay& r) {
+  const std::size_t strings = 4 * 4 + r.track.size() + r.car.size() + r.car_toml.size() + r.model.size();
+  return sizeof kReplayMagic + 4 + strings + 8 + 3 * 4 + 1 + 1 + static_cast<std::size_t>(r.cars) + 8;
+}
+
 void putU32(std::string& bytes, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<char>(v >> (8 * i));
 }
@@ -77,6 +87,7 @@ TEST(ReplayFile, EveryFieldAndEveryInputBitRoundTrips) {
   EXPECT_EQ(b.tick_hz, r.tick_hz);
   EXPECT_EQ(b.rolling_start, r.rolling_start);
   EXPECT_EQ(b.seed, r.seed);
+  EXPECT_EQ(b.driven_by_person, r.driven_by_person);
   EXPECT_EQ(b.state_hash, r.state_hash);
   ASSERT_EQ(b.lap_times_s.size(), r.lap_times_s.size());
   for (std::size_t i = 0; i < r.lap_times_s.size(); ++i) {
@@ -144,10 +155,7 @@ TEST(ReplayFile, AnyFlippedByteIsFound) {
 TEST(ReplayFile, ACountLargerThanTheFileIsRefusedBeforeAllocating) {
   const Replay r = sampleReplay();
   std::string bytes = encodeReplay(r);
-  // The tick count follows the header: magic, version, four strings, the track hash, three
-  // 32-bit numbers, the rolling-start and ending bytes and the seed (docs/design.md, "Replays").
-  const std::size_t strings = 4 * 4 + r.track.size() + r.car.size() + r.car_toml.size() + r.model.size();
-  const std::size_t ticks_at = sizeof kReplayMagic + 4 + strings + 8 + 3 * 4 + 1 + 1 + 8;
+  const std::size_t ticks_at = ticksOffset(r);
   ASSERT_EQ(static_cast<unsigned char>(bytes[ticks_at]), 40u);  // sampleReplay's 40 ticks.
   for (int i = 0; i < 8; ++i) bytes[ticks_at + static_cast<std::size_t>(i)] = static_cast<char>(0xff);
   const Result<Replay> back = decodeReplay(bytes, "huge.rlr");
@@ -175,6 +183,32 @@ TEST(ReplayFile, WritesAtomicallyAndReadsBack) {
 }  // namespace redline
 
 namespace redline {
+
+TEST(ReplayFile, AVersion2FileReadsWithNobodyDrivenByAPerson) {
+  // Format 2 had no person bytes: take them out, say version 2 and checksum it again.
+  const Replay r = sampleReplay();
+  std::string bytes = encodeReplay(r);
+  const std::size_t persons_at = ticksOffset(r) - 8 - static_cast<std::size_t>(r.cars);
+  bytes.erase(persons_at, static_cast<std::size_t>(r.cars));
+  putU32(bytes, sizeof kReplayMagic, 2);
+  const std::size_t checked = bytes.size() - 8;
+  const std::uint64_t sum = contentHash(std::string_view(bytes).substr(0, checked));
+  for (int i = 0; i < 8; ++i) bytes[checked + static_cast<std::size_t>(i)] = static_cast<char>(sum >> (8 * i));
+  const Result<Replay> back = decodeReplay(bytes, "v2.rlr");
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  EXPECT_TRUE(back.value().driven_by_person.empty());
+  EXPECT_EQ(back.value().seed, r.seed);
+  EXPECT_EQ(back.value().inputs.size(), r.inputs.size());
+}
+
+TEST(ReplayFile, APersonByteOtherThanZeroOrOneIsRefusedByName) {
+  const Replay r = sampleReplay();
+  std::string bytes = encodeReplay(r);
+  bytes[ticksOffset(r) - 8 - 1] = 2;  // The second car's.
+  const Result<Replay> back = decodeReplay(bytes, "person.rlr");
+  ASSERT_FALSE(back.ok());
+  EXPECT_EQ(back.error().key, "driven_by_person");
+}
 
 TEST(ReplayFile, AFileEndingInsideItsFormatVersionIsRefusedWithoutReadingPastIt) {
   // "RLREPLAY" and three bytes: the reader looked for format 2's ending byte by the version it

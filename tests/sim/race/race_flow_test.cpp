@@ -86,6 +86,22 @@ TEST(RaceFlow, TheFieldStandsStillUntilLightsOut) {
   EXPECT_GT(fastest_after_mps, 20.0);
 }
 
+// Slow off the line after lights out: the car a person drives stays on the grid however long
+// they wait (the lap they are on still counts), the AI's is put back on the road after 4 s.
+TEST(RaceFlow, APersonsCarWaitingOnTheGridIsNotPutBack) {
+  RaceOptions options = standingStart(2, 1);
+  options.driven_by_person = {true, false};
+  options.max_ticks = 240 * 20;  // Lights out by 9 s; 11 s or more standing after that.
+  options.input_source = [](std::int64_t, std::vector<DriverInput>& inputs) {
+    inputs.assign(2, DriverInput{});
+    return true;
+  };
+  const RaceResult r = runRace(test::shortLoop(), test::shippedR8(), options);
+  ASSERT_EQ(r.cars.size(), 2u);
+  EXPECT_EQ(r.cars[0].resets, 0);
+  EXPECT_GE(r.cars[1].resets, 1);
+}
+
 // Difficulty scales the grip the AI plans with: a novice laps slower than a pro, with the same
 // driver and no rubber-banding (one car, nobody to band to).
 TEST(RaceFlow, ANoviceLapsSlowerThanAPro) {
