@@ -1,7 +1,7 @@
 # assets: sim + toml++ + assimp + SQLite: car configs, track specs, track meshes in and out, data
 # paths, and the player's records (lap store, replay files).
 add_library(redline_assets STATIC io/regular_file.cpp toml_table_reader.cpp car_loader.cpp data_paths.cpp
-  track_spec.cpp track_builder.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
+  track_spec.cpp track_builder.cpp road_controls.cpp tumftm_csv.cpp tumftm_road.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
   xdg_paths.cpp mesh_structure_check.cpp mesh_import_child.cpp road_surface_check.cpp city_generator.cpp city_detail.cpp
   ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_model.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp

@@ -10,13 +10,14 @@
 namespace redline {
 namespace {
 
-double distanceToRoadCentre(const Centerline& line, double x, double y) {
+// How far (x, y) is outside the road's edge, each point's own half width off its centre (m).
+double distanceToRoadEdge(const Centerline& line, double x, double y) {
   double best = 1e18;
   for (int i = 0; i < line.size(); i += 2) {
     const Vec3& p = line[i].position;
-    best = std::min(best, (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y));
+    best = std::min(best, std::sqrt((p.x - x) * (p.x - x) + (p.y - y) * (p.y - y)) - line[i].half_width_m);
   }
-  return std::sqrt(best);
+  return best;
 }
 
 VertexColour scaled(VertexColour c, float k) { return {c[0] * k, c[1] * k, c[2] * k}; }
@@ -69,7 +70,7 @@ std::vector<Building> planCity(const Centerline& line, const CitySettings& cfg) 
       const double by = y + random.uniform(-room, room);
       if (!insideLap(line, bx, by)) continue;
       const double reach = 0.5 * std::hypot(w, d);
-      if (distanceToRoadCentre(line, bx, by) - reach < line[0].half_width_m + cfg.clearance_m) continue;
+      if (distanceToRoadEdge(line, bx, by) - reach < cfg.clearance_m) continue;
 
       Building b;
       b.frame = {bx, by, angle};

@@ -39,11 +39,14 @@ double offGrid(double v, double cell_m) {
 
 // An edge of the hole: the points `left_m` to the left of the centre, as a closed loop turned so
 // that the ground lies on its left (the left edge forward, the right edge backward).
-std::vector<Point2> edgeLoop(const Centerline& line, double left_m, double cell_m) {
+// One edge of the hole, `side` +1 left or -1 right, the left edge in driving order and the right
+// reversed (both counter-clockwise round the hole's side of them).
+std::vector<Point2> edgeLoop(const Centerline& line, const GroundPlaneSettings& s, double side, double cell_m) {
   std::vector<Point2> loop;
   loop.reserve(static_cast<std::size_t>(line.size()));
   for (int i = 0; i < line.size(); ++i) {
-    const CenterlinePoint& p = line[left_m > 0 ? i : line.size() - 1 - i];
+    const CenterlinePoint& p = line[side > 0 ? i : line.size() - 1 - i];
+    const double left_m = side * (s.hole_follows_road ? p.half_width_m - s.hole_inset_m : s.hole_half_width_m);
     loop.push_back({offGrid(p.position.x + p.left.x * left_m, cell_m), offGrid(p.position.y + p.left.y * left_m, cell_m)});
   }
   return loop;
@@ -287,9 +290,9 @@ TriangleMesh groundPlane(const Centerline& line, const GroundPlaneSettings& s, V
   const double y0 = std::floor((extent.low.y - s.margin_m) / cell) * cell;
   const int nx = static_cast<int>(std::ceil((extent.high.x + s.margin_m - x0) / cell));
   const int ny = static_cast<int>(std::ceil((extent.high.y + s.margin_m - y0) / cell));
-  const bool cut = s.hole_half_width_m > 0 && line.size() >= 3;
-  const std::vector<Point2> left = cut ? edgeLoop(line, s.hole_half_width_m, cell) : std::vector<Point2>{};
-  const std::vector<Point2> right = cut ? edgeLoop(line, -s.hole_half_width_m, cell) : std::vector<Point2>{};
+  const bool cut = (s.hole_follows_road || s.hole_half_width_m > 0) && line.size() >= 3;
+  const std::vector<Point2> left = cut ? edgeLoop(line, s, 1, cell) : std::vector<Point2>{};
+  const std::vector<Point2> right = cut ? edgeLoop(line, s, -1, cell) : std::vector<Point2>{};
   const EdgeIndex left_near = cut ? indexEdges(left, x0, y0, cell, nx, ny) : EdgeIndex{};
   const EdgeIndex right_near = cut ? indexEdges(right, x0, y0, cell, nx, ny) : EdgeIndex{};
   std::vector<Chain> chains;

@@ -28,6 +28,10 @@ struct GroundPlaneSettings {
   double z_m = 0;                 ///< Height of the plane (m).
   /// The corridor within this of the centre line is left out (m); 0 for the whole plane.
   double hole_half_width_m = 0;
+  /// Instead, the corridor within each point's own half width less `hole_inset_m` (a road whose
+  /// width varies round the lap).
+  bool hole_follows_road = false;
+  double hole_inset_m = 0;
 };
 
 /// Triangles counter-clockwise seen from above, each inside one square of the grid, in `colour`.

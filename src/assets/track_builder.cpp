@@ -11,6 +11,7 @@
 #include "assets/ground_plane.h"
 #include "assets/heightmap.h"
 #include "assets/mesh_import.h"
+#include "assets/road_controls.h"
 #include "assets/road_surface_check.h"
 #include "sim/track/spline.h"
 
@@ -38,33 +39,68 @@ Vec3 offset(const CenterlinePoint& p, double left_m, double up_m = 0) {
   return {p.position.x + p.left.x * left_m, p.position.y + p.left.y * left_m, p.surfaceZ(left_m) + up_m};
 }
 
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180;
+
 // Banking at each centerline point, linear between the control points' nearest points (rad).
-std::vector<double> bankingAlong(const TrackSpec& spec, const std::vector<Vec3>& even) {
-  if (spec.banking_deg.empty()) return {};
-  const Centerline flat(even, 0.5 * spec.road_width_m);
-  const std::size_t m = spec.points.size();
+// For a spec's few hand-placed points; a measured file's dense ones go along the spline instead
+// (two of them can share a nearest point, which this would read as a whole lap between them).
+std::vector<double> bankingAlong(const RoadControls& c, const std::vector<Vec3>& even) {
+  if (c.banking_deg.empty()) return {};
+  const Centerline flat(even, 0.0);
+  const std::size_t m = c.points.size();
   std::vector<int> at(m);
-  for (std::size_t j = 0; j < m; ++j) at[j] = flat.nearest(spec.points[j]);
+  for (std::size_t j = 0; j < m; ++j) at[j] = flat.nearest(c.points[j]);
   std::vector<double> bank(even.size(), 0.0);
   for (std::size_t j = 0; j < m; ++j) {
     const int from = at[j];
     const int span = std::max(1, flat.wrap(at[(j + 1) % m] - from));
-    const double a = spec.banking_deg[j] * 3.14159265358979323846 / 180;
-    const double b = spec.banking_deg[(j + 1) % m] * 3.14159265358979323846 / 180;
+    const double a = c.banking_deg[j] * kRadPerDeg;
+    const double b = c.banking_deg[(j + 1) % m] * kRadPerDeg;
     for (int k = 0; k < span; ++k) bank[static_cast<std::size_t>(flat.wrap(from + k))] = a + (b - a) * k / span;
   }
   return bank;
 }
 
-// A strip between two offset curves along the lap, `from` to `to` metres left of centre.
-void addStrip(TriangleMesh& mesh, const Centerline& line, double from, double to, double up_from,
+// A value per control point at each of the even points: along the spline, then resampled with
+// the points themselves.
+std::vector<double> alongSpline(const std::vector<double>& per_control, const std::vector<Vec3>& dense) {
+  return resampleClosedValues(dense, sampleClosedValues(per_control, kSamplesPerSegment), kCenterlinePoints);
+}
+
+// Half the road's width at each even point (m): one width exactly as it was, or the controls'
+// widths along the spline.
+std::vector<double> halfWidthsAlong(const RoadControls& c, const std::vector<Vec3>& dense) {
+  bool one_width = true;
+  for (double w : c.widths_m) one_width = one_width && w == c.widths_m.front();
+  if (one_width) return std::vector<double>(kCenterlinePoints, 0.5 * c.widths_m.front());
+  std::vector<double> half = alongSpline(c.widths_m, dense);
+  for (double& h : half) h *= 0.5;
+  return half;
+}
+
+// How far left of the centre a strip's side runs at a point (m): each point's own edge, a
+// distance inside it, or a distance from the centre.
+using Across = std::function<double(const CenterlinePoint&)>;
+Across leftEdge(double inside_m = 0) {
+  return [inside_m](const CenterlinePoint& p) { return p.half_width_m - inside_m; };
+}
+Across rightEdge(double inside_m = 0) {
+  return [inside_m](const CenterlinePoint& p) { return -(p.half_width_m - inside_m); };
+}
+Across fromCentre(double left_m) {
+  return [left_m](const CenterlinePoint&) { return left_m; };
+}
+
+// A strip between two offset curves along the lap, `from` to `to` left of centre.
+void addStrip(TriangleMesh& mesh, const Centerline& line, const Across& from, const Across& to, double up_from,
               double up_to, bool vertical, const std::function<Colour(int)>& colour) {
   const int n = line.size();
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   for (int i = 0; i < n; ++i) {
     const CenterlinePoint& p = line[i];
-    mesh.vertices.push_back(offset(p, from, up_from));
-    mesh.vertices.push_back(offset(p, vertical ? from : to, up_to));
+    const double a = from(p);
+    mesh.vertices.push_back(offset(p, a, up_from));
+    mesh.vertices.push_back(offset(p, vertical ? a : to(p), up_to));
     if (!colour) continue;
     const Colour c = colour(i);
     mesh.colours.push_back(c);
@@ -82,17 +118,17 @@ void addStrip(TriangleMesh& mesh, const Centerline& line, double from, double to
 // The same strip in blocks of one colour each, one block a section of the lap: each section has
 // vertices of its own, so that a red kerb block ends crisply against the white one after it
 // instead of fading into it across the section (the colour is interpolated between vertices).
-void addBlockStrip(TriangleMesh& mesh, const Centerline& line, double from, double to, double up_m,
+void addBlockStrip(TriangleMesh& mesh, const Centerline& line, const Across& from, const Across& to, double up_m,
                    const std::function<Colour(int)>& colour) {
   const int n = line.size();
   for (int i = 0; i < n; ++i) {
     const auto a = static_cast<std::uint32_t>(mesh.vertices.size());
     const CenterlinePoint& p = line[i];
     const CenterlinePoint& q = line[(i + 1) % n];
-    mesh.vertices.push_back(offset(p, from, up_m));
-    mesh.vertices.push_back(offset(p, to, up_m));
-    mesh.vertices.push_back(offset(q, from, up_m));
-    mesh.vertices.push_back(offset(q, to, up_m));
+    mesh.vertices.push_back(offset(p, from(p), up_m));
+    mesh.vertices.push_back(offset(p, to(p), up_m));
+    mesh.vertices.push_back(offset(q, from(q), up_m));
+    mesh.vertices.push_back(offset(q, to(q), up_m));
     const Colour c = colour(i);
     for (int k = 0; k < 4; ++k) mesh.colours.push_back(c);
     // a, a+1 on this section; a+2, a+3 on the next (as addStrip's b, b+1).
@@ -101,44 +137,42 @@ void addBlockStrip(TriangleMesh& mesh, const Centerline& line, double from, doub
   }
 }
 
-TriangleMesh collisionMesh(const Centerline& line, double half_width, double wall_height) {
+// The road and the walls at each point's edges.
+TriangleMesh collisionMesh(const Centerline& line, double wall_height) {
   TriangleMesh mesh;
   const std::function<Colour(int)> none;
-  addStrip(mesh, line, -half_width, half_width, 0, 0, false, none);           // Road.
-  addStrip(mesh, line, half_width, half_width, 0, wall_height, true, none);   // Left wall.
-  addStrip(mesh, line, -half_width, -half_width, wall_height, 0, true, none); // Right wall.
+  addStrip(mesh, line, rightEdge(), leftEdge(), 0, 0, false, none);           // Road.
+  addStrip(mesh, line, leftEdge(), leftEdge(), 0, wall_height, true, none);   // Left wall.
+  addStrip(mesh, line, rightEdge(), rightEdge(), wall_height, 0, true, none); // Right wall.
   return mesh;
 }
 
 // The visual walls, lower than the collision walls (report 5.1): what of the track casts shadows.
-TriangleMesh visualWalls(const Centerline& line, double half_width) {
+TriangleMesh visualWalls(const Centerline& line) {
   TriangleMesh mesh;
-  addStrip(mesh, line, half_width, half_width, 0, kVisualWallHeightM, true,
-           [](int) { return kConcrete; });
-  addStrip(mesh, line, -half_width, -half_width, kVisualWallHeightM, 0, true,
-           [](int) { return kConcrete; });
+  addStrip(mesh, line, leftEdge(), leftEdge(), 0, kVisualWallHeightM, true, [](int) { return kConcrete; });
+  addStrip(mesh, line, rightEdge(), rightEdge(), kVisualWallHeightM, 0, true, [](int) { return kConcrete; });
   return mesh;
 }
 
 // The road with its markings and kerbs, and the ground: surfaces that only receive shadows.
-TriangleMesh visualSurfaces(const Centerline& line, double half_width, bool ground) {
+TriangleMesh visualSurfaces(const Centerline& line, bool ground) {
   TriangleMesh mesh;
-  const double inner = half_width - kKerbWidthM;
   // Blocks of whole sections, alternating, each about kKerbLengthM long (a section's length).
   const double section_m = line.size() > 1 ? line[1].distance_m - line[0].distance_m : kKerbLengthM;
   const int per_block = std::max(1, static_cast<int>(std::lround(kKerbLengthM / std::max(section_m, 0.1))));
   auto kerb = [per_block](int i) { return (i / per_block) % 2 == 0 ? kKerbRed : kKerbWhite; };
-  addStrip(mesh, line, -inner, inner, 0, 0, false, [](int) { return kAsphalt; });
+  addStrip(mesh, line, rightEdge(kKerbWidthM), leftEdge(kKerbWidthM), 0, 0, false, [](int) { return kAsphalt; });
   // Markings, a centimetre above the asphalt: white edge lines inside the kerbs and a dashed
   // centre line (dashes two points long, as long again between).
-  addStrip(mesh, line, inner - kLineWidthM, inner, kMarkingLiftM, kMarkingLiftM, false,
-           [](int) { return kLineWhite; });
-  addStrip(mesh, line, -inner, -inner + kLineWidthM, kMarkingLiftM, kMarkingLiftM, false,
-           [](int) { return kLineWhite; });
-  addBlockStrip(mesh, line, -0.5 * kLineWidthM, 0.5 * kLineWidthM, kMarkingLiftM,
+  addStrip(mesh, line, leftEdge(kKerbWidthM + kLineWidthM), leftEdge(kKerbWidthM), kMarkingLiftM, kMarkingLiftM,
+           false, [](int) { return kLineWhite; });
+  addStrip(mesh, line, rightEdge(kKerbWidthM), rightEdge(kKerbWidthM + kLineWidthM), kMarkingLiftM, kMarkingLiftM,
+           false, [](int) { return kLineWhite; });
+  addBlockStrip(mesh, line, fromCentre(-0.5 * kLineWidthM), fromCentre(0.5 * kLineWidthM), kMarkingLiftM,
                 [](int i) { return (i / 2) % 2 == 0 ? kLineWhite : kAsphalt; });
-  addBlockStrip(mesh, line, inner, half_width, 0, kerb);
-  addBlockStrip(mesh, line, -half_width, -inner, 0, kerb);
+  addBlockStrip(mesh, line, leftEdge(kKerbWidthM), leftEdge(), 0, kerb);
+  addBlockStrip(mesh, line, rightEdge(), rightEdge(kKerbWidthM), 0, kerb);
   if (!ground) return mesh;
   // Ground: a plane under everything, a few centimetres down so it never shows through the road,
   // in squares of the renderer's chunk size so that it can be culled and drawn after what stands
@@ -148,12 +182,16 @@ TriangleMesh visualSurfaces(const Centerline& line, double half_width, bool grou
   plane.cell_m = kGroundCellM;
   plane.margin_m = kGroundMarginM;
   plane.z_m = line.extent().low.z - 0.05;
-  plane.hole_half_width_m = half_width - kKerbWidthM;
+  plane.hole_follows_road = true;
+  plane.hole_inset_m = kKerbWidthM;
   mesh.append(groundPlane(line, plane, kGrass));
   return mesh;
 }
 
 Error specError(const TrackSpec& spec, const std::string& expected, const std::string& got) {
+  if (!spec.centerline_tumftm.empty()) {
+    return Error{spec.file, spec.centerline_tumftm_line, "track.centerline_tumftm", expected, got};
+  }
   return Error{spec.file, spec.points_line, "track.points", expected, got};
 }
 
@@ -186,8 +224,8 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
                  "no surface at centerline point " + std::to_string(missing) + " " + at(track.centerline[missing].position)};
   }
   if (spec.visual_mesh.empty()) {
-    track.visual = visualWalls(track.centerline, 0.5 * spec.road_width_m);
-    track.visual.append(visualSurfaces(track.centerline, 0.5 * spec.road_width_m, true));
+    track.visual = visualWalls(track.centerline);
+    track.visual.append(visualSurfaces(track.centerline, true));
   } else {
     const Result<TriangleMesh> visual = importMesh(
         spec.visual_mesh, Error{spec.file, spec.visual_mesh_line, "track.visual_mesh", "", ""});
@@ -200,11 +238,12 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
 // The road laid over a terrain: at each point as high as the ground anywhere across its width (so
 // the ground never shows through it), smoothed along the lap so that the terrain's grid does not
 // become bumps, and never below the ground after smoothing.
-std::vector<Vec3> layOnTerrain(std::vector<Vec3> points, const Heightfield& terrain, double half) {
-  const Centerline flat(points, half);
+std::vector<Vec3> layOnTerrain(std::vector<Vec3> points, const Heightfield& terrain, const std::vector<double>& halves) {
+  const Centerline flat(points, halves);
   std::vector<double> ground(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const CenterlinePoint& p = flat[static_cast<int>(i)];
+    const double half = p.half_width_m;
     double h = -1e18;
     for (double across : {-half, -0.5 * half, 0.0, 0.5 * half, half}) {
       h = std::max(h, terrain.heightAt(p.position.x + p.left.x * across, p.position.y + p.left.y * across));
@@ -229,9 +268,13 @@ std::vector<Vec3> layOnTerrain(std::vector<Vec3> points, const Heightfield& terr
 
 Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options) {
   if (spec.imported()) return buildImportedTrack(spec);
-  const std::vector<Vec3> dense = sampleClosedSpline(spec.points, kSamplesPerSegment);
+  const Result<RoadControls> controlled = roadControls(spec);
+  if (!controlled) return controlled.error();
+  const RoadControls& controls = controlled.value();
+  const std::vector<Vec3> dense = sampleClosedSpline(controls.points, kSamplesPerSegment);
   std::vector<Vec3> even = resampleClosed(dense, kCenterlinePoints);
-  const double half = 0.5 * spec.road_width_m;
+  const std::vector<double> halves = halfWidthsAlong(controls, dense);
+  const double widest = 2 * *std::max_element(halves.begin(), halves.end());
   Heightfield terrain;
   if (spec.terrain) {
     Result<Heightfield> loaded =
@@ -245,17 +288,25 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
                          "a point " + at(p));
       }
     }
-    even = layOnTerrain(std::move(even), terrain, half);
+    even = layOnTerrain(std::move(even), terrain, halves);
   }
   Track track;
   track.name = spec.name;
   track.sectors = spec.sectors;
   track.wall_height_m = spec.wall_height_m;
-  track.centerline = Centerline(even, half, bankingAlong(spec, even));
+  std::vector<double> banking;
+  if (controls.measured && !controls.banking_deg.empty()) {
+    banking = alongSpline(controls.banking_deg, dense);
+    for (double& b : banking) b *= kRadPerDeg;
+  } else {
+    banking = bankingAlong(controls, even);
+  }
+  track.centerline = Centerline(even, halves, banking);
   const Centerline& line = track.centerline;
 
   // A bend of radius under the half width folds the inner edge over itself.
   for (int i = 0; i < line.size(); ++i) {
+    const double half = line[i].half_width_m;
     if (std::fabs(line[i].curvature) * half > 0.95) {
       return specError(spec, "bends wider than half the road width (radius > " +
                                  std::to_string(half) + " m)",
@@ -266,22 +317,23 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   // Two parts of the lap closer than a road width that are not neighbours along it: the road
   // overlaps itself (unless one passes over the other by more than the walls' height).
   const double spacing = line.length() / line.size();
-  const int neighbours = static_cast<int>(std::ceil(2.0 * spec.road_width_m / spacing)) + 2;
-  const double min_gap = spec.road_width_m * 1.05;
+  const int neighbours = static_cast<int>(std::ceil(2.0 * widest / spacing)) + 2;
   for (int i = 0; i < line.size(); ++i) {
     for (int j = i + neighbours; j < line.size(); ++j) {
       if (line.size() - (j - i) < neighbours) continue;
       const Vec3& a = line[i].position;
       const Vec3& b = line[j].position;
+      // Closer than the two half widths there (the whole width on a road of one width).
+      const double min_gap = (line[i].half_width_m + line[j].half_width_m) * 1.05;
       if (std::hypot(a.x - b.x, a.y - b.y) < min_gap && std::fabs(a.z - b.z) < spec.wall_height_m) {
         return specError(spec, "a road that does not cross or touch itself", "an overlap " + at(a));
       }
     }
   }
 
-  track.collision = collisionMesh(line, half, spec.wall_height_m);
+  track.collision = collisionMesh(line, spec.wall_height_m);
   // What casts shadows first (walls, buildings), then what only receives them (road, ground).
-  track.visual = visualWalls(line, half);
+  track.visual = visualWalls(line);
   if (spec.city) {
     // The planner draws every block of the grid over the lap's extent; a city of a few million
     // blocks (a track tens of kilometres across with 5 m blocks) would take minutes to plan and
@@ -305,7 +357,7 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
     }
   }
   track.visual_casters = track.visual.triangleCount();
-  track.visual.append(visualSurfaces(line, half, terrain.empty()));
+  track.visual.append(visualSurfaces(line, terrain.empty()));
   if (!terrain.empty()) track.visual.append(terrain.mesh());
   track.visual_one_sided = true;  // tests/assets/visual_winding_test.cpp holds the builder to it.
   track.terrain = std::move(terrain);

@@ -17,7 +17,17 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
   TrackSpec spec;
   spec.file = path;
   spec.name = t.string("name", {});
-  spec.road_width_m = t.number("road_width_m", Bounds::open(0, 100), "m");
+  // One width, or widths per point: widths_m beside the points, never with road_width_m (one of
+  // them would be ignored); a TUMFTM file's own, where road_width_m may stand as the circuit's
+  // nominal width (as the TORCS converter writes it) but the road is the file's.
+  if (t.has("widths_m")) {
+    if (t.has("road_width_m")) t.fail("road_width_m", "no road_width_m with widths_m (the widths are per point)");
+    spec.road_width_m = 0;
+  } else if (t.has("centerline_tumftm") && !t.has("road_width_m")) {
+    spec.road_width_m = 0;
+  } else {
+    spec.road_width_m = t.number("road_width_m", Bounds::open(0, 100), "m");
+  }
   spec.wall_height_m = t.number("wall_height_m", Bounds::open(0, 50), "m");
   spec.sectors = t.integer("sectors", 2, 20);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
@@ -30,6 +40,10 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
       spec.visual_mesh_line = t.lineOf("visual_mesh");
       spec.visual_mesh = dir / t.string("visual_mesh", {});
     }
+  } else if (t.has("centerline_tumftm")) {
+    spec.centerline_tumftm_line = t.lineOf("centerline_tumftm");
+    spec.centerline_tumftm = dir / t.string("centerline_tumftm", {});
+    if (t.has("points")) t.fail("points", "no points with centerline_tumftm (the file gives the road)");
   } else {
     spec.points_line = t.lineOf("points");
     spec.points = t.points("points", 4, Bounds::closed(-kWorldHalfExtentM, kWorldHalfExtentM));
@@ -38,6 +52,13 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
       if (spec.banking_deg.size() != spec.points.size()) {
         t.fail("banking_deg", "one banking per point (" + std::to_string(spec.points.size()) + ")",
                std::to_string(spec.banking_deg.size()));
+      }
+    }
+    if (t.has("widths_m")) {
+      spec.widths_m = t.numbers("widths_m", 1, Bounds::open(0, 100), "m");
+      if (spec.widths_m.size() != spec.points.size()) {
+        t.fail("widths_m", "one width per point (" + std::to_string(spec.points.size()) + ")",
+               std::to_string(spec.widths_m.size()));
       }
     }
   }

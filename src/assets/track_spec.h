@@ -1,6 +1,6 @@
 #pragma once
-// A track spec (data/tracks/*.toml): a closed spline through control points, the road's width
-// and the walls' height (report 5.1: several times the car's height). Or, instead of the points,
+// A track spec (data/tracks/*.toml): a closed spline through control points (or a TUMFTM
+// centreline CSV), the road's width (one, or one per point) and the walls' height (report 5.1: several times the car's height). Or, instead of the points,
 // a collision mesh, an optional visual mesh and a centerline made elsewhere (report 8.3–8.4),
 // named relative to the spec.
 
@@ -21,6 +21,10 @@ struct TrackSpec {
   std::string name;
   std::vector<Vec3> points;   ///< Control points in driving order; z is elevation (m).
   std::vector<double> banking_deg;  ///< Per control point, left edge up; empty for a flat road.
+  /// The road's width per control point (m), interpolated along the spline between them; empty:
+  /// road_width_m all the way round.
+  std::vector<double> widths_m;
+  /// One width for the whole lap (m); beside a TUMFTM file only its nominal width; 0 for widths_m.
   double road_width_m = 12;
   double wall_height_m = 5;
   int sectors = 3;
@@ -37,6 +41,11 @@ struct TrackSpec {
   int collision_mesh_line = 0;
   int visual_mesh_line = 0;
   int centerline_line = 0;
+
+  /// Or the road's centre and widths from a TUMFTM racetrack CSV (assets/tumftm_csv.h), built
+  /// as the points are; empty when the spec gives points.
+  std::filesystem::path centerline_tumftm;
+  int centerline_tumftm_line = 0;
 
   [[nodiscard]] bool imported() const { return !collision_mesh.empty(); }
 };

@@ -20,6 +20,10 @@ Vec3 unit2d(double x, double y) {
 }  // namespace
 
 Centerline::Centerline(const std::vector<Vec3>& p, double half_width_m,
+                       const std::vector<double>& banking_rad)
+    : Centerline(p, std::vector<double>(p.size(), half_width_m), banking_rad) {}
+
+Centerline::Centerline(const std::vector<Vec3>& p, const std::vector<double>& half_width_m,
                        const std::vector<double>& banking_rad) {
   const std::size_t n = p.size();
   points_.resize(n);
@@ -31,7 +35,7 @@ Centerline::Centerline(const std::vector<Vec3>& p, double half_width_m,
     c.position = p[i];
     c.tangent = unit2d(next.x - prev.x, next.y - prev.y);
     c.left = {-c.tangent.y, c.tangent.x, 0};
-    c.half_width_m = half_width_m;
+    c.half_width_m = i < half_width_m.size() ? half_width_m[i] : 0.0;
     c.banking_rad = i < banking_rad.size() ? banking_rad[i] : 0.0;
     c.distance_m = distance;
     distance += std::sqrt(dist2(p[i], next));

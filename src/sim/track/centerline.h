@@ -40,6 +40,10 @@ class Centerline {
   /// per point, or empty for a flat road.
   Centerline(const std::vector<Vec3>& points, double half_width_m,
              const std::vector<double>& banking_rad = {});
+  /// The same with the road's half width per point (m), one per point: a road whose width
+  /// varies round the lap, as a real circuit's does.
+  Centerline(const std::vector<Vec3>& points, const std::vector<double>& half_width_m,
+             const std::vector<double>& banking_rad = {});
 
   [[nodiscard]] int size() const { return static_cast<int>(points_.size()); }
   [[nodiscard]] const CenterlinePoint& operator[](int i) const { return points_[static_cast<std::size_t>(wrap(i))]; }

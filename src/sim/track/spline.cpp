@@ -1,5 +1,6 @@
 #include "sim/track/spline.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace redline {
@@ -40,6 +41,47 @@ std::vector<Vec3> sampleClosedSpline(const std::vector<Vec3>& c, int per_segment
     const Vec3& p2 = c[(i + 1) % n];
     const Vec3& p3 = c[(i + 2) % n];
     for (int k = 0; k < per_segment; ++k) out.push_back(catmullRom(p0, p1, p2, p3, k / double(per_segment)));
+  }
+  return out;
+}
+
+std::vector<double> sampleClosedValues(const std::vector<double>& v, int per_segment) {
+  const std::size_t n = v.size();
+  std::vector<double> out;
+  out.reserve(n * static_cast<std::size_t>(per_segment));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v0 = v[(i + n - 1) % n], v1 = v[i], v2 = v[(i + 1) % n], v3 = v[(i + 2) % n];
+    const double lo = std::min({v0, v1, v2, v3}), hi = std::max({v0, v1, v2, v3});
+    for (int k = 0; k < per_segment; ++k) {
+      // p(u) = ½ [2 v1 + (v2 − v0) u + (2 v0 − 5 v1 + 4 v2 − v3) u² + (3 v1 − v0 − 3 v2 + v3) u³]
+      const double u = k / double(per_segment);
+      const double p = 0.5 * (2 * v1 + (v2 - v0) * u + (2 * v0 - 5 * v1 + 4 * v2 - v3) * u * u +
+                              (3 * v1 - v0 - 3 * v2 + v3) * u * u * u);
+      out.push_back(std::clamp(p, lo, hi));
+    }
+  }
+  return out;
+}
+
+std::vector<double> resampleClosedValues(const std::vector<Vec3>& p, const std::vector<double>& values,
+                                         int count) {
+  // The walk of resampleClosed, step for step, so that value k belongs to its point k.
+  const double total = closedLength(p);
+  const double step = total / count;
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(count));
+  std::size_t seg = 0;
+  double seg_start = 0;
+  for (int k = 0; k < count; ++k) {
+    const double s = k * step;
+    double seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
+    while (seg_start + seg_len < s && seg + 1 < p.size()) {
+      seg_start += seg_len;
+      ++seg;
+      seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
+    }
+    const double f = seg_len > 0 ? (s - seg_start) / seg_len : 0;
+    out.push_back(values[seg] + (values[(seg + 1) % p.size()] - values[seg]) * f);
   }
   return out;
 }
