@@ -15,6 +15,7 @@
 #include "app/cli/soak_rollover.h"
 #include "app/cli/test_command.h"
 #include "app/cli/track_command.h"
+#include "app/cli/track_import_command.h"
 #include "app/cli/version.h"
 
 namespace {
@@ -175,6 +176,12 @@ int main(int argc, char** argv) {
   CLI::App* build_cmd = track_cmd->add_subcommand("build", "Write collision.dae, visual.obj, centerline.csv");
   build_cmd->add_option("spec", spec_path, "Track spec .toml")->required();
   build_cmd->add_option("--out", out_dir, "Directory to write to")->required();
+  TrackImportOptions track_import;
+  CLI::App* import_cmd = track_cmd->add_subcommand("import", "Write a track spec from a TUMFTM .csv");
+  import_cmd->add_option("file", track_import.file, "Track file to import (.csv: TUMFTM racetrack CSV)")->required();
+  import_cmd->add_option("--out", track_import.out_dir, "Directory to write NAME.toml and its data to")->required();
+  import_cmd->add_option("--name", track_import.name, "Track and file name (default: the file's stem)");
+  import_cmd->add_flag("--force", track_import.force, "Overwrite NAME.toml and its data in --out");
 
   try {
     app.parse(argc, argv);
@@ -219,6 +226,7 @@ int main(int argc, char** argv) {
     if (board_cmd->parsed()) return runLeaderboardCommand(board, common);
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
+    if (import_cmd->parsed()) return runTrackImport(track_import, common);
     play.fps_cap_given = fps_cap->count() > 0;
     // `redline` alone opens the main menu; `redline play` goes straight to the track.
     play.menu = !play_cmd->parsed();

@@ -5,7 +5,7 @@ add_library(redline_assets STATIC io/regular_file.cpp toml_table_reader.cpp car_
   xdg_paths.cpp mesh_structure_check.cpp mesh_import_child.cpp road_surface_check.cpp city_generator.cpp city_detail.cpp
   ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_model.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp
-  records/lap_store.cpp records/ghost_file.cpp)
+  records/lap_store.cpp records/ghost_file.cpp track_import/tumftm_import.cpp)
 find_package(Threads REQUIRED)  # mesh_import_child reads on a thread with a large stack
 target_link_libraries(redline_assets PUBLIC redline_sim PRIVATE Threads::Threads tomlplusplus::tomlplusplus assimp::assimp nlohmann_json::nlohmann_json
   SQLite::SQLite3)
