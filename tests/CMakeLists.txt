@@ -70,6 +70,12 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)
+# Real circuits: the TUMFTM reader, the road made from it, a road whose width varies, the import.
+redline_test(track_import_tests LINKS redline_assets SOURCES assets/tumftm_csv_test.cpp
+  assets/tumftm_road_test.cpp assets/variable_width_test.cpp assets/track_import/tumftm_import_test.cpp)
+redline_test(sim_track_width_tests LINKS redline_sim SOURCES sim/track/centerline_width_test.cpp)
+redline_test(track_import_cli_tests LINKS redline_app SOURCES app/cli/track_import_cli_test.cpp)
+redline_cli_test(track_import_cli_tests)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp

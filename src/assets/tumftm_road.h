@@ -10,12 +10,14 @@
 //    centimetres of noise at 5 m spacing is a curvature noise of ~0.003 /m (measured on the three
 //    shared circuits: a 330 m radius wobbling on every straight) which an AI steering by curvature
 //    would feel as spikes. Taubin's λ|μ filter (Taubin 1995, "A signal processing approach to fair
-//    surface design") is a low-pass that does not shrink: each pass is a Laplacian step by λ and
-//    one back by μ, so a wave of k = 1 − cos(2π·spacing/wavelength) keeps
+//    surface design") is a low-pass that does not shrink as plain averaging does: each pass is a
+//    Laplacian step by λ and one back by μ, so a wave of k = 1 − cos(2π·spacing/wavelength) keeps
 //        ((1 − λk)(1 − μk))^passes
-//    of itself. With λ = 0.5, μ = −0.5128 (pass band k = 1/λ + 1/μ = 0.05), 20 passes, 5 m:
-//    a 20 m wave keeps 0.4 %, a 40 m one 69 %, a 60 m one 94 %, anything longer (a corner) more,
-//    and none gains more than 0.3 %.
+//    of itself. With μ = −λ that is (1 − λ²k²)^passes: never more than 1 (no wave grows; Taubin's
+//    μ < −λ makes long waves grow a little: a 100 m circle 3 cm wider) and the shrinking only of
+//    second order. λ = 0.5, 20 passes, 5 m: a 20 m wave keeps 0.3 %, a 40 m one 65 %, a 60 m one
+//    91 %, a lap's own shape (wavelengths of hundreds of metres) all but all (a circle of 100 m
+//    radius loses under a millimetre).
 
 #include "assets/road_controls.h"
 #include "assets/tumftm_csv.h"
@@ -27,7 +29,7 @@ inline constexpr double kTumftmSpacingM = 5.0;
 
 struct TumftmSmoothing {
   double lambda = 0.5;
-  double mu = -0.5128;
+  double mu = -0.5;
   int passes = 20;  ///< 0: no smoothing.
 };
 

@@ -1,0 +1,77 @@
+// `redline track import` through the binary: a TUMFTM circuit imported, then its spec read by
+// `track info` and driven a lap; bad files and a second import exit 2 with one line.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/run_redline.h"
+
+namespace redline {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() { return test::scratch("track_import_cli_test"); }
+
+test::CommandRun redline(const std::string& args) { return test::runRedline(scratch(), args); }
+
+const std::string kBrandsHatch = (fs::path(REDLINE_DATA_DIR) / "tracks" / "tumftm" / "BrandsHatch.csv").string();
+
+}  // namespace
+
+TEST(TrackImportCli, AnImportedCircuitIsATrackThatDrivesAndCountsALap) {
+  const fs::path out = scratch() / "imported";
+  const test::CommandRun r = redline("track import " + kBrandsHatch + " --out " + out.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "tumftm");
+  EXPECT_EQ(j["name"], "BrandsHatch");
+  const std::string spec = (out / "BrandsHatch.toml").string();
+  EXPECT_EQ(j["spec"], spec);
+  EXPECT_LT(j["min_width_m"].get<double>(), j["max_width_m"].get<double>());
+
+  const test::CommandRun info = redline("track info " + spec + " --json");
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["centerline_points"], 1000);
+
+  const test::CommandRun drive = redline("drive --track " + spec + " --laps 1 --json");
+  ASSERT_EQ(drive.code, 0) << drive.err;
+  const auto d = nlohmann::json::parse(drive.out);
+  EXPECT_EQ(d["laps"].size(), 1u);
+  EXPECT_TRUE(d["finished"].get<bool>());
+  EXPECT_EQ(d["wall_hits"], 0);
+}
+
+TEST(TrackImportCli, ASecondImportNeedsForce) {
+  const fs::path out = scratch() / "twice";
+  ASSERT_EQ(redline("track import " + kBrandsHatch + " --out " + out.string()).code, 0);
+  const test::CommandRun again = redline("track import " + kBrandsHatch + " --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_EQ(test::lines(again.err), 1) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(redline("track import " + kBrandsHatch + " --out " + out.string() + " --force").code, 0);
+}
+
+TEST(TrackImportCli, ABadFileIsExitTwoNamingFileLineAndColumn) {
+  const fs::path bad = scratch() / "bad.csv";
+  std::ofstream(bad) << "# x_m,y_m,w_tr_right_m,w_tr_left_m\r\n0,0,5,5\r\n1,0,5,inf\r\n";
+  const test::CommandRun r = redline("track import " + bad.string() + " --out " + (scratch() / "bad_out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("w_tr_left_m"), std::string::npos) << r.err;
+}
+
+TEST(TrackImportCli, AnUnknownKindOfFileIsExitTwoSayingWhatIsAccepted) {
+  const fs::path other = scratch() / "track.gpx";
+  std::ofstream(other) << "<gpx/>\n";
+  const test::CommandRun r = redline("track import " + other.string() + " --out " + (scratch() / "x").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(".csv"), std::string::npos) << r.err;
+}
+
+}  // namespace redline
