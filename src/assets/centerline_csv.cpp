@@ -9,7 +9,30 @@
 
 namespace redline {
 
-Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, const Error& where) {
+namespace {
+
+// The sixth field of a line (half_width_m), if it is there and a width a road can have.
+bool halfWidthOf(const std::string& line, double& half_width_m) {
+  std::istringstream fields(line);
+  std::string cell;
+  for (int k = 0; k < 6; ++k) {
+    if (!std::getline(fields, cell, ',')) return false;
+  }
+  try {
+    std::size_t used = 0;
+    half_width_m = std::stod(cell, &used);
+    return used == cell.size() && std::isfinite(half_width_m) && half_width_m > 0 && half_width_m < 50;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, const Error& where,
+                                            std::vector<double>* half_widths_m) {
+  bool every_width = true;
+  if (half_widths_m) half_widths_m->clear();
   const Result<std::string> text = readWholeFile(file, "a centerline CSV (index,x_m,y_m,z_m,...)");
   if (!text) {
     Error e = where;
@@ -48,7 +71,14 @@ Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, c
       return Error{file.string(), number, "", "index,x_m,y_m,z_m numbers on every line", "'" + line + "'"};
     }
     points.push_back({v[1], v[2], v[3]});
+    double half = 0;
+    if (half_widths_m && every_width && halfWidthOf(line, half)) {
+      half_widths_m->push_back(half);
+    } else {
+      every_width = false;
+    }
   }
+  if (half_widths_m && !every_width) half_widths_m->clear();
   if (points.size() < 4) {
     return Error{file.string(), number, "", "at least 4 centerline points",
                  std::to_string(points.size())};

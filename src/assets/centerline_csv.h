@@ -10,6 +10,9 @@
 
 namespace redline {
 
-Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, const Error& where);
+/// The points; with `half_widths_m`, also each line's half_width_m (the sixth column) where every
+/// line has one, else it is left empty (a centerline written without widths).
+Result<std::vector<Vec3>> readCenterlineCsv(const std::filesystem::path& file, const Error& where,
+                                            std::vector<double>* half_widths_m = nullptr);
 
 }  // namespace redline

@@ -83,6 +83,7 @@ std::string csv(const Centerline& line) {
 std::string spec(const Track& track, double road_width_m) {
   std::ostringstream t;
   t << "# Written by redline track build: the meshes and centerline beside this file.\n"
+    << "# The road's half width at each point is centerline.csv's; road_width_m is its start line's.\n"
     << "[track]\nname = \"" << track.name << "\"\nroad_width_m = " << road_width_m
     << "\nwall_height_m = " << track.wall_height_m << "\nsectors = " << track.sectors
     << "\ncollision_mesh = \"collision.dae\"\nvisual_mesh = \"visual.obj\"\ncenterline = \"centerline.csv\"\n";

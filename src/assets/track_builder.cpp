@@ -204,8 +204,9 @@ std::string at(const Vec3& p) {
 }  // namespace
 
 Result<Track> buildImportedTrack(const TrackSpec& spec) {
+  std::vector<double> halves;  // The CSV's own, where it has them (track build writes them).
   const Result<std::vector<Vec3>> points =
-      readCenterlineCsv(spec.centerline_csv, Error{spec.file, spec.centerline_line, "track.centerline", "", ""});
+      readCenterlineCsv(spec.centerline_csv, Error{spec.file, spec.centerline_line, "track.centerline", "", ""}, &halves);
   if (!points) return points.error();
   const Result<TriangleMesh> collision = importMesh(
       spec.collision_mesh, Error{spec.file, spec.collision_mesh_line, "track.collision_mesh", "", ""});
@@ -214,7 +215,9 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
   track.name = spec.name;
   track.sectors = spec.sectors;
   track.wall_height_m = spec.wall_height_m;
-  track.centerline = Centerline(resampleClosed(points.value(), kCenterlinePoints), 0.5 * spec.road_width_m);
+  const std::vector<Vec3> even = resampleClosed(points.value(), kCenterlinePoints);
+  track.centerline = halves.empty() ? Centerline(even, 0.5 * spec.road_width_m)
+                                    : Centerline(even, resampleClosedValues(points.value(), halves, kCenterlinePoints));
   track.collision = collision.value();
   // The road must be there to drive on: a surface under (or just over) the centre line, within
   // the walls' height, at 200 points round the lap.

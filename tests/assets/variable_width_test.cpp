@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/mesh_export.h"
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
+#include "scratch_dir.h"
 
 namespace redline {
 namespace {
@@ -96,6 +98,19 @@ TEST(VariableWidth, TheOverlapCheckUsesTheLocalWidths) {
   const Result<Track> refused = buildTrack(wide.value());
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.error().expected.find("cross or touch"), std::string::npos) << refused.error().message();
+}
+
+TEST(VariableWidth, TheWidthsSurviveTrackBuildAndTheMeshTrackItWrites) {
+  const Track t = build(square("widths_m = [10, 20, 10, 20]"));
+  const std::filesystem::path dir = test::scratchDir("variable_width_test", true) / "exported";
+  ASSERT_TRUE(exportTrack(t, 2 * t.centerline[0].half_width_m, dir).ok());
+  const Result<TrackSpec> spec = loadTrackSpec(dir / "track.toml");
+  ASSERT_TRUE(spec.ok()) << spec.error().message();
+  const Result<Track> again = buildTrack(spec.value());
+  ASSERT_TRUE(again.ok()) << again.error().message();
+  for (int i = 0; i < t.centerline.size(); i += 50) {
+    EXPECT_NEAR(again.value().centerline[i].half_width_m, t.centerline[i].half_width_m, 1e-3) << i;
+  }
 }
 
 }  // namespace redline
