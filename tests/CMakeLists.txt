@@ -72,7 +72,9 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)
 # Real circuits: the TUMFTM reader, the road made from it, a road whose width varies, the import.
 redline_test(track_import_tests LINKS redline_assets SOURCES assets/tumftm_csv_test.cpp
-  assets/tumftm_road_test.cpp assets/variable_width_test.cpp assets/track_import/tumftm_import_test.cpp)
+  assets/tumftm_road_test.cpp assets/variable_width_test.cpp assets/ground_plane_width_test.cpp
+  assets/city_clearance_width_test.cpp
+  assets/track_import/tumftm_import_test.cpp)
 redline_test(sim_track_width_tests LINKS redline_sim SOURCES sim/track/centerline_width_test.cpp)
 redline_test(track_import_cli_tests LINKS redline_app SOURCES app/cli/track_import_cli_test.cpp)
 redline_cli_test(track_import_cli_tests)
