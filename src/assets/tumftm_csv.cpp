@@ -138,11 +138,24 @@ Result<TumftmCsv> parseTumftmCsv(std::string_view text, const std::string& file)
         case Column::Banking: row.banking_deg = v; csv.has_banking = true; break;
       }
     }
+    if (csv.rows.size() == kMaxTumftmRows) {
+      return Error{file, number, "", "at most " + std::to_string(kMaxTumftmRows) + " rows", "more"};
+    }
     csv.rows.push_back(row);
   }
   if (csv.rows.size() < kMinTumftmRows) {
     return Error{file, number, "", "at least " + std::to_string(kMinTumftmRows) + " rows of " + kFormat,
                  std::to_string(csv.rows.size())};
+  }
+  double lap_m = 0;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    const TumftmCsvRow& a = csv.rows[i];
+    const TumftmCsvRow& b = csv.rows[(i + 1) % csv.rows.size()];
+    lap_m += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  }
+  if (lap_m > kMaxTumftmLapM) {
+    return Error{file, 0, "", "a lap of at most " + std::to_string(static_cast<int>(kMaxTumftmLapM / 1000)) + " km",
+                 std::to_string(static_cast<long long>(lap_m / 1000)) + " km"};
   }
   return csv;
 }

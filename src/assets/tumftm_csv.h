@@ -32,6 +32,10 @@ struct TumftmCsv {
 
 /// Fewest rows a lap is read from: fewer cannot describe a circuit's shape and widths.
 inline constexpr std::size_t kMinTumftmRows = 10;
+/// Most rows and the longest lap read (m): the Nordschleife is 20.8 km, Le Mans 13.6 km. Both
+/// bound what the import allocates (its control points are 5 m apart).
+inline constexpr std::size_t kMaxTumftmRows = 200000;
+inline constexpr double kMaxTumftmLapM = 100000;
 /// Each side's width (m): under 2 m no car fits; 60 m is wider than any circuit's pit straight.
 inline constexpr double kMinTumftmWidthM = 2;
 inline constexpr double kMaxTumftmWidthM = 60;

@@ -124,6 +124,14 @@ TEST(TumftmCsv, TooFewRowsAreRefused) {
   EXPECT_TRUE(parseTumftmCsv(circle(static_cast<int>(kMinTumftmRows)), "t.csv").ok());
 }
 
+TEST(TumftmCsv, ALapLongerThanAnyCircuitIsRefused) {
+  // From x = −30 km to +30 km along y = 0 and back along y = 10 m, rows 12 km apart: 120 km round.
+  std::string text = kHeader;
+  for (int i = 0; i < 12; ++i) text += std::to_string(12000 * (i < 6 ? i : 11 - i) - 30000) + "," + (i < 6 ? "0" : "10") + ",5,5\n";
+  const Error e = errorOf(text);
+  EXPECT_NE(e.expected.find("100 km"), std::string::npos) << e.message();
+}
+
 TEST(TumftmCsv, OnlyARegularFileIsRead) {
   const std::filesystem::path dir = test::scratchDir("tumftm_csv_test");
   const Result<TumftmCsv> directory = readTumftmCsv(dir);
