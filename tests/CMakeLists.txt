@@ -81,6 +81,14 @@ redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track
   assets/track_import/torcs_track_xml_test.cpp assets/track_import/torcs_profile_test.cpp
   assets/track_import/torcs_geometry_test.cpp assets/track_import/torcs_import_test.cpp
   assets/track_import/imported_spec_writer_test.cpp assets/track_import/torcs_installed_tracks_test.cpp)
+# Real circuits: the TUMFTM reader, the road made from it, a road whose width varies, the import.
+redline_test(track_import_tests LINKS redline_assets SOURCES assets/tumftm_csv_test.cpp
+  assets/tumftm_road_test.cpp assets/variable_width_test.cpp assets/ground_plane_width_test.cpp
+  assets/city_clearance_width_test.cpp
+  assets/track_import/tumftm_import_test.cpp)
+redline_test(sim_track_width_tests LINKS redline_sim SOURCES sim/track/centerline_width_test.cpp)
+redline_test(track_import_cli_tests LINKS redline_app SOURCES app/cli/track_import_cli_test.cpp)
+redline_cli_test(track_import_cli_tests)
 # The renderer's CPU side: the scene cut into chunks with their levels of detail (no GL context).
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp

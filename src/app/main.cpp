@@ -16,6 +16,7 @@
 #include "app/cli/test_command.h"
 #include "app/cli/track_command.h"
 #include "app/cli/track_laptime_command.h"
+#include "app/cli/track_import_command.h"
 #include "app/cli/version.h"
 
 namespace {
@@ -184,6 +185,12 @@ int main(int argc, char** argv) {
   laptime_cmd->add_option("--edge-margin-m", laptime.edge_margin_m,
                           "Racing line: closest the car's centre comes to the road's edge (m; default half its width)");
   laptime_cmd->add_option("--trace", laptime.trace, "Write the lap point by point (speed, gear, limit) to a CSV");
+  TrackImportOptions track_import;
+  CLI::App* import_cmd = track_cmd->add_subcommand("import", "Write a track spec from a TUMFTM .csv or a TORCS track .xml");
+  import_cmd->add_option("file", track_import.file, "Track file to import (.csv: TUMFTM racetrack CSV; .xml: TORCS track)")->required();
+  import_cmd->add_option("--out", track_import.out_dir, "Directory to write NAME.toml and its data to")->required();
+  import_cmd->add_option("--name", track_import.name, "Track and file name (default: the file's stem)");
+  import_cmd->add_flag("--force", track_import.force, "Overwrite NAME.toml and its data in --out");
 
   try {
     app.parse(argc, argv);
@@ -229,6 +236,7 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return runTrackInfo(track_name.empty() ? common.track : track_name, common);
     if (build_cmd->parsed()) return runTrackBuild(spec_path, out_dir, common);
     if (laptime_cmd->parsed()) return runTrackLaptime(laptime, common);
+    if (import_cmd->parsed()) return runTrackImport(track_import, common);
     play.fps_cap_given = fps_cap->count() > 0;
     // `redline` alone opens the main menu; `redline play` goes straight to the track.
     play.menu = !play_cmd->parsed();
