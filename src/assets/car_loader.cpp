@@ -213,6 +213,9 @@ void readClassic(R t, CarSettings& car) {
   susp.max_travel_m = s.number("max_travel_m", Bounds::openClosed(0, 2), "m");
   susp.max_force_N = s.number("max_force_N", Bounds::openClosed(0, 1e7), "N");
   susp.roll_influence = s.number("roll_influence", Bounds::closed(0, 1), "-");
+  if (s.has("bump_stop_N_per_m")) {  // Optional: older car files keep the default stop.
+    susp.bump_stop_N_per_m = s.number("bump_stop_N_per_m", Bounds::closed(0, 1e9), "N/m");
+  }
   readAxleSuspension(s.table("front"), susp.front);
   readAxleSuspension(s.table("rear"), susp.rear);
   s.finish();

@@ -26,6 +26,8 @@ add_library(redline_sim STATIC
   vehicle/raycast_geometry.cpp
   vehicle/chassis_body.cpp
   vehicle/raycast_chassis.cpp
+  vehicle/raycast_bump_stop.cpp
+  vehicle/raycast_tire_vehicle.cpp
   vehicle/sim_vehicle.cpp
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp

@@ -79,7 +79,7 @@ TEST(GoldenHash, SkidpadSim) {
   EXPECT_EQ(hex(runSkidpad(test::shippedR8(), kSim).state_hash), "0x43b46a118128be2c");
 }
 TEST(GoldenHash, SkidpadClassic) {
-  EXPECT_EQ(hex(runSkidpad(test::shippedR8(), kClassic).state_hash), "0x16661bd7a1b6e130");
+  EXPECT_EQ(hex(runSkidpad(test::shippedR8(), kClassic).state_hash), "0xf4a755b7de520cb1");
 }
 
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
@@ -89,7 +89,7 @@ TEST(GoldenHash, OneLapRaceSim) {
 }
 TEST(GoldenHash, OneLapRaceClassic) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 1)).state_hash),
-            "0xbdb26802393f454f");
+            "0xa2fc173a0159e1a8");
 }
 
 // The first 30 s of `redline drive --laps 1 --cars 24 [--model classic]`: the rolling start,
@@ -103,7 +103,7 @@ TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x6f4b59f8625e4fd7");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x2d75d99143d40902");
 }
 
 // The whole race, `redline drive --laps 1 --cars 24 [--model classic] --json`'s state_hash:
@@ -124,7 +124,7 @@ TEST(GoldenHash, TwentyFourCarRaceSim) {
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0xb23dbcdde8532294");
+            "0x68391be715d38be7");
 }
 
 }  // namespace redline

@@ -22,6 +22,8 @@ struct ClassicSuspension {
   double rest_length_max_m = 0.30;   ///< Upper bound (m): higher, the car tops the walls.
   double max_travel_m = 0.12;        ///< Suspension travel from rest (m).
   double max_force_N = 25000.0;      ///< Largest spring force one wheel can take (N).
+  /// Bump-stop rate past max travel (N/m), as the sim model's stop (raycast_bump_stop.h).
+  double bump_stop_N_per_m = 1.0e6;
   double roll_influence = 1.0;       ///< 1 = side forces act at the contact patch (report 4.4.3).
 };
 
@@ -37,6 +39,9 @@ struct ClassicSettings {
   FrictionStepSettings friction_front;
   FrictionStepSettings friction_rear;
   ClassicAntiRollover anti_rollover;
+  /// The tires' μ falls with load by the car's tire law (raycast_tire_vehicle.h); false gives
+  /// Bullet's μ · load at any load.
+  bool load_sensitive_tires = true;
   double lateral_accel_filter_s = 0.05;  ///< Time constant of the lateral-g low-pass (s).
   /// The classic model's own shift duration (report 4.4.2: no drive while the gear changes),
   /// in place of gearbox.shift_time_s (s).

@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "sim/vehicle/bullet_convert.h"
+#include "sim/vehicle/raycast_tire_vehicle.h"
 #include "sim/world/physics_world.h"
 
 namespace redline {
@@ -22,6 +23,13 @@ void configureWheel(btWheelInfo& info, const CarSettings& car, const RaycastWhee
   info.m_rollInfluence = static_cast<btScalar>(s.roll_influence);
 }
 
+RaycastTireSettings tireSettings(const CarSettings& car) {
+  return {.bump_stop_N_per_m = car.classic.suspension.bump_stop_N_per_m,
+          .front_tire = car.front_tire,
+          .rear_tire = car.rear_tire,
+          .load_sensitive = car.classic.load_sensitive_tires};
+}
+
 }  // namespace
 
 RaycastChassis::RaycastChassis(PhysicsWorld& world, const CarSettings& car, const Pose& pose)
@@ -32,7 +40,8 @@ RaycastChassis::RaycastChassis(PhysicsWorld& world, const CarSettings& car, cons
 
   raycaster_ = std::make_unique<btDefaultVehicleRaycaster>(&world_.dynamics());
   btRaycastVehicle::btVehicleTuning tuning;
-  vehicle_ = std::make_unique<btRaycastVehicle>(tuning, &body_.body(), raycaster_.get());
+  vehicle_ = std::make_unique<RaycastTireVehicle>(tuning, &body_.body(), raycaster_.get());
+  vehicle_->setTires(tireSettings(car));
   vehicle_->setCoordinateSystem(0, 2, 1);  // right x, up z, forward y
   const btVector3 down(0, 0, -1);
   const btVector3 axle(1, 0, 0);
@@ -48,12 +57,16 @@ RaycastChassis::RaycastChassis(PhysicsWorld& world, const CarSettings& car, cons
 
 RaycastChassis::~RaycastChassis() { world_.dynamics().removeAction(vehicle_.get()); }
 
+btRaycastVehicle& RaycastChassis::vehicle() { return *vehicle_; }
+const btRaycastVehicle& RaycastChassis::vehicle() const { return *vehicle_; }
+
 void RaycastChassis::applySuspension(const CarSettings& car) {
   // The mounts stay where the car file put them: they are part of the body. A longer rest
   // length therefore raises the car, as in the report's Figure 3.
   for (int i = 0; i < vehicle_->getNumWheels(); ++i) {
     configureWheel(vehicle_->getWheelInfo(i), car, geometry_.wheels[static_cast<std::size_t>(i)]);
   }
+  vehicle_->setTires(tireSettings(car));
 }
 
 void RaycastChassis::placeAt(const Pose& pose) {

@@ -12,6 +12,10 @@
 
 class btDefaultVehicleRaycaster;
 class btRaycastVehicle;
+
+namespace redline {
+class RaycastTireVehicle;
+}
 class btRigidBody;
 
 namespace redline {
@@ -27,8 +31,8 @@ class RaycastChassis {
 
   [[nodiscard]] btRigidBody& body() { return body_.body(); }
   [[nodiscard]] const btRigidBody& body() const { return body_.body(); }
-  [[nodiscard]] btRaycastVehicle& vehicle() { return *vehicle_; }
-  [[nodiscard]] const btRaycastVehicle& vehicle() const { return *vehicle_; }
+  [[nodiscard]] btRaycastVehicle& vehicle();
+  [[nodiscard]] const btRaycastVehicle& vehicle() const;
   [[nodiscard]] const RaycastGeometry& geometry() const { return geometry_; }
 
   /// Re-reads spring, damper and rest-length settings into the existing wheels (tuning).
@@ -41,7 +45,7 @@ class RaycastChassis {
   RaycastGeometry geometry_;
   ChassisBody body_;
   std::unique_ptr<btDefaultVehicleRaycaster> raycaster_;
-  std::unique_ptr<btRaycastVehicle> vehicle_;
+  std::unique_ptr<RaycastTireVehicle> vehicle_;
 };
 
 }  // namespace redline

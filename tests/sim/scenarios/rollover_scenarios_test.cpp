@@ -55,11 +55,13 @@ TEST_P(RolloverScenarios, LaneChangeLiftsNoWheelAndPassesAtSomeSpeed) {
   EXPECT_FALSE(r.rolled);
 }
 
-// A car whose centre of mass is so high that t/2h = 1.61 / 1.8 = 0.89 is below the tires' grip
-// (μ 1.1): the fishhook must tip it.
+// A car whose centre of mass is so high that t/2h = 1.61 / 2.2 = 0.73 is below the tires' grip
+// at the load they carry as the inner wheels lift: the fishhook must tip it. The tires' μ falls
+// with load on both models (the classic's step-function μ 1.0 keeps 0.85 at twice the static
+// load, raycast_tire_vehicle.h), so 0.9 m (t/2h 0.89) no longer tips the classic.
 TEST_P(RolloverScenarios, FishhookRollsACarWithAStabilityFactorBelowItsGrip) {
   CarSettings tall = test::shippedR8();
-  tall.chassis.cg_height_m = 0.9;
+  tall.chassis.cg_height_m = 1.1;
   const FishhookResult r = runFishhook(tall, options());
   EXPECT_GT(r.max_wheel_lift_mm, kMaxLiftMm);
   EXPECT_TRUE(r.rolled);
