@@ -17,16 +17,23 @@ namespace {
 
 double tenths(double v) { return std::round(v * 10) / 10; }
 
-int importTumftm(const TrackImportOptions& import, const CommonOptions& options) {
-  const Result<TumftmImported> done =
-      importTumftmTrack(TumftmImportRequest{import.file, import.out_dir, import.name, import.force});
-  if (!done) {
-    std::cerr << "redline: " << done.error().message() << '\n';
-    return kExitBadInput;
-  }
-  const TumftmImported& t = done.value();
+int refuse(const Error& e) {
+  std::cerr << "redline: " << e.message() << '\n';
+  return kExitBadInput;
+}
+
+// What every import reports: the files written and the road they make.
+struct ImportedTrack {
+  const char* format;
+  std::string name;
+  std::filesystem::path spec, centerline;
+  int rows = 0;
+  double length_m = 0, min_width_m = 0, max_width_m = 0;
+};
+
+Json importJson(const ImportedTrack& t) {
   Json j;
-  j["format"] = "tumftm";
+  j["format"] = t.format;
   j["name"] = t.name;
   j["spec"] = t.spec.string();
   j["files"] = {t.spec.filename().string(), t.centerline.filename().string()};
@@ -34,6 +41,10 @@ int importTumftm(const TrackImportOptions& import, const CommonOptions& options)
   j["length_m"] = tenths(t.length_m);
   j["min_width_m"] = tenths(t.min_width_m);
   j["max_width_m"] = tenths(t.max_width_m);
+  return j;
+}
+
+int printImport(const Json& j, const CommonOptions& options) {
   if (options.json) {
     std::cout << jsonLine(j) << '\n';
   } else {
@@ -42,9 +53,13 @@ int importTumftm(const TrackImportOptions& import, const CommonOptions& options)
   return kExitOk;
 }
 
-int refuse(const Error& e) {
-  std::cerr << "redline: " << e.message() << '\n';
-  return kExitBadInput;
+int importTumftm(const TrackImportOptions& import, const CommonOptions& options) {
+  const Result<TumftmImported> done =
+      importTumftmTrack(TumftmImportRequest{import.file, import.out_dir, import.name, import.force});
+  if (!done) return refuse(done.error());
+  const TumftmImported& t = done.value();
+  return printImport(importJson({"tumftm", t.name, t.spec, t.centerline, t.rows, t.length_m, t.min_width_m, t.max_width_m}),
+                     options);
 }
 
 // A TORCS track: converted and written (torcs_import.h), then built from what was written, as
@@ -79,25 +94,12 @@ int importTorcs(const TrackImportOptions& import, const CommonOptions& options) 
     max_width_m = std::max(max_width_m, 2 * line[i].half_width_m);
   }
   const TorcsImportReport& r = files.report;
-  Json j;
-  j["format"] = "torcs";
-  j["name"] = name;
-  j["spec"] = files.spec.string();
-  j["files"] = {files.spec.filename().string(), files.centerline.filename().string()};
-  j["rows"] = r.points;
-  j["length_m"] = tenths(line.length());
-  j["min_width_m"] = tenths(min_width_m);
-  j["max_width_m"] = tenths(max_width_m);
+  Json j = importJson({"torcs", name, files.spec, files.centerline, r.points, line.length(), min_width_m, max_width_m});
   j["torcs_name"] = r.track_name;
   j["segments"] = r.segments;
   j["torcs_length_m"] = tenths(r.length_m);
   j["elevation_range_m"] = tenths(r.elevation_range_m);
-  if (options.json) {
-    std::cout << jsonLine(j) << '\n';
-  } else {
-    std::cout << "imported\n" << toText(j);
-  }
-  return kExitOk;
+  return printImport(j, options);
 }
 
 // The importers by the file's extension (lower case).

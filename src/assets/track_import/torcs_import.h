@@ -40,7 +40,7 @@ struct TorcsImportReport {
 };
 
 struct TorcsConvertedTrack {
-  std::vector<TumftmRow> rows;
+  std::vector<TumftmCsvRow> rows;
   TorcsImportReport report;
 };
 

@@ -10,20 +10,13 @@
 #include <string>
 #include <vector>
 
-namespace redline {
+#include "assets/tumftm_csv.h"
 
-struct TumftmRow {
-  double x_m = 0;
-  double y_m = 0;
-  double w_right_m = 0;
-  double w_left_m = 0;
-  double z_m = 0;
-  double banking_deg = 0;
-};
+namespace redline {
 
 inline constexpr const char* kTumftmExtendedHeader = "# x_m,y_m,w_tr_right_m,w_tr_left_m,z_m,banking_deg";
 
 /// The file's text: the header and one line per row, millimetres and thousandths of a degree.
-[[nodiscard]] std::string tumftmCsvText(const std::vector<TumftmRow>& rows);
+[[nodiscard]] std::string tumftmCsvText(const std::vector<TumftmCsvRow>& rows);
 
 }  // namespace redline

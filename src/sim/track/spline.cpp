@@ -29,6 +29,27 @@ Vec3 catmullRom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, 
   return lerp(b1, b2, t1, t2, t);
 }
 
+// `count` points evenly spaced by arc length round the closed polyline `p`, the first at p[0]:
+// for each, emit(seg, next, f), the point being f (0..1) of the way from p[seg] to p[next].
+template <typename Emit>
+void walkEvenly(const std::vector<Vec3>& p, int count, Emit emit) {
+  double total = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) total += dist(p[i], p[(i + 1) % p.size()]);
+  const double step = total / count;
+  std::size_t seg = 0;
+  double seg_start = 0;  // Arc length at the start of segment `seg`.
+  for (int k = 0; k < count; ++k) {
+    const double s = k * step;
+    double seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
+    while (seg_start + seg_len < s && seg + 1 < p.size()) {
+      seg_start += seg_len;
+      ++seg;
+      seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
+    }
+    emit(seg, (seg + 1) % p.size(), seg_len > 0 ? (s - seg_start) / seg_len : 0);
+  }
+}
+
 }  // namespace
 
 std::vector<Vec3> sampleClosedSpline(const std::vector<Vec3>& c, int per_segment) {
@@ -65,24 +86,12 @@ std::vector<double> sampleClosedValues(const std::vector<double>& v, int per_seg
 
 std::vector<double> resampleClosedValues(const std::vector<Vec3>& p, const std::vector<double>& values,
                                          int count) {
-  // The walk of resampleClosed, step for step, so that value k belongs to its point k.
-  const double total = closedLength(p);
-  const double step = total / count;
+  // The walk of resampleClosed, so that value k belongs to its point k.
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(count));
-  std::size_t seg = 0;
-  double seg_start = 0;
-  for (int k = 0; k < count; ++k) {
-    const double s = k * step;
-    double seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
-    while (seg_start + seg_len < s && seg + 1 < p.size()) {
-      seg_start += seg_len;
-      ++seg;
-      seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
-    }
-    const double f = seg_len > 0 ? (s - seg_start) / seg_len : 0;
-    out.push_back(values[seg] + (values[(seg + 1) % p.size()] - values[seg]) * f);
-  }
+  walkEvenly(p, count, [&](std::size_t seg, std::size_t next, double f) {
+    out.push_back(values[seg] + (values[next] - values[seg]) * f);
+  });
   return out;
 }
 
@@ -93,23 +102,11 @@ double closedLength(const std::vector<Vec3>& p) {
 }
 
 std::vector<Vec3> resampleClosed(const std::vector<Vec3>& p, int count) {
-  const double total = closedLength(p);
-  const double step = total / count;
   std::vector<Vec3> out;
   out.reserve(static_cast<std::size_t>(count));
-  std::size_t seg = 0;
-  double seg_start = 0;  // Arc length at the start of segment `seg`.
-  for (int k = 0; k < count; ++k) {
-    const double s = k * step;
-    double seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
-    while (seg_start + seg_len < s && seg + 1 < p.size()) {
-      seg_start += seg_len;
-      ++seg;
-      seg_len = dist(p[seg], p[(seg + 1) % p.size()]);
-    }
-    const double f = seg_len > 0 ? (s - seg_start) / seg_len : 0;
-    out.push_back(add(p[seg], mul(sub(p[(seg + 1) % p.size()], p[seg]), f)));
-  }
+  walkEvenly(p, count, [&](std::size_t seg, std::size_t next, double f) {
+    out.push_back(add(p[seg], mul(sub(p[next], p[seg]), f)));
+  });
   return out;
 }
 

@@ -53,7 +53,7 @@ TEST(TorcsImport, WritesTheRectanglesCsvAndSpec) {
   EXPECT_EQ(csv.bad_line, 0);
   ASSERT_EQ(static_cast<int>(csv.rows.size()), r.points);
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9, z0 = 1e9;
-  for (const TumftmRow& row : csv.rows) {
+  for (const TumftmCsvRow& row : csv.rows) {
     EXPECT_DOUBLE_EQ(row.w_right_m, 5);
     EXPECT_DOUBLE_EQ(row.w_left_m, 5);
     x0 = std::min(x0, row.x_m), x1 = std::max(x1, row.x_m);
@@ -89,7 +89,7 @@ TEST(TorcsImport, TheRectanglesCsvIsACenterlineThatDoesNotCrossItself) {
   const test::TumftmCsv csv = test::readTumftmCsv(files.value().centerline);
   std::vector<Vec3> points;
   std::vector<double> banking;
-  for (const TumftmRow& row : csv.rows) {
+  for (const TumftmCsvRow& row : csv.rows) {
     points.push_back({row.x_m, row.y_m, row.z_m});
     banking.push_back(row.banking_deg * kPi / 180);
   }
@@ -114,7 +114,7 @@ TEST(TorcsImport, CsvRoundTripsTheConvertedPoints) {
   const Result<ImportedTrackFiles> files = importTorcsTrack(kDir + "spiral.xml", out, "spiral");
   ASSERT_TRUE(files.ok()) << files.error().message();
   const test::TumftmCsv csv = test::readTumftmCsv(files.value().centerline);
-  const std::vector<TumftmRow>& rows = converted.value().rows;
+  const std::vector<TumftmCsvRow>& rows = converted.value().rows;
   ASSERT_EQ(csv.rows.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_NEAR(csv.rows[i].x_m, rows[i].x_m, 5e-4);

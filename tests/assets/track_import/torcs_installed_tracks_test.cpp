@@ -59,7 +59,7 @@ TEST(TorcsInstalledTracks, ImportCloseAndMakeARoadThatDoesNotCrossItself) {
     std::vector<Vec3> points;
     std::vector<double> banking;
     double half = 1e9;
-    for (const TumftmRow& row : csv.rows) {
+    for (const TumftmCsvRow& row : csv.rows) {
       points.push_back({row.x_m, row.y_m, row.z_m});
       banking.push_back(row.banking_deg * kDeg);
       half = std::min(half, row.w_left_m);

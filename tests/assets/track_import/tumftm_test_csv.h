@@ -16,7 +16,7 @@ namespace redline::test {
 
 struct TumftmCsv {
   std::string header;
-  std::vector<TumftmRow> rows;
+  std::vector<TumftmCsvRow> rows;
   int bad_line = 0;  ///< The first line that is not six numbers; 0 when none.
 };
 
