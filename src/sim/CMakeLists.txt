@@ -41,6 +41,12 @@ add_library(redline_sim STATIC
   ai/racing_line.cpp
   ai/speed_profile.cpp
   ai/ai_driver.cpp
+  ai/line_position.cpp
+  ai/line_offset.cpp
+  ai/traffic_rules.cpp
+  ai/path_steering.cpp
+  ai/target_speed.cpp
+  ai/pedal_control.cpp
   ai/difficulty.cpp
   race/race.cpp
   race/race_field.cpp

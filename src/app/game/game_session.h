@@ -32,7 +32,7 @@ struct SessionField {
   /// The player's grid slot; −1: last, behind the opponents.
   int player_slot = -1;
   /// The opponents' AI settings, one each (difficulty.h); empty: the default AI.
-  std::vector<AiSettings> ai;
+  std::vector<AiDriverSettings> ai;
   std::vector<std::string> names;    ///< The opponents' names, one each.
   bool rolling = false;              ///< Rolling start (the screenshots and benchmarks).
   /// Where set, a race to race control's rules (its laps and start are taken from here).

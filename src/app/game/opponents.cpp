@@ -22,15 +22,15 @@ constexpr std::array<std::array<float, 3>, kMaxOpponents> kPaints{{
 
 }  // namespace
 
-AiSettings opponentAi(Difficulty d, int k) {
-  AiSettings ai = aiSettingsFor(d);
+AiDriverSettings opponentAi(Difficulty d, int k) {
+  AiDriverSettings ai = aiSettingsFor(d);
   // 0, 1, 2, 0, … steps of the spread: neighbours on the grid differ.
   ai.grip_margin -= kSpreadGrip * (k % 3);
   return ai;
 }
 
-std::vector<AiSettings> opponentAis(Difficulty d, int count) {
-  std::vector<AiSettings> out;
+std::vector<AiDriverSettings> opponentAis(Difficulty d, int count) {
+  std::vector<AiDriverSettings> out;
   for (int k = 0; k < count; ++k) out.push_back(opponentAi(d, k));
   return out;
 }

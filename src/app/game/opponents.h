@@ -18,9 +18,9 @@ inline constexpr int kMaxOpponents = 23;
 
 /// Opponent `k`'s (0-based) AI settings at difficulty `d`: each a little apart from the next,
 /// so that the field spreads out rather than driving nose to tail on one line.
-AiSettings opponentAi(Difficulty d, int k);
+AiDriverSettings opponentAi(Difficulty d, int k);
 /// The `count` opponents' AI settings.
-std::vector<AiSettings> opponentAis(Difficulty d, int count);
+std::vector<AiDriverSettings> opponentAis(Difficulty d, int count);
 
 /// The `count` opponents' names (race control's field names).
 std::vector<std::string> opponentNames(int count);

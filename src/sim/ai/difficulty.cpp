@@ -35,8 +35,8 @@ std::string difficultyNamesExpected() {
   return text;
 }
 
-AiSettings aiSettingsFor(Difficulty d) {
-  AiSettings s;  // Pro: the tuned driver, 88 % of the grip, 2.4 m from the walls.
+AiDriverSettings aiSettingsFor(Difficulty d) {
+  AiDriverSettings s;  // Pro: the tuned driver, 88 % of the grip, 2.4 m from the walls.
   switch (d) {
     case Difficulty::Novice:
       // Cornering speed goes as √(μ): 70 % of the grip is √0.70/√0.88 ≈ 89 % of pro's speed

@@ -20,9 +20,9 @@ std::optional<Difficulty> difficultyFromName(std::string_view name);
 /// The names difficultyFromName takes, for a refusal's "expected": "novice, amateur, pro or alien".
 std::string difficultyNamesExpected();
 
-/// The AI's settings at this level. Pro is AiSettings{} itself, the driver every race so far
+/// The AI's settings at this level. Pro is AiDriverSettings{} itself, the driver every race so far
 /// has used (and the golden hashes pin); the others change only the grip share, the line's
 /// margin to the walls and how early it brakes.
-AiSettings aiSettingsFor(Difficulty d);
+AiDriverSettings aiSettingsFor(Difficulty d);
 
 }  // namespace redline

@@ -51,7 +51,7 @@ struct RaceOptions {
   /// long race, deterministically (the golden hashes pin a 24-car race's first 30 s, which
   /// ASan can run in seconds rather than minutes).
   std::int64_t max_ticks = 0;
-  AiSettings ai;
+  AiDriverSettings ai;
   /// Where set, the race is run to race control's rules (race_control.h): with rolling_start
   /// false, a standing start under the lights with the AI held on the brake until they go out;
   /// the chequered flag for the leader, every other car finishing at its next crossing; the

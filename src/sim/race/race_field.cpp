@@ -21,7 +21,7 @@ constexpr double kRollingStartMaxMps = 30;
 
 // The AI's settings for `model`: the classic model's car has no slip angles and a rear friction
 // that steps down when it slides, so its AI plans with less grip and passes only on straights.
-AiSettings aiSettingsForModel(VehicleModel model, AiSettings ai) {
+AiDriverSettings aiSettingsForModel(VehicleModel model, AiDriverSettings ai) {
   // The classic model's tires have no slip angle (Bullet stops lateral sliding outright until
   // they skid), so its car needs no extra lock for understeer.
   // Its rear friction steps down above drop_above_g, so the AI keeps well under it; and with no
@@ -29,7 +29,7 @@ AiSettings aiSettingsForModel(VehicleModel model, AiSettings ai) {
   if (model == VehicleModel::Classic) {
     ai.understeer_rad_per_g = 0;
     // A difficulty below pro (difficulty.h) plans with that share of this margin; none above it.
-    ai.grip_margin = kClassicGripMargin * std::min(1.0, ai.grip_margin / AiSettings{}.grip_margin);
+    ai.grip_margin = kClassicGripMargin * std::min(1.0, ai.grip_margin / AiDriverSettings{}.grip_margin);
     ai.cross_track_gain = kClassicCrossTrackGain;
     // Its rear friction steps down when the car slides, so it passes only on near-straights.
     ai.pass_max_curvature_per_m = kClassicPassMaxCurvature;
@@ -43,12 +43,12 @@ AiSettings aiSettingsForModel(VehicleModel model, AiSettings ai) {
 RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOptions& field_options)
     : track_(&track), options_(field_options), sim_(field_options.tick_hz), walls_(&addTrackToWorld(sim_.world(), track)) {
   options_.ai = aiSettingsForModel(options_.model, options_.ai);
-  for (AiSettings& ai : options_.ai_per_car) ai = aiSettingsForModel(options_.model, ai);
+  for (AiDriverSettings& ai : options_.ai_per_car) ai = aiSettingsForModel(options_.model, ai);
   line_ = computeRacingLine(track.centerline, options_.ai.edge_margin_m);
   fillSpeedProfile(line_, carLimits(car, options_.model, options_.ai.grip_margin));
   // A car whose AI plans with another share of the grip or keeps another distance from the
   // walls drives its own line and speed profile; cars alike share one.
-  for (const AiSettings& ai : options_.ai_per_car) {
+  for (const AiDriverSettings& ai : options_.ai_per_car) {
     const bool same = ai.grip_margin == options_.ai.grip_margin && ai.edge_margin_m == options_.ai.edge_margin_m;
     const bool known = same || std::any_of(lines_.begin(), lines_.end(), [&](const OwnLine& l) {
                          return l.grip_margin == ai.grip_margin && l.edge_margin_m == ai.edge_margin_m;
@@ -91,7 +91,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     e.progress = std::make_unique<TrackProgress>(track.centerline, progress_settings, sim_.vehicle(i).state().position,
                                                  timing_from_s);
     const auto k = static_cast<std::size_t>(i);
-    const AiSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
+    const AiDriverSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
     e.driver = std::make_unique<AiDriver>(track.centerline, lineFor(ai), car, ai);
   }
   laps_.resize(entrants_.size());
@@ -104,7 +104,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
   }
 }
 
-const RacingLine& RaceField::lineFor(const AiSettings& ai) const {
+const RacingLine& RaceField::lineFor(const AiDriverSettings& ai) const {
   for (const OwnLine& l : lines_) {
     if (l.grip_margin == ai.grip_margin && l.edge_margin_m == ai.edge_margin_m) return *l.line;
   }

@@ -38,10 +38,10 @@ struct FieldOptions {
   /// A car's laps stop counting after this many (it has finished); 0: never.
   int laps = 0;
   /// The AI's settings, adjusted for the classic model by the field (as runRace always did).
-  AiSettings ai;
+  AiDriverSettings ai;
   /// Where not empty, car i's AI plans with ai_per_car[i] instead (difficulty per car); each
   /// still adjusted for the model, with a racing line and speed profile of its own.
-  std::vector<AiSettings> ai_per_car;
+  std::vector<AiDriverSettings> ai_per_car;
   /// Where set, the field is run to race control's rules (race_control.h): lap 1 timed from
   /// lights out, the AI held on its brakes until then, no stuck reset on the grid, and
   /// control() judging positions, flags and the finish. Its `laps` and `standing_start` are
@@ -106,7 +106,7 @@ class RaceField {
     std::unique_ptr<RacingLine> line;
   };
   [[nodiscard]] int carIndexOf(const btCollisionObject* body) const;
-  [[nodiscard]] const RacingLine& lineFor(const AiSettings& ai) const;
+  [[nodiscard]] const RacingLine& lineFor(const AiDriverSettings& ai) const;
   void putBack(std::size_t car);
 
   const Track* track_;

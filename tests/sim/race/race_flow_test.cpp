@@ -103,7 +103,7 @@ TEST(RaceFlow, ANoviceLapsSlowerThanAPro) {
 }
 
 TEST(Difficulty, ProIsTheDefaultDriverAndTheLevelsRiseInGrip) {
-  const AiSettings pro = aiSettingsFor(Difficulty::Pro), plain;
+  const AiDriverSettings pro = aiSettingsFor(Difficulty::Pro), plain;
   EXPECT_EQ(pro.grip_margin, plain.grip_margin);
   EXPECT_EQ(pro.edge_margin_m, plain.edge_margin_m);
   EXPECT_EQ(pro.anticipation_s, plain.anticipation_s);

@@ -1,0 +1,122 @@
+#pragma once
+// Everything the AI driver can be tuned by, apart from its state (ai_driver.h). Each field
+// carries its unit and why its default is what it is. Difficulty levels (difficulty.h) and the
+// classic model (race_field.cpp) start from these defaults and change a few.
+
+namespace redline {
+
+struct AiDriverSettings {
+  // --- The plan: the racing line and its speed profile (racing_line.h, speed_profile.h) ---
+
+  /// Share of the tires' grip the speed profile plans with (-). Below 1 so that the tracking
+  /// error of the steering (and the car's own understeer) has room; see difficulty.cpp.
+  double grip_margin = 0.88;
+  /// Racing line's closest approach to a wall, centre of the car (m). The car is 2 m wide: 2.4 m
+  /// leaves 1.4 m between its side and the wall, for the steering's error over crests.
+  double edge_margin_m = 2.4;
+
+  // --- Steering: a Stanley controller on the line ahead (path_steering.h) ---
+
+  /// Steers for the line this far ahead (s): about the car's yaw response time, so the heading
+  /// error it sees is the one the wheel can still change.
+  double preview_s = 0.12;
+  /// Extra lock per g of cornering (rad/g): the sim car's understeer gradient, the lock it needs
+  /// above the kinematic L·κ as the tires take up slip angles; the integral term takes up the
+  /// rest.
+  double understeer_rad_per_g = 0.018;
+  /// k of the Stanley cross-track term atan(k·e / (v + v₀)) (1/s): an error decays as e^(−k·t)
+  /// in the kinematic model, so 1.5 takes it back in under a second.
+  double cross_track_gain = 1.5;
+  /// v₀ of the cross-track term (m/s): keeps it gentle when slow (at rest, k·e/v would be
+  /// a full lock for a centimetre's error).
+  double cross_track_soft_mps = 5;
+  /// k_i, integral action on the cross-track error (rad/(m·s)): takes up what the understeer
+  /// feed-forward misses in a long bend; small, so that it cannot wind the car into a weave.
+  double integral_gain = 0.003;
+  /// Anti-windup bound on ∫e dt (m·s): the integral is at most k_i·this = 0.03 rad of lock.
+  double integral_limit_m_s = 10;
+  /// k_r, damping on the yaw rate against the line's, v·κ (rad per rad/s): without it the
+  /// loop weaves at 250 km/h.
+  double yaw_damping_s = 0.08;
+  /// Lock allowed beyond what the grip supports at this speed, for corrections (rad); tires with
+  /// slip angles need some, the classic model's rigid ones almost none.
+  double steer_allowance_rad = 0.03;
+  /// The grip that bounds the lock: δ ≤ L·g·this/v² (g). A little above the tires' peak so
+  /// that the bound never cuts a lock the line needs, yet a car far off its line turns back
+  /// gently instead of spinning.
+  double steer_grip_g = 1.1;
+
+  // --- Speed and pedals (target_speed.h, pedal_control.h) ---
+
+  /// Brakes for the slowest speed of the profile this far ahead (s): the time from the pedal
+  /// to full deceleration (the brake's build-up, the load moving forward).
+  double anticipation_s = 0.3;
+  /// Off its line (passing, making room) the profile's speed is too much: less this share per
+  /// metre of shift (1/m). The path there is tighter than the one the profile planned for.
+  double off_line_slowdown_per_m = 0.03;
+  /// Throttle at zero speed error (0..1): part throttle, so the speed settles on the target
+  /// instead of cycling between full throttle and a lift.
+  double cruise_throttle = 0.4;
+  /// Throttle added per m/s below the target (1/(m/s)): full throttle 1 m/s below it.
+  double throttle_gain_per_mps = 0.6;
+  /// Up to this much above the target the AI only lifts (m/s); beyond, it brakes. A band keeps
+  /// it from stabbing the brakes for every small overspeed.
+  double lift_band_mps = 1.5;
+  /// Throttle taken off per m/s above the target, inside the lift band (1/(m/s)).
+  double lift_gain_per_mps = 0.25;
+  /// Brake per m/s beyond the lift band (1/(m/s)): full braking 5 m/s over.
+  double brake_gain_per_mps = 0.2;
+
+  // --- Traffic: following, yielding, passing (traffic_rules.h, ai_driver.h's rules) ---
+
+  /// Another car's width as the AI reckons it for lanes (m): the R8's 1.904 m body, rounded up.
+  double car_width_m = 2.0;
+  /// Clearance kept to a car alongside (m).
+  double side_room_m = 0.8;
+  /// Side to side closer than a body width plus this is touching (m).
+  double in_line_room_m = 0.3;
+  /// Kept off its line by a car alongside, the AI drops back this much below its speed (m/s).
+  double yield_mps = 2.0;
+  /// Closer than this along the road, two cars are level, and the one farther from the line
+  /// yields (m).
+  double yield_level_m = 2.5;
+  /// Closer than this along the road counts as alongside (m): about a car's length.
+  double alongside_m = 5.0;
+  /// Cars farther ahead than this are ignored (m): 1 s at 215 km/h.
+  double look_for_traffic_m = 60;
+  /// Following: nose-to-nose gap kept at rest (m), a car's length and a little...
+  double min_gap_m = 7;
+  /// ...plus this much time at speed (s).
+  double time_gap_s = 0.6;
+  /// Closing speed allowed per metre of spare gap (1/s): closes a gap in about 2 s.
+  double gap_gain_per_s = 0.5;
+  /// Passes only a car this much slower than the line's speed where it is (m/s)...
+  double held_up_mps = 1.5;
+  /// ...for this long: a car braking for a corner is not holding me up (s)...
+  double held_up_for_s = 1.0;
+  /// ...and only from within this much of its following gap (m).
+  double pass_from_m = 15;
+  /// Pulled out this far towards the car's side, a pass is under way (m).
+  double pass_under_way_m = 0.5;
+  /// A pass needs this long at my speed past the car (s) without...
+  double pass_room_s = 4;
+  /// ...the line's speed falling below this share of mine (-): no braking zone ahead.
+  double pass_no_brake_share = 0.85;
+  /// Pulls out to pass only where the line ahead bends less than this (1/m): off its line in a
+  /// bend the car is on a tighter path than its speed profile allows.
+  double pass_max_curvature_per_m = 1.0 / 100;
+  /// How far across from its line the AI pulls out to pass (m): a car's width and a metre.
+  double pass_offset_m = 3.2;
+  /// Off its line, the car's centre stays this far inside the road's edge (m).
+  double pass_edge_room_m = 2.0;
+  /// How fast the AI moves across the road to pass (m/s).
+  double shift_rate_mps = 2.5;
+
+  // --- Recovery: onto the line off the grid or after a reset (line_offset.h) ---
+
+  /// How fast a car off its line moves onto it (m/s): the classic model's rigid tires would
+  /// take a swerve across the road at once straight into the wall.
+  double join_rate_mps = 4.0;
+};
+
+}  // namespace redline
