@@ -52,7 +52,8 @@ redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
 redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp
   sim/scenarios/rollover_scenarios_test.cpp)
 redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp
-  sim/ai/speed_profile_test.cpp sim/ai/difficulty_test.cpp)
+  sim/ai/speed_profile_test.cpp sim/ai/difficulty_test.cpp sim/ai/car_limits_test.cpp
+  sim/ai/pedal_control_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.

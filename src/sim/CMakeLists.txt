@@ -39,6 +39,7 @@ add_library(redline_sim STATIC
   track/track_progress.cpp
   track/track.cpp
   ai/racing_line.cpp
+  ai/car_limits.cpp
   ai/speed_profile.cpp
   ai/ai_driver.cpp
   ai/line_position.cpp

@@ -85,7 +85,7 @@ TEST(GoldenHash, SkidpadClassic) {
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
 TEST(GoldenHash, OneLapRaceSim) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 1)).state_hash),
-            "0xe74937ac62b661c8");
+            "0x72f8fcd6425f956e");
 }
 TEST(GoldenHash, OneLapRaceClassic) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 1)).state_hash),
@@ -98,7 +98,7 @@ TEST(GoldenHash, OneLapRaceClassic) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   RaceOptions options = race(VehicleModel::Sim, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x6fc98897b05b69ca");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x18d70b8903fdd0c7");
 }
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
@@ -119,7 +119,7 @@ constexpr bool kSanitized = false;
 TEST(GoldenHash, TwentyFourCarRaceSim) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 24)).state_hash),
-            "0x8cc7fcbae1cce679");
+            "0xc3a756bddb3b11ac");
 }
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/units.h"
 #include "sim/ai/line_position.h"
 #include "sim/ai/pedal_control.h"
 #include "sim/ai/target_speed.h"
@@ -33,7 +34,14 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   DriverInput in;
   in.steer = steering_.steer(c, r, car_, settings_, s, at, speed, offset_.shiftM(), offset_.joinM(), dt_s);
   const double target = targetSpeedMps(c, r, settings_, at, speed, offset_.shiftM(), plan.speed_cap_mps);
-  setPedals(target - speed, settings_, in);
+  PedalDemand pedals;
+  pedals.error_mps = target - speed;
+  pedals.drive_share = driveShare(s.lateral_accel_g * units::kGravity, r.limits.lateralAccel(speed));
+  pedals.planned_decel_mps2 = plannedDecelMps2(c, r, settings_, at, speed);
+  pedals.drag_decel_mps2 = r.limits.dragDecel(speed);
+  pedals.full_brake_mps2 = r.limits.full_brake_mps2;
+  pedals.grip_decel_mps2 = r.limits.lateralAccel(speed);
+  setPedals(pedals, settings_, in);
   return in;
 }
 

@@ -8,9 +8,12 @@ namespace redline {
 struct AiDriverSettings {
   // --- The plan: the racing line and its speed profile (racing_line.h, speed_profile.h) ---
 
-  /// Share of the tires' grip the speed profile plans with (-). Below 1 so that the tracking
-  /// error of the steering (and the car's own understeer) has room; see difficulty.cpp.
-  double grip_margin = 0.88;
+  /// Share of the tires' grip the speed profile plans with (-), of the grip the sim model's tires
+  /// really give the car (car_limits.h: the peak less the load sensitivity's loss). Measured
+  /// (redline drive --laps 3, every shipped track): the AI keeps off every wall up to 1.0 of it
+  /// (alien); pro leaves 3 %. Before the plan knew the gears, the rotating inertia, the load
+  /// sensitivity and braked as it planned, it needed 0.88 of the peak.
+  double grip_margin = 0.97;
   /// Racing line's closest approach to a wall, centre of the car (m). The car is 2 m wide: 2.4 m
   /// leaves 1.4 m between its side and the wall, for the steering's error over crests.
   double edge_margin_m = 2.4;
@@ -48,9 +51,11 @@ struct AiDriverSettings {
 
   // --- Speed and pedals (target_speed.h, pedal_control.h) ---
 
-  /// Brakes for the slowest speed of the profile this far ahead (s): the time from the pedal
-  /// to full deceleration (the brake's build-up, the load moving forward).
-  double anticipation_s = 0.3;
+  /// Brakes for the profile this far ahead (s): the pedals feed its deceleration forward
+  /// (pedal_control.h), so this is only the lead for the load moving forward. Measured: 0.1 s
+  /// locked the rear wheels braking into Proving Ground's banking (14 wall touches in 3 laps);
+  /// 0.2 s none, and 0.3 s slower on every track.
+  double anticipation_s = 0.2;
   /// Off its line (passing, making room) the profile's speed is too much: less this share per
   /// metre of shift (1/m). The path there is tighter than the one the profile planned for.
   double off_line_slowdown_per_m = 0.03;
@@ -64,6 +69,10 @@ struct AiDriverSettings {
   double lift_band_mps = 1.5;
   /// Throttle taken off per m/s above the target, inside the lift band (1/(m/s)).
   double lift_gain_per_mps = 0.25;
+  /// Whether the pedals follow the plan (pedal_control.h): braking fed forward from the
+  /// profile's deceleration, the throttle held inside the friction circle. Off, the speed error
+  /// alone drives them: the classic model's AI, as its soak and hashes were measured with.
+  bool feed_forward_pedals = true;
   /// Brake per m/s beyond the lift band (1/(m/s)): full braking 5 m/s over.
   double brake_gain_per_mps = 0.2;
 

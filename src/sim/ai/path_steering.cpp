@@ -13,7 +13,7 @@ float PathSteering::steer(const Centerline& c, const RacingLine& r, const CarSet
   const CenterlinePoint& point = c[ahead];
   const std::size_t k = static_cast<std::size_t>(c.wrap(ahead));
   const std::size_t k_next = static_cast<std::size_t>(c.wrap(ahead + 1));
-  const double limit = point.half_width_m - s.pass_edge_room_m;
+  const double limit = point.half_width_m - std::min(s.pass_edge_room_m, r.margin_m);  // As traffic_rules.cpp.
   const double off = std::clamp(r.offset_m[k] + shift_m + join_m, -limit, limit);
   const double kappa = r.curvature[k];
   const double line_heading = std::atan2(r.points[k_next].x - r.points[k].x, r.points[k_next].y - r.points[k].y);

@@ -16,6 +16,7 @@ Vec3 at(const Centerline& line, int i, double offset) {
 RacingLine computeRacingLine(const Centerline& line, double margin_m, int iterations) {
   const int n = line.size();
   RacingLine r;
+  r.margin_m = margin_m;
   r.offset_m.assign(static_cast<std::size_t>(n), 0.0);
   for (int it = 0; it < iterations; ++it) {
     for (int i = 0; i < n; ++i) {

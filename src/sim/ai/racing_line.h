@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "sim/ai/car_limits.h"
 #include "sim/track/centerline.h"
 
 namespace redline {
@@ -21,6 +22,8 @@ struct RacingLine {
   std::vector<double> curvature;   ///< Signed, positive left (1/m).
   std::vector<double> step_m;      ///< Distance from point i to point i+1 along the line (m).
   std::vector<double> speed_mps;   ///< Target speed at each point, filled by the speed profile.
+  double margin_m = 0;             ///< Its closest approach to the road's edge, centre of car (m).
+  CarLimits limits;                ///< What the speed profile planned with (fillSpeedProfile).
 };
 
 /// `margin_m`: how close to the edge the line may pass (half the car's width plus room).

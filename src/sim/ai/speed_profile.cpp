@@ -9,43 +9,9 @@
 
 namespace redline {
 
-double CarLimits::lateralAccel(double v) const {
-  return mu * (mass_kg * units::kGravity + downforceN(aero, v)) / mass_kg;
-}
-
-double CarLimits::driveAccel(double v) const {
-  const double traction = 0.8 * mu * units::kGravity;  // Most of the weight is on driven wheels.
-  const double power = peak_power_W / std::max(v, 1.0);
-  return std::min(traction, power / mass_kg) - dragForceN(aero, v) / mass_kg;
-}
-
-double CarLimits::brakeDecel(double v) const {
-  return lateralAccel(v) + dragForceN(aero, v) / mass_kg;
-}
-
-CarLimits carLimits(const CarSettings& car, VehicleModel model, double margin) {
-  CarLimits l;
-  l.mass_kg = car.chassis.totalMassKg();
-  const ClassicSettings& c = car.classic;
-  const double grip = model == VehicleModel::Classic
-                          ? std::min({c.friction_front.grip_mu, c.friction_rear.grip_mu,
-                                      c.friction_front.drop_above_g, c.friction_rear.drop_above_g})
-                          : std::min(car.front_tire.peak_mu, car.rear_tire.peak_mu);
-  l.mu = margin * grip;
-  l.aero = car.aero;
-  double power = 0;
-  for (double rpm = car.engine.idle_rpm; rpm <= car.engine.limiter_rpm; rpm += 50) {
-    power = std::max(power, tableTorqueNm(car.engine.torque_curve, rpm) * rpm * units::kRpmToRadPerS);
-  }
-  l.peak_power_W = power * car.gearbox.efficiency;
-  // Top gear at the limiter.
-  const double ratio = car.gearbox.forward_ratios.back() * car.gearbox.final_drive;
-  l.top_speed_mps = car.engine.limiter_rpm * units::kRpmToRadPerS / ratio * car.rear_wheel.rolling_radius_m;
-  return l;
-}
-
 void fillSpeedProfile(RacingLine& line, const CarLimits& limits) {
   const std::size_t n = line.curvature.size();
+  line.limits = limits;
   std::vector<double>& v = line.speed_mps;
   // Hills: the grade takes g·sin θ from the brakes downhill and from the engine uphill, and the
   // road's vertical curvature κ_v = d²z/ds² unloads the tires over a crest and loads them in a

@@ -6,28 +6,12 @@
 // with the longitudinal limits shrunk by the friction circle, √(1 − (a_y/a_lat)²), where the
 // car is also cornering. Two laps of each pass settle the closed loop.
 
+#include "sim/ai/car_limits.h"
 #include "sim/ai/racing_line.h"
-#include "sim/vehicle/car_settings.h"
-#include "sim/vehicle/vehicle_model.h"
 
 namespace redline {
 
-struct CarLimits {
-  double mass_kg = 0;
-  double mu = 1.0;              ///< Usable friction (-): the tires' peak, less a margin.
-  double peak_power_W = 0;      ///< At the wheels (W).
-  double top_speed_mps = 80;    ///< Gearing or drag limit (m/s).
-  AeroSettings aero;
-
-  [[nodiscard]] double lateralAccel(double speed_mps) const;
-  [[nodiscard]] double driveAccel(double speed_mps) const;
-  [[nodiscard]] double brakeDecel(double speed_mps) const;
-};
-
-/// The car's limits under `model`; `margin` (< 1) is the share of the grip the driver uses. The
-/// classic model's grip is its friction step's: it slides above drop_above_g.
-CarLimits carLimits(const CarSettings& car, VehicleModel model, double margin);
-
+/// Fills line.speed_mps, and line.limits with `limits`.
 void fillSpeedProfile(RacingLine& line, const CarLimits& limits);
 
 }  // namespace redline

@@ -15,4 +15,12 @@ double targetSpeedMps(const Centerline& c, const RacingLine& r, const AiDriverSe
   return std::min(target * (1.0 - s.off_line_slowdown_per_m * std::fabs(shift_m)), speed_cap_mps);
 }
 
+double plannedDecelMps2(const Centerline& c, const RacingLine& r, const AiDriverSettings& s, const LinePosition& at,
+                        double speed_mps) {
+  const int j = at.index + pointsIn(at, s.anticipation_s * speed_mps);
+  const auto k = static_cast<std::size_t>(c.wrap(j)), k_next = static_cast<std::size_t>(c.wrap(j + 1));
+  const double v = r.speed_mps[k], v_next = r.speed_mps[k_next];
+  return std::max(0.0, (v * v - v_next * v_next) / (2 * std::max(1e-3, r.step_m[k])));
+}
+
 }  // namespace redline

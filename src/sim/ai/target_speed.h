@@ -14,4 +14,10 @@ namespace redline {
 double targetSpeedMps(const Centerline& c, const RacingLine& r, const AiDriverSettings& s, const LinePosition& at,
                       double speed_mps, double shift_m, double speed_cap_mps);
 
+/// The deceleration the profile plans where the car will be `anticipation_s` from now, the
+/// point whose speed the brakes are being applied for: (v_j² − v_j+1²) / (2·step_j), 0 where the
+/// profile holds or gains speed (m/s²).
+double plannedDecelMps2(const Centerline& c, const RacingLine& r, const AiDriverSettings& s, const LinePosition& at,
+                        double speed_mps);
+
 }  // namespace redline

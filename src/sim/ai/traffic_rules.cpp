@@ -17,9 +17,11 @@ TrafficPlan TrafficRules::plan(const Centerline& c, const RacingLine& r, const A
   // Closer than this across, two cars are in one lane (m). (The edges of a lane below subtract
   // the two one after the other, as the golden hashes pin the arithmetic.)
   const double lane = s.car_width_m + s.side_room_m;
+  // The line I follow may go as near the walls as the racing line does, or a pass may.
+  const double road = c[index].half_width_m - std::min(s.pass_edge_room_m, r.margin_m);
   TrafficPlan plan;
-  plan.lo_m = -half;
-  plan.hi_m = half;
+  plan.lo_m = -road;
+  plan.hi_m = road;
   double& lo = plan.lo_m;
   double& hi = plan.hi_m;
   double wanted_shift = 0;

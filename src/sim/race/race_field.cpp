@@ -16,6 +16,7 @@ constexpr double kClassicGripMargin = 0.75;
 constexpr double kClassicCrossTrackGain = 3.0;  // k of the Stanley controller (1/s).
 constexpr double kClassicPassMaxCurvature = 1.0 / 400;  // Bends it may pass in (1/m).
 constexpr double kClassicShiftRateMps = 1.5;  // Across the road to pass, gently (m/s).
+constexpr double kClassicAnticipationS = 0.3;  // Brakes for the speed this far ahead (s).
 // A rolling start is no faster than this (m/s).
 constexpr double kRollingStartMaxMps = 30;
 
@@ -34,6 +35,10 @@ AiDriverSettings aiSettingsForModel(VehicleModel model, AiDriverSettings ai) {
     // Its rear friction steps down when the car slides, so it passes only on near-straights.
     ai.pass_max_curvature_per_m = kClassicPassMaxCurvature;
     ai.shift_rate_mps = kClassicShiftRateMps;
+    // Its pedals as they were measured with (the rollover soak, the hashes): the speed error
+    // alone, braking for the profile 0.3 s ahead (or earlier, at a lower difficulty).
+    ai.feed_forward_pedals = false;
+    ai.anticipation_s = std::max(ai.anticipation_s, kClassicAnticipationS);
   }
   return ai;
 }
@@ -79,9 +84,16 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
   }
   const double timing_from_s = rules ? RaceControl::lightsOutAtS(*rules, 0.0) : 0.0;
   entrants_.resize(static_cast<std::size_t>(options_.cars));
+  // The sim model's cars drive the shift map (Gearbox::shiftMapRules), as the game's player's
+  // car does: at full pedal it holds the gear with the most force at the wheels, the one the
+  // speed profile plans with (speed_profile.h). The report's rules never come down a gear for a
+  // corner: out of a bend the car pulled in 5th at 4500 rpm, 2/3 of its power, 20-35 km/h under
+  // its plan on every exit of Greeble City. The classic model always keeps the report's rules.
+  CarSettings driven = car;
+  if (options_.model == VehicleModel::Sim) driven.gearbox.shift_map = true;
   for (int i = 0; i < options_.cars; ++i) {
     const Pose pose = track.gridPose(i);
-    sim_.addVehicle(options_.model, car, pose);
+    sim_.addVehicle(options_.model, driven, pose);
     if (options_.rolling_start) {
       // Off the grid at a pace the corner ahead allows, as after a formation lap.
       const int at = track.centerline.nearest(pose.ground);

@@ -110,7 +110,8 @@ TEST(Difficulty, ProIsTheDefaultDriverAndTheLevelsRiseInGrip) {
   EXPECT_LT(aiSettingsFor(Difficulty::Novice).grip_margin, aiSettingsFor(Difficulty::Amateur).grip_margin);
   EXPECT_LT(aiSettingsFor(Difficulty::Amateur).grip_margin, pro.grip_margin);
   EXPECT_LT(pro.grip_margin, aiSettingsFor(Difficulty::Alien).grip_margin);
-  EXPECT_LT(aiSettingsFor(Difficulty::Alien).grip_margin, 1.0);
+  // Alien drives at the limit: all the grip the plan knows the tires give (car_limits.h), no more.
+  EXPECT_LE(aiSettingsFor(Difficulty::Alien).grip_margin, 1.0);
   for (Difficulty d : {Difficulty::Novice, Difficulty::Amateur, Difficulty::Pro, Difficulty::Alien}) {
     EXPECT_EQ(difficultyFromName(difficultyName(d)), d);
   }

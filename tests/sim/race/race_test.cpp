@@ -96,12 +96,16 @@ TEST(Race, TheAiLapsTheDefaultTrackCleanlyAndConsistently) {
   const CarRaceResult& c = r.cars[0];
   ASSERT_TRUE(c.finished);
   ASSERT_EQ(c.laps.size(), 3u);
+  // The flying laps within 0.5 % of each other (issue 18's figure). Lap 1 starts off the
+  // rolling start's 108 km/h cap, where the later laps cross the line at the pace of the last
+  // bend (150 km/h for the AI at its limit): within 2 %.
   double lo = 1e9, hi = 0;
-  for (const LapRecord& lap : c.laps) {
-    lo = std::min(lo, lap.time_s);
-    hi = std::max(hi, lap.time_s);
+  for (std::size_t i = 1; i < c.laps.size(); ++i) {
+    lo = std::min(lo, c.laps[i].time_s);
+    hi = std::max(hi, c.laps[i].time_s);
   }
-  EXPECT_LT(hi / lo, 1.01);
+  EXPECT_LT(hi / lo, 1.005);
+  EXPECT_LT(c.laps[0].time_s / lo, 1.02);
   EXPECT_EQ(c.wall_hits, 0);
   EXPECT_EQ(c.wrong_way_events, 0);
   EXPECT_EQ(c.resets, 0);

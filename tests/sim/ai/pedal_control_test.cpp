@@ -1,0 +1,63 @@
+#include "sim/ai/pedal_control.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace redline {
+namespace {
+
+TEST(DriveShare, IsWhatTheFrictionCircleLeaves) {
+  EXPECT_DOUBLE_EQ(driveShare(0, 10), 1.0);
+  EXPECT_NEAR(driveShare(5, 10), std::sqrt(0.75), 1e-12);
+  EXPECT_NEAR(driveShare(-5, 10), std::sqrt(0.75), 1e-12);
+  EXPECT_DOUBLE_EQ(driveShare(12, 10), 0.0);
+}
+
+TEST(Pedals, BrakeAsThePlanDeceleratesWithoutWaitingForAnError) {
+  const AiDriverSettings s;
+  PedalDemand d;
+  d.error_mps = -0.01;  // On the plan's speed, as good as.
+  d.planned_decel_mps2 = 8;
+  d.drag_decel_mps2 = 1;
+  d.full_brake_mps2 = 14;
+  d.grip_decel_mps2 = 10;
+  DriverInput in;
+  setPedals(d, s, in);
+  EXPECT_NEAR(in.brake, (8.0 - 1.0) / 14 + s.brake_gain_per_mps * 0.01, 1e-6);
+  EXPECT_EQ(in.throttle, 0.0f);
+  // Far over the plan: more pedal, but never past what the tires' grip can use.
+  d.error_mps = -10;
+  setPedals(d, s, in);
+  EXPECT_NEAR(in.brake, 10.0 / 14, 1e-6);
+}
+
+TEST(Pedals, WithoutFeedForwardOnlyTheSpeedErrorBrakes) {
+  AiDriverSettings s;
+  s.feed_forward_pedals = false;
+  PedalDemand d;
+  d.error_mps = -0.5;  // Inside the lift band: a lift, no brake, however hard the plan brakes.
+  d.planned_decel_mps2 = 8;
+  DriverInput in;
+  setPedals(d, s, in);
+  EXPECT_EQ(in.brake, 0.0f);
+  EXPECT_NEAR(in.throttle, s.cruise_throttle - s.lift_gain_per_mps * 0.5, 1e-6);
+}
+
+TEST(Pedals, TheThrottleStaysInsideTheFrictionCircle) {
+  const AiDriverSettings s;
+  PedalDemand d;
+  d.error_mps = 5;  // Well under the target: full throttle on a straight...
+  DriverInput in;
+  setPedals(d, s, in);
+  EXPECT_EQ(in.throttle, 1.0f);
+  d.drive_share = 0;  // ...but at the limit of cornering, only what holds the speed.
+  setPedals(d, s, in);
+  EXPECT_NEAR(in.throttle, s.cruise_throttle, 1e-6);
+  d.drive_share = 0.5;
+  setPedals(d, s, in);
+  EXPECT_NEAR(in.throttle, s.cruise_throttle + (1 - s.cruise_throttle) * 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace redline
