@@ -38,20 +38,23 @@ TEST(SectorClock, EachSectorAppearsWhenCrossedAndMatchesTheLapsOwnTimes) {
 TEST(SectorClock, AFasterCarsSectorIsPurpleAndTheSlowerCarsOwnBestGreen) {
   SessionField field;
   field.opponents = 1;
-  field.player_slot = 0;
-  // The opponent an alien, the player's car (the default AI, pro) driven by the autopilot.
-  field.ai = {opponentAi(Difficulty::Alien, 1)};
+  // The opponent an alien on pole, the player's car (the default AI, pro) driven by the
+  // autopilot behind it. (With the pro on pole the alien, 1.5 % faster in a bend, √(1/0.97),
+  // follows it and never passes: it is never held up by the 1.5 m/s the passing rule asks.)
+  field.player_slot = 1;
+  field.ai = {opponentAi(Difficulty::Alien, 0)};
   field.names = {"Fast"};
   GameSession session(test::shortLoop(), test::shippedR8(), VehicleModel::Sim, field, "Me");
   int player_laps = 0;
   bool player_not_purple = false, alien_purple_on_lap_2 = false;
   for (int t = 0; t < 240 * 120 && player_laps < 2; ++t) {
     if (session.tick(nullptr)) ++player_laps;
-    for (const HudSector& s : session.sectors().marked(0)) {
+    const std::size_t me = session.playerIndex(), alien = 1 - me;
+    for (const HudSector& s : session.sectors().marked(me)) {
       player_not_purple = player_not_purple || s.mark != SectorMark::SessionBest;
     }
     if (player_laps >= 1) {
-      for (const HudSector& s : session.sectors().marked(1)) {
+      for (const HudSector& s : session.sectors().marked(alien)) {
         alien_purple_on_lap_2 = alien_purple_on_lap_2 || s.mark == SectorMark::SessionBest;
       }
     }
