@@ -41,8 +41,15 @@ add_library(redline_sim STATIC
   track/track_progress.cpp
   track/track.cpp
   ai/racing_line.cpp
+  ai/car_limits.cpp
   ai/speed_profile.cpp
   ai/ai_driver.cpp
+  ai/line_position.cpp
+  ai/line_offset.cpp
+  ai/traffic_rules.cpp
+  ai/path_steering.cpp
+  ai/target_speed.cpp
+  ai/pedal_control.cpp
   ai/difficulty.cpp
   laptime/lap_path.cpp
   laptime/laptime_car.cpp

@@ -119,14 +119,15 @@ TEST(RaceFlow, ANoviceLapsSlowerThanAPro) {
 }
 
 TEST(Difficulty, ProIsTheDefaultDriverAndTheLevelsRiseInGrip) {
-  const AiSettings pro = aiSettingsFor(Difficulty::Pro), plain;
+  const AiDriverSettings pro = aiSettingsFor(Difficulty::Pro), plain;
   EXPECT_EQ(pro.grip_margin, plain.grip_margin);
   EXPECT_EQ(pro.edge_margin_m, plain.edge_margin_m);
   EXPECT_EQ(pro.anticipation_s, plain.anticipation_s);
   EXPECT_LT(aiSettingsFor(Difficulty::Novice).grip_margin, aiSettingsFor(Difficulty::Amateur).grip_margin);
   EXPECT_LT(aiSettingsFor(Difficulty::Amateur).grip_margin, pro.grip_margin);
   EXPECT_LT(pro.grip_margin, aiSettingsFor(Difficulty::Alien).grip_margin);
-  EXPECT_LT(aiSettingsFor(Difficulty::Alien).grip_margin, 1.0);
+  // Alien drives at the limit: all the grip the plan knows the tires give (car_limits.h), no more.
+  EXPECT_LE(aiSettingsFor(Difficulty::Alien).grip_margin, 1.0);
   for (Difficulty d : {Difficulty::Novice, Difficulty::Amateur, Difficulty::Pro, Difficulty::Alien}) {
     EXPECT_EQ(difficultyFromName(difficultyName(d)), d);
   }
