@@ -155,8 +155,8 @@ BENCHMARK(BM_TrackProgressUpdate);
 void BM_AiDrive(benchmark::State& state) {
   const Track& track = greebleCity();
   const CarSettings& car = audiR8();
-  RacingLine line = computeRacingLine(track.centerline, AiSettings{}.edge_margin_m);
-  fillSpeedProfile(line, carLimits(car, VehicleModel::Sim, AiSettings{}.grip_margin));
+  RacingLine line = computeRacingLine(track.centerline, AiDriverSettings{}.edge_margin_m);
+  fillSpeedProfile(line, carLimits(car, VehicleModel::Sim, AiDriverSettings{}.grip_margin));
   AiDriver driver(track.centerline, line, car);
   const Centerline& c = track.centerline;
   std::vector<TrafficCar> traffic;
