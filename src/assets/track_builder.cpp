@@ -12,6 +12,7 @@
 #include "assets/heightmap.h"
 #include "assets/mesh_import.h"
 #include "assets/road_controls.h"
+#include "assets/road_crossings.h"
 #include "assets/road_surface_check.h"
 #include "sim/track/spline.h"
 
@@ -137,6 +138,10 @@ void addBlockStrip(TriangleMesh& mesh, const Centerline& line, const Across& fro
   }
 }
 
+// The ground plane's height: a few centimetres under the lowest point of the road, so that it
+// never shows through it (m).
+double groundZ(const Centerline& line) { return line.extent().low.z - 0.05; }
+
 // The road and the walls at each point's edges.
 TriangleMesh collisionMesh(const Centerline& line, double wall_height) {
   TriangleMesh mesh;
@@ -181,7 +186,7 @@ TriangleMesh visualSurfaces(const Centerline& line, bool ground) {
   GroundPlaneSettings plane;
   plane.cell_m = kGroundCellM;
   plane.margin_m = kGroundMarginM;
-  plane.z_m = line.extent().low.z - 0.05;
+  plane.z_m = groundZ(line);
   plane.hole_follows_road = true;
   plane.hole_inset_m = kKerbWidthM;
   mesh.append(groundPlane(line, plane, kGrass));
@@ -318,25 +323,28 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
     }
   }
   // Two parts of the lap closer than a road width that are not neighbours along it: the road
-  // overlaps itself (unless one passes over the other by more than the walls' height).
-  const double spacing = line.length() / line.size();
-  const int neighbours = static_cast<int>(std::ceil(2.0 * widest / spacing)) + 2;
-  for (int i = 0; i < line.size(); ++i) {
-    for (int j = i + neighbours; j < line.size(); ++j) {
-      if (line.size() - (j - i) < neighbours) continue;
-      const Vec3& a = line[i].position;
-      const Vec3& b = line[j].position;
-      // Closer than the two half widths there (the whole width on a road of one width).
-      const double min_gap = (line[i].half_width_m + line[j].half_width_m) * 1.05;
-      if (std::hypot(a.x - b.x, a.y - b.y) < min_gap && std::fabs(a.z - b.z) < spec.wall_height_m) {
-        return specError(spec, "a road that does not cross or touch itself", "an overlap " + at(a));
-      }
+  // overlaps itself, unless one passes over the other on a bridge (road_crossings.h).
+  const RoadCrossings crossings = findCrossings(line, widest);
+  if (crossings.refused) {
+    const RoadOverlap& o = *crossings.refused;
+    const Vec3& a = line[o.i].position;
+    char got[160];
+    if (o.height_gap_m < kLevelSeparationM) {
+      std::snprintf(got, sizeof got, "an overlap %s (points %d and %d of the lap)", at(a).c_str(), o.i, o.j);
+    } else {
+      std::snprintf(got, sizeof got, "a crossing %s only %.1f m above the road below (points %d and %d of the lap)",
+                    at(a).c_str(), o.height_gap_m, o.i, o.j);
     }
+    return specError(spec,
+                     "a road that does not cross or touch itself, except over itself on a bridge at least " +
+                         std::to_string(static_cast<int>(kBridgeClearanceM)) + " m above the road below",
+                     got);
   }
 
   track.collision = collisionMesh(line, spec.wall_height_m);
   // What casts shadows first (walls, buildings), then what only receives them (road, ground).
   track.visual = visualWalls(line);
+  if (crossings.any()) track.visual.append(bridgeStructures(line, crossings, groundZ(line)));
   if (spec.city) {
     // The planner draws every block of the grid over the lap's extent; a city of a few million
     // blocks (a track tens of kilometres across with 5 m blocks) would take minutes to plan and
