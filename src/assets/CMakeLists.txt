@@ -2,7 +2,7 @@
 # paths, the player's records (lap store, replay files), and tracks imported from other formats
 # (track_import: TORCS track XML -> a TUMFTM centreline CSV and a spec).
 add_library(redline_assets STATIC io/regular_file.cpp toml_table_reader.cpp car_loader.cpp data_paths.cpp
-  track_spec.cpp track_builder.cpp road_controls.cpp tumftm_csv.cpp tumftm_road.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
+  track_spec.cpp track_builder.cpp road_crossings.cpp crossing_raise.cpp road_controls.cpp tumftm_csv.cpp tumftm_road.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
   xdg_paths.cpp mesh_structure_check.cpp mesh_import_child.cpp road_surface_check.cpp city_generator.cpp city_detail.cpp
   ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_model.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/crossing_raise.h"
 #include "sim/track/spline.h"
 
 namespace redline {
@@ -87,6 +88,10 @@ RoadControls tumftmRoad(const TumftmCsv& csv, const TumftmSmoothing& smoothing) 
   taubin(c.widths_m, smoothing);
   if (!c.banking_deg.empty()) taubin(c.banking_deg, smoothing);
   for (std::size_t i = 0; i < c.points.size(); ++i) c.points[i] = {x[i], y[i], z[i]};
+  // A file without elevations that crosses itself (Suzuka in the database) is a road through
+  // itself: its later pass goes over on a bridge (crossing_raise.h). A file with z_m says where
+  // the road is; the builder holds that to the bridge's clearance.
+  if (!csv.has_z) raiseCrossings(c.points, c.widths_m);
   return c;
 }
 

@@ -18,6 +18,9 @@
 //    second order. λ = 0.5, 20 passes, 5 m: a 20 m wave keeps 0.3 %, a 40 m one 65 %, a 60 m one
 //    91 %, a lap's own shape (wavelengths of hundreds of metres) all but all (a circle of 100 m
 //    radius loses under a millimetre).
+// 4. Crossings. A file without z_m whose centreline crosses itself (Suzuka's) has its later pass
+//    raised on a bridge at each crossing (crossing_raise.h), at build time: the spec names the
+//    file, and the z is the road's wherever it is built from it.
 
 #include "assets/road_controls.h"
 #include "assets/tumftm_csv.h"

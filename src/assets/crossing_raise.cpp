@@ -1,0 +1,90 @@
+#include "assets/crossing_raise.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assets/road_crossings.h"
+
+namespace redline {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Beyond the two half widths, the level deck goes on in plan this far (m): the builder's room
+// for the piers (road_crossings.cpp's margin) and a metre more.
+constexpr double kLevelBeyondM = 3.0;
+// How far along the earlier pass, either side of the crossing, is searched for the points the
+// deck passes over (m): more than the widest roads' crossing at a shallow angle.
+constexpr double kSearchM = 300.0;
+
+// Whether segments p0-p1 and q0-q1 cross in plan (strictly, at interior points).
+bool cross2d(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  auto side = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  };
+  const double d1 = side(q0, q1, p0), d2 = side(q0, q1, p1), d3 = side(p0, p1, q0), d4 = side(p0, p1, q1);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+}  // namespace
+
+std::vector<RaisedCrossing> raiseCrossings(std::vector<Vec3>& points, const std::vector<double>& widths_m) {
+  const int n = static_cast<int>(points.size());
+  std::vector<RaisedCrossing> raised;
+  if (n < 4) return raised;
+  auto wrap = [n](int i) { return ((i % n) + n) % n; };
+  auto P = [&](int i) -> Vec3& { return points[static_cast<std::size_t>(wrap(i))]; };
+  auto half = [&](int i) { return 0.5 * widths_m[static_cast<std::size_t>(wrap(i))]; };
+  double length = 0;
+  for (int i = 0; i < n; ++i) length += std::hypot(P(i + 1).x - P(i).x, P(i + 1).y - P(i).y);
+  const double spacing = length / n;
+  const int search = static_cast<int>(std::ceil(kSearchM / spacing));
+
+  std::vector<std::pair<int, int>> found;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // Neighbours across the start line.
+      if (cross2d(P(i), P(i + 1), P(j), P(j + 1))) found.emplace_back(i, j);
+    }
+  }
+  const std::vector<Vec3> flat = points;  // The passes as they were, for every crossing's search.
+  for (const auto& [i, j] : found) {
+    // The later pass's points over the earlier pass: within the two half widths and the margin.
+    double lower_z = -1e18;
+    auto over = [&](int k) {
+      const Vec3& p = flat[static_cast<std::size_t>(wrap(k))];
+      bool near = false;
+      for (int m = i - search; m <= i + search; ++m) {
+        const Vec3& q = flat[static_cast<std::size_t>(wrap(m))];
+        if (std::hypot(p.x - q.x, p.y - q.y) < half(k) + half(m) + kLevelBeyondM) {
+          near = true;
+          lower_z = std::max(lower_z, q.z);
+        }
+      }
+      return near;
+    };
+    int first = j, last = j + 1;
+    while (over(first - 1) && j - first < search) --first;
+    while (over(last + 1) && last - j < search) ++last;
+    over(first);
+    over(last);
+    const double height_m = lower_z + kBridgeClearanceM;
+    const double rise_m = height_m - std::min(flat[static_cast<std::size_t>(wrap(first))].z,
+                                              flat[static_cast<std::size_t>(wrap(last))].z);
+    const double ramp_m = kPi * std::max(rise_m, 0.0) / (2 * kDesignGrade);
+    const int ramp = static_cast<int>(std::ceil(ramp_m / spacing));
+    auto lift = [&](int k, double z) { P(k).z = std::max(P(k).z, z); };
+    for (int k = first; k <= last; ++k) lift(k, height_m);
+    for (int s = 1; s <= ramp; ++s) {
+      // s points beyond the level deck: the blend from the road's own height up to the deck's.
+      const double blend = 0.5 * (1 + std::cos(kPi * s / ramp));
+      const Vec3& before = flat[static_cast<std::size_t>(wrap(first - s))];
+      const Vec3& after = flat[static_cast<std::size_t>(wrap(last + s))];
+      lift(first - s, before.z + (height_m - before.z) * blend);
+      lift(last + s, after.z + (height_m - after.z) * blend);
+    }
+    raised.push_back({i, wrap(j), height_m - lower_z});
+  }
+  return raised;
+}
+
+}  // namespace redline
