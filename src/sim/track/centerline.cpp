@@ -12,6 +12,11 @@ double dist2(const Vec3& a, const Vec3& b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
+// Added to the squared distance of a point on another level than the car's (m²): a kilometre,
+// farther than any point of the window on the car's own level, so that among points all on
+// another level (a car thrown into the air) the nearest still wins.
+constexpr double kOtherLevelM2 = 1e6;
+
 Vec3 unit2d(double x, double y) {
   const double n = std::hypot(x, y);
   return n > 0 ? Vec3{x / n, y / n, 0} : Vec3{1, 0, 0};
@@ -68,7 +73,14 @@ int Centerline::nearestNear(const Vec3& p, int hint, int window) const {
   const int n = size();
   int i = wrap(hint - window);
   for (int k = -window; k <= window; ++k) {
-    const double d = dist2(points_[static_cast<std::size_t>(i)].position, p);
+    const CenterlinePoint& q = points_[static_cast<std::size_t>(i)];
+    double d = dist2(q.position, p);
+    // The other level at a crossing: only when the centre is that far off, the banked surface
+    // under the car (a steeply banked edge stands metres over the centre).
+    if (std::fabs(p.z - q.position.z) > kLevelSeparationM &&
+        std::fabs(p.z - q.surfaceZ(lateralOffset(i, p))) > kLevelSeparationM) {
+      d += kOtherLevelM2;
+    }
     if (d < best_d) {
       best_d = d;
       best = i;

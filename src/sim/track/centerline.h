@@ -14,6 +14,12 @@ namespace redline {
 /// The report used 1000 points; so does every Redline track.
 inline constexpr int kCenterlinePoints = 1000;
 
+/// Farther than this above or below a point's road surface (m), a car is not on the road there
+/// but on another level of it (a bridge over it, or the road under one): half the least clearance
+/// of a bridge (assets/road_crossings.h, 6 m), more than a car's centre of mass stands over its
+/// road (~0.5 m) or a bump throws it.
+inline constexpr double kLevelSeparationM = 3.0;
+
 struct CenterlinePoint {
   Vec3 position;             ///< On the road surface (m).
   Vec3 tangent;              ///< Unit, direction of travel, in the ground plane.
@@ -56,7 +62,9 @@ class Centerline {
   /// Signed index distance from `from` to `to` the short way round (-n/2, n/2].
   [[nodiscard]] int delta(int from, int to) const;
 
-  /// Nearest point to `p` within `window` indices of `hint`.
+  /// Nearest point to `p` within `window` indices of `hint`, in 3-D, and on the car's level: a
+  /// point whose road surface is more than kLevelSeparationM above or below `p` (the other pass
+  /// at a bridge) comes after every point on `p`'s level, however close in plan.
   [[nodiscard]] int nearestNear(const Vec3& p, int hint, int window) const;
   /// Nearest point to `p` over the whole lap (for a car placed or lost).
   [[nodiscard]] int nearest(const Vec3& p) const;
