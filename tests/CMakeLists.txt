@@ -64,7 +64,8 @@ redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
-  sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/race/race_test.cpp
+  sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/track/crossing_progress_test.cpp
+  sim/race/race_test.cpp sim/race/crossing_race_test.cpp
   sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp)
 # The competition's pure parts: the lap delta, the lap buffer (ghost, delta, telemetry), race
 # control's state machine on a made-up field and the stuck hint.
@@ -86,7 +87,7 @@ redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track
 # Real circuits: the TUMFTM reader, the road made from it, a road whose width varies, the import.
 redline_test(track_import_tests LINKS redline_assets SOURCES assets/tumftm_csv_test.cpp
   assets/tumftm_road_test.cpp assets/variable_width_test.cpp assets/ground_plane_width_test.cpp
-  assets/city_clearance_width_test.cpp
+  assets/city_clearance_width_test.cpp assets/road_crossings_test.cpp assets/crossing_raise_test.cpp
   assets/track_import/tumftm_import_test.cpp)
 redline_test(sim_track_width_tests LINKS redline_sim SOURCES sim/track/centerline_width_test.cpp)
 redline_test(track_import_cli_tests LINKS redline_app SOURCES app/cli/track_import_cli_test.cpp)

@@ -44,20 +44,22 @@ TEST(CrossingProgress, TheWholeLapSearchKeepsEachLevel) {
   }
 }
 
-// A shallow crossing (32°) of a wide road (18 m): a car at the lower road's edge is nearer in
-// 3-D to the bridge's centre overhead (4.5 m off in plan, 6.5 m up: 7.9 m) than to its own
-// road's centre (8.5 m across). It is still on the lower road, and the search says so.
+// A shallow crossing (32°) of a wide road (18 m): 14 m along the lower road from the crossing,
+// the bridge's centre is over the lower road's edge, 6.5 m above a car there and 8.5 m across
+// from the car's own road's centre, so the nearest point in 3-D is the bridge's. The car is still
+// on the lower road, and the search says so, and the other way round on the bridge.
 TEST(CrossingProgress, AShallowCrossingOfAWideRoadKeepsTheCarOnItsLevel) {
   const Centerline line = eight(60, 9);
-  for (const double across : {-8.5, 8.5}) {
-    const CenterlinePoint& low = line[250];
-    const Vec3 car{low.left.x * across, low.left.y * across, 0.5};
-    const int at = line.nearest(car);
-    EXPECT_LT(std::abs(line.delta(250, at)), 5) << across << ": point " << at;
-    EXPECT_FALSE(TrackLimits::outside(line, at, car, 5.0)) << across;
-    const CenterlinePoint& high = line[750];
-    const Vec3 on_bridge{high.left.x * across, high.left.y * across, 7.5};
-    EXPECT_LT(std::abs(line.delta(750, line.nearest(on_bridge))), 5) << across;
+  for (const int middle : {250, 750}) {
+    for (int k = middle - 12; k <= middle + 12; ++k) {
+      for (const double across : {-8.5, 8.5}) {
+        const CenterlinePoint& p = line[k];
+        const Vec3 car{p.position.x + p.left.x * across, p.position.y + p.left.y * across, p.position.z + 0.5};
+        const int at = line.nearest(car);
+        EXPECT_LE(std::abs(line.delta(k, at)), 2) << "point " << k << ", " << across << " m left: point " << at;
+        EXPECT_FALSE(TrackLimits::outside(line, at, car, 5.0)) << k << ", " << across;
+      }
+    }
   }
 }
 
