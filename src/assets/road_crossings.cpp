@@ -85,6 +85,13 @@ void pier(TriangleMesh& mesh, const Centerline& line, const RoadCrossings& c, in
 
 bool RoadCrossings::any() const { return std::find(over.begin(), over.end(), 1) != over.end(); }
 
+int RoadCrossings::bridges() const {
+  const std::size_t n = over.size();
+  int runs = 0;
+  for (std::size_t i = 0; i < n; ++i) runs += over[i] && !over[(i + n - 1) % n];
+  return runs;
+}
+
 RoadCrossings findCrossings(const Centerline& line, double widest_m) {
   const int n = line.size();
   RoadCrossings c;

@@ -41,6 +41,8 @@ struct RoadCrossings {
   std::vector<char> over;   ///< Per point: the road here is a bridge over another pass.
   std::vector<char> under;  ///< Per point: another pass bridges over the road here.
   [[nodiscard]] bool any() const;
+  /// The bridges: runs of points over another pass.
+  [[nodiscard]] int bridges() const;
 };
 
 /// The crossings of a lap whose widest point is `widest_m` across.

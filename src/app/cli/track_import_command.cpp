@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/cli/result_json.h"
+#include "assets/road_crossings.h"
 #include "assets/track_builder.h"
 #include "assets/track_import/torcs_import.h"
 #include "assets/track_import/tumftm_import.h"
@@ -29,6 +30,7 @@ struct ImportedTrack {
   std::filesystem::path spec, centerline;
   int rows = 0;
   double length_m = 0, min_width_m = 0, max_width_m = 0;
+  int bridges = 0;  ///< Where the road passes over itself.
 };
 
 Json importJson(const ImportedTrack& t) {
@@ -41,6 +43,7 @@ Json importJson(const ImportedTrack& t) {
   j["length_m"] = tenths(t.length_m);
   j["min_width_m"] = tenths(t.min_width_m);
   j["max_width_m"] = tenths(t.max_width_m);
+  j["bridges"] = t.bridges;
   return j;
 }
 
@@ -58,7 +61,8 @@ int importTumftm(const TrackImportOptions& import, const CommonOptions& options)
       importTumftmTrack(TumftmImportRequest{import.file, import.out_dir, import.name, import.force});
   if (!done) return refuse(done.error());
   const TumftmImported& t = done.value();
-  return printImport(importJson({"tumftm", t.name, t.spec, t.centerline, t.rows, t.length_m, t.min_width_m, t.max_width_m}),
+  return printImport(importJson({"tumftm", t.name, t.spec, t.centerline, t.rows, t.length_m, t.min_width_m, t.max_width_m,
+                                 t.bridges}),
                      options);
 }
 
@@ -94,7 +98,8 @@ int importTorcs(const TrackImportOptions& import, const CommonOptions& options) 
     max_width_m = std::max(max_width_m, 2 * line[i].half_width_m);
   }
   const TorcsImportReport& r = files.report;
-  Json j = importJson({"torcs", name, files.spec, files.centerline, r.points, line.length(), min_width_m, max_width_m});
+  Json j = importJson({"torcs", name, files.spec, files.centerline, r.points, line.length(), min_width_m, max_width_m,
+                           findCrossings(line, max_width_m).bridges()});
   j["torcs_name"] = r.track_name;
   j["segments"] = r.segments;
   j["torcs_length_m"] = tenths(r.length_m);

@@ -5,6 +5,7 @@
 
 #include "assets/io/regular_file.h"
 #include "assets/records/atomic_write.h"
+#include "assets/road_crossings.h"
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 #include "assets/tumftm_csv.h"
@@ -70,6 +71,7 @@ Result<TumftmImported> importTumftmTrack(const TumftmImportRequest& request) {
     out.min_width_m = std::min(out.min_width_m, 2 * line[i].half_width_m);
     out.max_width_m = std::max(out.max_width_m, 2 * line[i].half_width_m);
   }
+  out.bridges = findCrossings(line, out.max_width_m).bridges();
 
   std::error_code ec;
   std::filesystem::create_directories(request.out_dir, ec);

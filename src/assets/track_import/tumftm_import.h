@@ -26,6 +26,7 @@ struct TumftmImported {
   double length_m = 0;               ///< Of the built centre line.
   double min_width_m = 0;            ///< Of the built road.
   double max_width_m = 0;
+  int bridges = 0;                   ///< Where the road passes over itself (road_crossings.h).
 };
 
 /// A name usable as a file name stem: letters, digits, '.', '_', '-', not starting with '.'.

@@ -33,6 +33,7 @@ TEST(TrackImportCli, AnImportedCircuitIsATrackThatDrivesAndCountsALap) {
   const std::string spec = (out / "BrandsHatch.toml").string();
   EXPECT_EQ(j["spec"], spec);
   EXPECT_LT(j["min_width_m"].get<double>(), j["max_width_m"].get<double>());
+  EXPECT_EQ(j["bridges"], 0);
 
   const test::CommandRun info = redline("track info " + spec + " --json");
   ASSERT_EQ(info.code, 0) << info.err;
@@ -44,6 +45,22 @@ TEST(TrackImportCli, AnImportedCircuitIsATrackThatDrivesAndCountsALap) {
   EXPECT_EQ(d["laps"].size(), 1u);
   EXPECT_TRUE(d["finished"].get<bool>());
   EXPECT_EQ(d["wall_hits"], 0);
+}
+
+// A centreline without z that crosses itself (as Suzuka's does in the database) is imported with
+// its later pass on a bridge, and laps (issue 18, item 3).
+TEST(TrackImportCli, ACrossingWithoutElevationsImportsOnABridgeAndLaps) {
+  const fs::path out = scratch() / "crossing";
+  const std::string csv = (fs::path(REDLINE_TEST_DATA_DIR) / "tracks" / "crossing_2d.csv").string();
+  const test::CommandRun r = redline("track import " + csv + " --out " + out.string() + " --force --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["bridges"], 1);
+  const test::CommandRun drive = redline("drive --track " + (out / "crossing_2d.toml").string() + " --laps 1 --json");
+  ASSERT_EQ(drive.code, 0) << drive.err;
+  const auto d = nlohmann::json::parse(drive.out);
+  EXPECT_EQ(d["laps"].size(), 1u);
+  EXPECT_EQ(d["wall_hits"], 0);
+  EXPECT_EQ(d["wrong_way_events"], 0);
 }
 
 TEST(TrackImportCli, ASecondImportNeedsForce) {
