@@ -68,7 +68,12 @@ TrafficPlan TrafficRules::plan(const Centerline& c, const RacingLine& r, const A
         // the right), so that two cars never both wait for the other.
         const bool level = std::fabs(gap) < s.yield_level_m;
         const double mine = std::fabs(my_lateral - line_now), its = std::fabs(t.lateral_m - line_now);
-        const bool yield = kept_off && (level ? (mine > its || (mine == its && across > 0)) : gap > 0);
+        // Yielding is dropping back to a little under its speed. To a car slower than that drop
+        // (stopped: a player waiting on the grid, a car stuck beside the line) it would mean
+        // standing behind it for as long as it stands, until race control retired me: such a
+        // car is driven past instead, the bounds above keeping the side room.
+        const bool moving = t.speed_mps > s.yield_mps;
+        const bool yield = kept_off && moving && (level ? (mine > its || (mine == its && across > 0)) : gap > 0);
         if (yield) plan.speed_cap_mps = std::min(plan.speed_cap_mps, t.speed_mps - s.yield_mps);
         continue;
       }

@@ -50,6 +50,29 @@ TEST(RaceSession, ThePlayerGoingBeforeTheLightsIsAJumpStartAndTheAiWaits) {
   EXPECT_EQ(session.race()->jumpStarts(), 1);
 }
 
+// The player stays on the grid after lights out, level with an AI car (slot 1 beside slot 0):
+// the player's car is not put back on the road for standing (stuck_watch.h), and the AI beside
+// it does not yield to a car that is not moving: it drives off and is not retired.
+TEST(RaceSession, AnAiCarBesideAPlayerWaitingOnTheGridDrivesOff) {
+  // Both ways round: the racing line off the grid lies on one column's side, and only the car
+  // kept off it by the other would yield.
+  for (const int player_slot : {0, 1}) {
+    SCOPED_TRACE(player_slot);
+    SessionField field = raceOf(1, 1);
+    field.player_slot = player_slot;
+    GameSession session(test::shortLoop(), test::shippedR8(), VehicleModel::Sim, field, "Me");
+    const std::size_t ai = player_slot == 0 ? 1 : 0;
+    const Vec3 grid = session.carCurrent(ai).position;
+    const DriverInput waiting;
+    while (!session.race()->mayDrive()) session.tick(&waiting);
+    for (int t = 0; t < 240 * 15; ++t) session.tick(&waiting);
+    const Vec3& p = session.carCurrent(ai).position;
+    EXPECT_GT(std::hypot(p.x - grid.x, p.y - grid.y), 100.0);
+    EXPECT_EQ(session.resets(), 0);
+    EXPECT_EQ(session.race()->standing(ai).status, CarRaceStatus::Running);
+  }
+}
+
 TEST(RaceSession, APlayerWhoWaitsForTheLightsRacesTheFieldToTheFlag) {
   GameSession session(test::shortLoop(), test::shippedR8(), VehicleModel::Sim, raceOf(3, 1), "Me");
   EXPECT_EQ(session.playerIndex(), 3u);  // Last on the grid by default.
