@@ -50,6 +50,7 @@ add_library(redline_sim STATIC
   ai/path_steering.cpp
   ai/target_speed.cpp
   ai/pedal_control.cpp
+  ai/gear_choice.cpp
   ai/difficulty.cpp
   laptime/lap_path.cpp
   laptime/laptime_car.cpp

@@ -76,6 +76,27 @@ struct AiDriverSettings {
   /// Brake per m/s beyond the lift band (1/(m/s)): full braking 5 m/s over.
   double brake_gain_per_mps = 0.2;
 
+  /// Out of a bend, the car this far wide of its line on the outside starts to lift (m): more
+  /// than the steering's ordinary error (a few tenths of a metre)...
+  double wide_lift_from_m = 0.4;
+  /// ...and is off the throttle this much farther out (m): by 1.2 m wide, short of the 1.4 m
+  /// between the car's side and the wall that the default edge margin leaves.
+  double wide_lift_span_m = 0.8;
+  /// Only in a bend: tighter than this (1/m), a 1 km radius.
+  double wide_lift_min_curvature_per_m = 1.0 / 1000;
+
+  // --- The gearbox (gear_choice.h) ---
+
+  /// Whether the AI picks its own gear through DriverInput's gear requests (the field's sim-model
+  /// cars then run a manual box, race_field.cpp). Off, the box's automatic chooses: the classic
+  /// model's AI, as its soak and hashes were measured with.
+  bool chooses_gear = true;
+  /// The gear below is taken once it turns the engine this far under the upshift point (rev/min):
+  /// more than the engine gains in the 0.1 s shift (1st on the R8 turns ~380 rpm per m/s, so at
+  /// 1 g of acceleration a shift adds ~380 rpm), so that a downshift is never followed by an
+  /// upshift before the car has gained speed.
+  double downshift_margin_rpm = 500;
+
   // --- Traffic: following, yielding, passing (traffic_rules.h, ai_driver.h's rules) ---
 
   /// Another car's width as the AI reckons it for lanes (m): the R8's 1.904 m body, rounded up.

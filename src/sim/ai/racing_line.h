@@ -1,12 +1,24 @@
 #pragma once
 // The AI's racing line: a lateral offset at every centerline point, chosen to make the path as
-// straight as the road allows (minimum curvature), and a speed for every point from the car's
-// grip and power (speed_profile.h).
+// little curved as the road allows (minimum curvature), and a speed for every point from the
+// car's grip and power (speed_profile.h).
 //
-// Minimum curvature by relaxation: each point moves towards the midpoint of its neighbours,
-// projected onto its own cross-section and clamped inside the road less a margin. That step
-// lowers Σ|Pᵢ₋₁ − 2Pᵢ + Pᵢ₊₁|², the discrete curvature energy of evenly spaced points; repeated
-// (Gauss–Seidel) it settles on the line that clips the apexes and uses the whole width.
+// Minimum curvature as a quadratic programme in the offsets αᵢ (the TUMFTM/Heilmeier problem,
+// with finite differences for its splines): the line's points are Pᵢ = cᵢ + αᵢ·nᵢ (cᵢ the
+// centre, nᵢ its unit left normal) and, for points about h apart, the second difference
+// Dᵢ = Pᵢ₋₁ − 2Pᵢ + Pᵢ₊₁ has mᵢ·Dᵢ ≈ κᵢ·h² across the line (mᵢ the line's unit normal), so the
+// line minimises E = Σ(mᵢ·Dᵢ)² subject to |αᵢ| ≤ half_widthᵢ − margin. With mᵢ held, E is a
+// convex quadratic in α; mᵢ is re-taken from the line as it moves (linearised and iterated).
+//
+// It is solved by projected Gauss–Seidel, each αᵢ in turn set to the exact minimum of E along
+// it and clamped to the road (racing_line.cpp). Gauss–Seidel on this
+// biharmonic energy damps the lap-long modes only over ~n⁴ sweeps, so it runs coarse to fine:
+// first on every 32nd point, then 16th, ... 1st, each level starting from the coarser one's
+// line interpolated, so that each level has only its own short wavelengths left to settle.
+//
+// (The previous relaxation moved each point to its neighbours' midpoint: that minimises
+// Σ|Pᵢ₊₁ − Pᵢ|², the line's length, a shortest path that tightens apexes; it is kept as
+// shortestPathLine for comparison.)
 
 #include <vector>
 
@@ -26,7 +38,15 @@ struct RacingLine {
   CarLimits limits;                ///< What the speed profile planned with (fillSpeedProfile).
 };
 
-/// `margin_m`: how close to the edge the line may pass (half the car's width plus room).
-RacingLine computeRacingLine(const Centerline& line, double margin_m, int iterations = 1500);
+/// The minimum-curvature line. `margin_m`: how close to the edge the line's centre may pass
+/// (half the car's width plus room). `sweeps`: Gauss–Seidel sweeps at each level.
+RacingLine computeRacingLine(const Centerline& line, double margin_m, int sweeps = 400);
+
+/// The old relaxation (each point to its neighbours' midpoint): a shortest path, for comparison.
+RacingLine shortestPathLine(const Centerline& line, double margin_m, int iterations = 1500);
+
+/// E = Σ(mᵢ·(Pᵢ₋₁ − 2Pᵢ + Pᵢ₊₁))² over the closed line, mᵢ its unit normal (m²): Σκᵢ²hᵢ⁴, what
+/// computeRacingLine minimises.
+double curvatureEnergy(const RacingLine& r);
 
 }  // namespace redline

@@ -38,6 +38,7 @@ AiDriverSettings aiSettingsForModel(VehicleModel model, AiDriverSettings ai) {
     // Its pedals as they were measured with (the rollover soak, the hashes): the speed error
     // alone, braking for the profile 0.3 s ahead (or earlier, at a lower difficulty).
     ai.feed_forward_pedals = false;
+    ai.chooses_gear = false;  // Its box keeps the report's automatic rules.
     ai.anticipation_s = std::max(ai.anticipation_s, kClassicAnticipationS);
   }
   return ai;
@@ -93,7 +94,13 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
   if (options_.model == VehicleModel::Sim) driven.gearbox.shift_map = true;
   for (int i = 0; i < options_.cars; ++i) {
     const Pose pose = track.gridPose(i);
-    sim_.addVehicle(options_.model, driven, pose);
+    const auto k = static_cast<std::size_t>(i);
+    const bool person = k < options_.driven_by_person.size() && options_.driven_by_person[k];
+    const AiDriverSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
+    // An AI that picks its own gear (gear_choice.h) drives a manual box, as a player on the paddles.
+    CarSettings own = driven;
+    if (!person && ai.chooses_gear) own.gearbox.mode = ShiftMode::Manual;
+    sim_.addVehicle(options_.model, own, pose);
     if (options_.rolling_start) {
       // Off the grid at a pace the corner ahead allows, as after a formation lap.
       const int at = track.centerline.nearest(pose.ground);
@@ -102,10 +109,8 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     Entrant& e = entrants_[static_cast<std::size_t>(i)];
     e.progress = std::make_unique<TrackProgress>(track.centerline, progress_settings, sim_.vehicle(i).state().position,
                                                  timing_from_s);
-    const auto k = static_cast<std::size_t>(i);
-    const AiDriverSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
     e.driver = std::make_unique<AiDriver>(track.centerline, lineFor(ai), car, ai);
-    e.stuck = StuckWatch(k < options_.driven_by_person.size() && options_.driven_by_person[k]);
+    e.stuck = StuckWatch(person);
   }
   laps_.resize(entrants_.size());
   samples_.resize(entrants_.size());

@@ -438,7 +438,12 @@ void SimVehicle::setForwardSpeed(double speed_mps) {
     spin_[i].omega_radps = speed_mps / placement_[i].radius_m;
     slip_[i].reset();
   }
-  if (settings_.gearbox.mode == ShiftMode::Automatic && gearbox_.gear() >= 1) {
+  // A car set rolling is in the gear that suits its speed: an automatic's choice, or a manual's
+  // left in neutral (as on the grid) put in it, as a driver would be after a formation lap (the
+  // AI's manual box on a rolling start: 1st at 108 km/h would over-rev, and Up from neutral
+  // takes only 1st).
+  const bool manual_rolling = settings_.gearbox.mode == ShiftMode::Manual && gearbox_.gear() == 0 && speed_mps > 1;
+  if ((settings_.gearbox.mode == ShiftMode::Automatic && gearbox_.gear() >= 1) || manual_rolling) {
     gearbox_.engage(Gearbox::gearForSpeed(settings_.gearbox, Driveline::driveSpeed(settings_, spin_)));
   }
   const double rpm = Gearbox::roadRpm(settings_.gearbox, gearbox_.gear(),
