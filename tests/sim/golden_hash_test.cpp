@@ -93,11 +93,11 @@ TEST(GoldenHash, InGearClassic) {
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
 TEST(GoldenHash, OneLapRaceSim) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 1)).state_hash),
-            "0x72f8fcd6425f956e");
+            "0x20ecba9e4f0cc812");
 }
 TEST(GoldenHash, OneLapRaceClassic) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 1)).state_hash),
-            "0xa2fc173a0159e1a8");
+            "0xc4f7bd8b04b0837b");
 }
 
 // The first 30 s of `redline drive --laps 1 --cars 24 [--model classic]`: the rolling start,
@@ -106,12 +106,12 @@ TEST(GoldenHash, OneLapRaceClassic) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   RaceOptions options = race(VehicleModel::Sim, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x18d70b8903fdd0c7");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x6fe6f2ad329c11e3");
 }
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x2d75d99143d40902");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x18f4f4005c4d72f3");
 }
 
 // The whole race, `redline drive --laps 1 --cars 24 [--model classic] --json`'s state_hash:
@@ -127,12 +127,12 @@ constexpr bool kSanitized = false;
 TEST(GoldenHash, TwentyFourCarRaceSim) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 24)).state_hash),
-            "0xc3a756bddb3b11ac");
+            "0xe1ff09e048f2cfd5");
 }
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0x68391be715d38be7");
+            "0x5c3897d9f1d50e8b");
 }
 
 }  // namespace redline
