@@ -93,7 +93,7 @@ TEST(GoldenHash, InGearClassic) {
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
 TEST(GoldenHash, OneLapRaceSim) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 1)).state_hash),
-            "0x20ecba9e4f0cc812");
+            "0x917a712aee0929d4");
 }
 TEST(GoldenHash, OneLapRaceClassic) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 1)).state_hash),
@@ -106,12 +106,12 @@ TEST(GoldenHash, OneLapRaceClassic) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   RaceOptions options = race(VehicleModel::Sim, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x6fe6f2ad329c11e3");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x14c93bc1c79449f4");
 }
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x18f4f4005c4d72f3");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x4208a3b72fa9615e");
 }
 
 // The whole race, `redline drive --laps 1 --cars 24 [--model classic] --json`'s state_hash:
@@ -127,12 +127,12 @@ constexpr bool kSanitized = false;
 TEST(GoldenHash, TwentyFourCarRaceSim) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 24)).state_hash),
-            "0xe1ff09e048f2cfd5");
+            "0x062754d35567488d");
 }
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0x5c3897d9f1d50e8b");
+            "0x5569fb828f720871");
 }
 
 }  // namespace redline

@@ -50,7 +50,11 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   // Not slow: under the speed where the road's grip could be spent by a bend (v² = a·R at 1 g
   // round its 10 m hairpins, 10 m/s) it is not sliding but off its line (after a spin or reset),
   // and joins it under power.
-  if (speed > 10 && std::abs(kappa_here) > settings_.wide_lift_min_curvature_per_m) {
+  // And only cornering near the grip the plan corners with: a car off its line on purpose
+  // (yielding, passing, joining) and not sliding is not running wide.
+  const bool at_grip = std::abs(s.lateral_accel_g * units::kGravity) >=
+                       settings_.wide_lift_grip_share * r.limits.lateralAccel(speed);
+  if (speed > 10 && at_grip && std::abs(kappa_here) > settings_.wide_lift_min_curvature_per_m) {
     const double wide_m = (kappa_here > 0 ? -1.0 : 1.0) * (at.lateral_m - me.line_now_m - offset_.shiftM());
     const double lift = std::clamp((wide_m - settings_.wide_lift_from_m) / settings_.wide_lift_span_m, 0.0, 1.0);
     in.throttle = static_cast<float>(in.throttle * (1.0 - lift));

@@ -84,6 +84,9 @@ struct AiDriverSettings {
   double wide_lift_span_m = 0.8;
   /// Only in a bend: tighter than this (1/m), a 1 km radius.
   double wide_lift_min_curvature_per_m = 1.0 / 1000;
+  /// ...and only cornering at this share of the lateral grip the plan corners with or more (-):
+  /// the tires near what they give, where running wide means sliding, not a chosen line.
+  double wide_lift_grip_share = 0.85;
 
   // --- The gearbox (gear_choice.h) ---
 
