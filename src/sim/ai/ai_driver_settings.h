@@ -17,6 +17,14 @@ struct AiDriverSettings {
   /// Racing line's closest approach to a wall, centre of the car (m). The car is 2 m wide: 2.4 m
   /// leaves 1.4 m between its side and the wall, for the steering's error over crests.
   double edge_margin_m = 2.4;
+  /// Whether the AI drives the minimum-curvature line (racing_line.h) or the shortest path (the
+  /// old relaxation's). Off for now: on the minimum-curvature line, 5-9 % faster, the AI still
+  /// touches walls on the exits of slow bends, where it runs 1-1.4 m wide at the grip limit
+  /// (measured, README "The AI at its plan's limit"): 3, 4 and 8 wall hits in 3 laps on Hill
+  /// Circuit, Proving Ground and Brands Hatch, 27 in a 12-car race on Greeble City. The race
+  /// field reads this from its field-wide settings. `track laptime` always uses the
+  /// minimum-curvature line: the bound.
+  bool minimum_curvature_line = false;
 
   // --- Steering: a Stanley controller on the line ahead (path_steering.h) ---
 

@@ -44,13 +44,19 @@ AiDriverSettings aiSettingsForModel(VehicleModel model, AiDriverSettings ai) {
   return ai;
 }
 
+// The field's line (ai_driver_settings.h's minimum_curvature_line, the field's own setting for
+// every car): the minimum-curvature line, or the shortest path the AI is measured to hold.
+RacingLine planLine(const Centerline& c, double margin_m, const AiDriverSettings& field) {
+  return field.minimum_curvature_line ? computeRacingLine(c, margin_m) : shortestPathLine(c, margin_m);
+}
+
 }  // namespace
 
 RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOptions& field_options)
     : track_(&track), options_(field_options), sim_(field_options.tick_hz), walls_(&addTrackToWorld(sim_.world(), track)) {
   options_.ai = aiSettingsForModel(options_.model, options_.ai);
   for (AiDriverSettings& ai : options_.ai_per_car) ai = aiSettingsForModel(options_.model, ai);
-  line_ = computeRacingLine(track.centerline, options_.ai.edge_margin_m);
+  line_ = planLine(track.centerline, options_.ai.edge_margin_m, options_.ai);
   fillSpeedProfile(line_, carLimits(car, options_.model, options_.ai.grip_margin));
   // A car whose AI plans with another share of the grip or keeps another distance from the
   // walls drives its own line and speed profile; cars alike share one.
@@ -70,7 +76,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     OwnLine& own = lines_.emplace_back();
     own.grip_margin = ai.grip_margin;
     own.edge_margin_m = ai.edge_margin_m;
-    own.line = std::make_unique<RacingLine>(same_path ? *same_path : computeRacingLine(track.centerline, ai.edge_margin_m));
+    own.line = std::make_unique<RacingLine>(same_path ? *same_path : planLine(track.centerline, ai.edge_margin_m, options_.ai));
     fillSpeedProfile(*own.line, carLimits(car, options_.model, ai.grip_margin));
   }
 
