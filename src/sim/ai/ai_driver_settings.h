@@ -17,6 +17,14 @@ struct AiDriverSettings {
   /// Racing line's closest approach to a wall, centre of the car (m). The car is 2 m wide: 2.4 m
   /// leaves 1.4 m between its side and the wall, for the steering's error over crests.
   double edge_margin_m = 2.4;
+  /// Whether the AI drives the minimum-curvature line (racing_line.h) or the shortest path (the
+  /// old relaxation's). Off for now: on the minimum-curvature line, 5-9 % faster, the AI still
+  /// touches walls on the exits of slow bends, where it runs 1-1.4 m wide at the grip limit
+  /// (measured, README "The AI at its plan's limit"): 3, 4 and 8 wall hits in 3 laps on Hill
+  /// Circuit, Proving Ground and Brands Hatch, 27 in a 12-car race on Greeble City. The race
+  /// field reads this from its field-wide settings. `track laptime` always uses the
+  /// minimum-curvature line: the bound.
+  bool minimum_curvature_line = false;
 
   // --- Steering: a Stanley controller on the line ahead (path_steering.h) ---
 
@@ -75,6 +83,30 @@ struct AiDriverSettings {
   bool feed_forward_pedals = true;
   /// Brake per m/s beyond the lift band (1/(m/s)): full braking 5 m/s over.
   double brake_gain_per_mps = 0.2;
+
+  /// Out of a bend, the car this far wide of its line on the outside starts to lift (m): more
+  /// than the steering's ordinary error (a few tenths of a metre)...
+  double wide_lift_from_m = 0.4;
+  /// ...and is off the throttle this much farther out (m): by 1.2 m wide, short of the 1.4 m
+  /// between the car's side and the wall that the default edge margin leaves.
+  double wide_lift_span_m = 0.8;
+  /// Only in a bend: tighter than this (1/m), a 1 km radius.
+  double wide_lift_min_curvature_per_m = 1.0 / 1000;
+  /// ...and only cornering at this share of the lateral grip the plan corners with or more (-):
+  /// the tires near what they give, where running wide means sliding, not a chosen line.
+  double wide_lift_grip_share = 0.85;
+
+  // --- The gearbox (gear_choice.h) ---
+
+  /// Whether the AI picks its own gear through DriverInput's gear requests (the field's sim-model
+  /// cars then run a manual box, race_field.cpp). Off, the box's automatic chooses: the classic
+  /// model's AI, as its soak and hashes were measured with.
+  bool chooses_gear = true;
+  /// The gear below is taken once it turns the engine this far under the upshift point (rev/min):
+  /// more than the engine gains in the 0.1 s shift (1st on the R8 turns ~380 rpm per m/s, so at
+  /// 1 g of acceleration a shift adds ~380 rpm), so that a downshift is never followed by an
+  /// upshift before the car has gained speed.
+  double downshift_margin_rpm = 500;
 
   // --- Traffic: following, yielding, passing (traffic_rules.h, ai_driver.h's rules) ---
 

@@ -38,9 +38,16 @@ AiDriverSettings aiSettingsForModel(VehicleModel model, AiDriverSettings ai) {
     // Its pedals as they were measured with (the rollover soak, the hashes): the speed error
     // alone, braking for the profile 0.3 s ahead (or earlier, at a lower difficulty).
     ai.feed_forward_pedals = false;
+    ai.chooses_gear = false;  // Its box keeps the report's automatic rules.
     ai.anticipation_s = std::max(ai.anticipation_s, kClassicAnticipationS);
   }
   return ai;
+}
+
+// The field's line (ai_driver_settings.h's minimum_curvature_line, the field's own setting for
+// every car): the minimum-curvature line, or the shortest path the AI is measured to hold.
+RacingLine planLine(const Centerline& c, double margin_m, const AiDriverSettings& field) {
+  return field.minimum_curvature_line ? computeRacingLine(c, margin_m) : shortestPathLine(c, margin_m);
 }
 
 }  // namespace
@@ -49,7 +56,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     : track_(&track), options_(field_options), sim_(field_options.tick_hz), walls_(&addTrackToWorld(sim_.world(), track)) {
   options_.ai = aiSettingsForModel(options_.model, options_.ai);
   for (AiDriverSettings& ai : options_.ai_per_car) ai = aiSettingsForModel(options_.model, ai);
-  line_ = computeRacingLine(track.centerline, options_.ai.edge_margin_m);
+  line_ = planLine(track.centerline, options_.ai.edge_margin_m, options_.ai);
   fillSpeedProfile(line_, carLimits(car, options_.model, options_.ai.grip_margin));
   // A car whose AI plans with another share of the grip or keeps another distance from the
   // walls drives its own line and speed profile; cars alike share one.
@@ -69,7 +76,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     OwnLine& own = lines_.emplace_back();
     own.grip_margin = ai.grip_margin;
     own.edge_margin_m = ai.edge_margin_m;
-    own.line = std::make_unique<RacingLine>(same_path ? *same_path : computeRacingLine(track.centerline, ai.edge_margin_m));
+    own.line = std::make_unique<RacingLine>(same_path ? *same_path : planLine(track.centerline, ai.edge_margin_m, options_.ai));
     fillSpeedProfile(*own.line, carLimits(car, options_.model, ai.grip_margin));
   }
 
@@ -93,7 +100,13 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
   if (options_.model == VehicleModel::Sim) driven.gearbox.shift_map = true;
   for (int i = 0; i < options_.cars; ++i) {
     const Pose pose = track.gridPose(i);
-    sim_.addVehicle(options_.model, driven, pose);
+    const auto k = static_cast<std::size_t>(i);
+    const bool person = k < options_.driven_by_person.size() && options_.driven_by_person[k];
+    const AiDriverSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
+    // An AI that picks its own gear (gear_choice.h) drives a manual box, as a player on the paddles.
+    CarSettings own = driven;
+    if (!person && ai.chooses_gear) own.gearbox.mode = ShiftMode::Manual;
+    sim_.addVehicle(options_.model, own, pose);
     if (options_.rolling_start) {
       // Off the grid at a pace the corner ahead allows, as after a formation lap.
       const int at = track.centerline.nearest(pose.ground);
@@ -102,10 +115,8 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
     Entrant& e = entrants_[static_cast<std::size_t>(i)];
     e.progress = std::make_unique<TrackProgress>(track.centerline, progress_settings, sim_.vehicle(i).state().position,
                                                  timing_from_s);
-    const auto k = static_cast<std::size_t>(i);
-    const AiDriverSettings& ai = k < options_.ai_per_car.size() ? options_.ai_per_car[k] : options_.ai;
     e.driver = std::make_unique<AiDriver>(track.centerline, lineFor(ai), car, ai);
-    e.stuck = StuckWatch(k < options_.driven_by_person.size() && options_.driven_by_person[k]);
+    e.stuck = StuckWatch(person);
   }
   laps_.resize(entrants_.size());
   samples_.resize(entrants_.size());
