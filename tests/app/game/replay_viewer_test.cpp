@@ -39,6 +39,8 @@ TEST(SessionReplay, ReSimulatesInTheHeadlessRaceExactly) {
   race.laps = replay.laps;
   race.rolling_start = replay.rolling_start;
   race.tick_hz = replay.tick_hz;
+  // As `redline replay` does: who drove decides the stuck rule and the AI's own gearbox.
+  race.driven_by_person = replay.driven_by_person;
   race.input_source = [&replay](std::int64_t tick, std::vector<DriverInput>& in) {
     if (tick >= replay.ticks()) return false;
     in.assign(1, replay.inputs[static_cast<std::size_t>(tick)]);
