@@ -69,7 +69,7 @@ TEST(RaceSession, AnAiCarBesideAPlayerWaitingOnTheGridDrivesOff) {
     const Vec3& p = session.carCurrent(ai).position;
     EXPECT_GT(std::hypot(p.x - grid.x, p.y - grid.y), 100.0);
     EXPECT_EQ(session.resets(), 0);
-    EXPECT_EQ(session.race()->standing(ai).status, CarRaceStatus::Running);
+    EXPECT_EQ(session.race()->standing(static_cast<int>(ai)).status, CarRaceStatus::Running);
   }
 }
 
