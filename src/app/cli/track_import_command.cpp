@@ -66,40 +66,46 @@ int importTumftm(const TrackImportOptions& import, const CommonOptions& options)
                      options);
 }
 
-// A TORCS track: converted and written (torcs_import.h), then built from what was written, as
-// `play` and `drive` will build it; a track that does not build takes its files away again.
+// A TORCS track: converted and written into a staging folder beside DIR/NAME.*, built from
+// there as `play` and `drive` will build it, and only then moved into place. A track that does
+// not build leaves DIR as it was, files overwritten by --force included.
 int importTorcs(const TrackImportOptions& import, const CommonOptions& options) {
-  const std::filesystem::path xml(import.file);
-  const std::string name = import.name.empty() ? xml.stem().string() : import.name;
-  if (!isTrackFileStem(name)) {
-    return refuse(Error{"", 0, "--name", "a name of letters, digits, '.', '_' or '-', not starting with '.'", "'" + name + "'"});
-  }
-  const std::filesystem::path out(import.out_dir);
+  namespace fs = std::filesystem;
+  const fs::path xml(import.file);
+  const Result<std::string> named = importedTrackName(xml, import.name);
+  if (!named) return refuse(named.error());
+  const std::string& name = named.value();
+  const fs::path out(import.out_dir);
+  const fs::path spec_path = out / (name + ".toml"), csv_path = out / (name + ".csv");
   std::error_code ec;
-  for (const std::filesystem::path& p : {out / (name + ".toml"), out / (name + ".csv")}) {
-    if (!import.force && std::filesystem::exists(p, ec)) {
+  for (const fs::path& p : {spec_path, csv_path}) {
+    if (!import.force && fs::exists(p, ec)) {
       return refuse(Error{p.string(), 0, "--force", "no file there already (--force to overwrite it)", "an existing file"});
     }
   }
-  const Result<ImportedTrackFiles> written = importTorcsTrack(xml, out, name);
-  if (!written) return refuse(written.error());
+  const fs::path staging = out / ("." + name + ".import");
+  fs::remove_all(staging, ec);
+  const auto fail = [&](const Error& e) {
+    fs::remove_all(staging, ec);
+    return refuse(e);
+  };
+  const Result<ImportedTrackFiles> written = importTorcsTrack(xml, staging, name);
+  if (!written) return fail(written.error());
   const ImportedTrackFiles& files = written.value();
   const Result<TrackSpec> spec = loadTrackSpec(files.spec);
-  const Result<Track> track = spec ? buildTrack(spec.value()) : Result<Track>(spec.error());
-  if (!track) {
-    std::filesystem::remove(files.spec, ec);
-    std::filesystem::remove(files.centerline, ec);
-    return refuse(track.error());
+  if (!spec) return fail(spec.error());
+  const Result<Track> track = buildTrack(spec.value());
+  if (!track) return fail(track.error());
+  for (const auto& [from, to] : {std::pair{files.centerline, csv_path}, std::pair{files.spec, spec_path}}) {
+    fs::rename(from, to, ec);
+    if (ec) return fail(Error{to.string(), 0, "--out", "a file that can be written", ec.message()});
   }
+  fs::remove_all(staging, ec);
   const Centerline& line = track.value().centerline;
-  double min_width_m = 1e9, max_width_m = 0;
-  for (int i = 0; i < line.size(); ++i) {
-    min_width_m = std::min(min_width_m, 2 * line[i].half_width_m);
-    max_width_m = std::max(max_width_m, 2 * line[i].half_width_m);
-  }
+  const RoadWidthRange widths = roadWidthRange(line);
   const TorcsImportReport& r = files.report;
-  Json j = importJson({"torcs", name, files.spec, files.centerline, r.points, line.length(), min_width_m, max_width_m,
-                           findCrossings(line, max_width_m).bridges()});
+  Json j = importJson({"torcs", name, spec_path, csv_path, r.points, line.length(), widths.min_m, widths.max_m,
+                       findCrossings(line, widths.max_m).bridges()});
   j["torcs_name"] = r.track_name;
   j["segments"] = r.segments;
   j["torcs_length_m"] = tenths(r.length_m);

@@ -38,11 +38,27 @@ bool isTrackFileStem(const std::string& name) {
   });
 }
 
-Result<TumftmImported> importTumftmTrack(const TumftmImportRequest& request) {
-  const std::string name = request.name.empty() ? request.csv.stem().string() : request.name;
+Result<std::string> importedTrackName(const std::filesystem::path& source, const std::string& requested) {
+  const std::string name = requested.empty() ? source.stem().string() : requested;
   if (!isTrackFileStem(name)) {
     return Error{"", 0, "--name", "a name of letters, digits, '.', '_' or '-', not starting with '.'", "'" + name + "'"};
   }
+  return name;
+}
+
+RoadWidthRange roadWidthRange(const Centerline& line) {
+  RoadWidthRange r{1e9, 0};
+  for (int i = 0; i < line.size(); ++i) {
+    r.min_m = std::min(r.min_m, 2 * line[i].half_width_m);
+    r.max_m = std::max(r.max_m, 2 * line[i].half_width_m);
+  }
+  return r;
+}
+
+Result<TumftmImported> importTumftmTrack(const TumftmImportRequest& request) {
+  const Result<std::string> named = importedTrackName(request.csv, request.name);
+  if (!named) return named.error();
+  const std::string& name = named.value();
   const Result<std::string> text = readWholeFile(request.csv, "a TUMFTM track CSV (x_m,y_m,w_tr_right_m,w_tr_left_m)");
   if (!text) return text.error();
   const Result<TumftmCsv> csv = parseTumftmCsv(text.value(), request.csv.string());
@@ -66,11 +82,9 @@ Result<TumftmImported> importTumftmTrack(const TumftmImportRequest& request) {
   out.rows = static_cast<int>(csv.value().rows.size());
   const Centerline& line = track.value().centerline;
   out.length_m = line.length();
-  out.min_width_m = 1e9;
-  for (int i = 0; i < line.size(); ++i) {
-    out.min_width_m = std::min(out.min_width_m, 2 * line[i].half_width_m);
-    out.max_width_m = std::max(out.max_width_m, 2 * line[i].half_width_m);
-  }
+  const RoadWidthRange widths = roadWidthRange(line);
+  out.min_width_m = widths.min_m;
+  out.max_width_m = widths.max_m;
   out.bridges = findCrossings(line, out.max_width_m).bridges();
 
   std::error_code ec;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sim/track/centerline.h"
 
 namespace redline {
 
@@ -31,6 +32,17 @@ struct TumftmImported {
 
 /// A name usable as a file name stem: letters, digits, '.', '_', '-', not starting with '.'.
 [[nodiscard]] bool isTrackFileStem(const std::string& name);
+
+/// The imported track's name: `requested`, or the source file's stem; an Error (--name) where it
+/// is not a file name stem. Every importer's.
+[[nodiscard]] Result<std::string> importedTrackName(const std::filesystem::path& source, const std::string& requested);
+
+/// The narrowest and widest road along `line` (m, full widths).
+struct RoadWidthRange {
+  double min_m = 0;
+  double max_m = 0;
+};
+[[nodiscard]] RoadWidthRange roadWidthRange(const Centerline& line);
 
 /// Errors name the file, line and column (a bad CSV), the option (--name, --out, --force) or the
 /// spec key the builder refused.

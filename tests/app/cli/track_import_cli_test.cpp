@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -116,6 +117,34 @@ TEST(TrackImportCli, ATorcsTrackImportsAndDrivesALap) {
   const test::CommandRun again = redline("track import " + xml + " --out " + out.string() + " --name rect");
   EXPECT_EQ(again.code, 2);
   EXPECT_TRUE(fs::exists(spec));
+}
+
+// A TORCS file that converts but does not build (the rectangle 99 m wide: each bend's radius of
+// 50 m is inside the road) over an earlier import with --force: the earlier files stay as they
+// were, and nothing else is left in DIR.
+TEST(TrackImportCli, ATorcsTrackThatDoesNotBuildLeavesTheEarlierImportAsItWas) {
+  const fs::path out = scratch() / "torcs_keep";
+  const std::string good = std::string(REDLINE_TEST_DATA_DIR) + "/torcs/rectangle.xml";
+  ASSERT_EQ(redline("track import " + good + " --out " + out.string() + " --name rect").code, 0);
+  const auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string spec_before = read(out / "rect.toml"), csv_before = read(out / "rect.csv");
+  std::string wide = read(good);
+  const std::string width = "name=\"width\" unit=\"m\" val=\"10.0\"";
+  ASSERT_NE(wide.find(width), std::string::npos);
+  wide.replace(wide.find(width), width.size(), "name=\"width\" unit=\"m\" val=\"99.0\"");
+  const fs::path bad = scratch() / "wide.xml";
+  std::ofstream(bad, std::ios::binary) << wide;
+  const test::CommandRun r = redline("track import " + bad.string() + " --out " + out.string() + " --name rect --force");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_EQ(read(out / "rect.toml"), spec_before);
+  EXPECT_EQ(read(out / "rect.csv"), csv_before);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 2);
 }
 
 TEST(TrackImportCli, ABadTorcsFileIsExitTwoInOneLineAndWritesNothing) {
