@@ -367,7 +367,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     if (paused) io.drawSettings();
     if (paused) {
       drawPauseBanner(nullptr);
-    } else if (!competition.blocking() && !help.showing() && imgui.mouseOverPanel()) {
+    } else if (!in_menu && !competition.blocking() && !help.showing() && imgui.mouseOverPanel()) {
       drawPauseBanner("while the pointer is over the panel");
     }
     imgui.endFrame();
