@@ -47,7 +47,10 @@ std::vector<RaisedCrossing> raiseCrossings(std::vector<Vec3>& points, const std:
     }
   }
   const std::vector<Vec3> flat = points;  // The passes as they were, for every crossing's search.
-  for (const auto& [i, j] : found) {
+  for (const std::pair<int, int>& crossing : found) {
+    // Plain names, not a structured binding: the lambdas below use them, which clang 14 (the
+    // fuzz build) does not allow of a binding.
+    const int i = crossing.first, j = crossing.second;
     // The later pass's points over the earlier pass: within the two half widths and the margin.
     double lower_z = -1e18;
     auto over = [&](int k) {
