@@ -169,7 +169,6 @@ void GameFeedback::tick(const VehicleState& state, bool in_contact, double dt_s)
 }
 
 void GameFeedback::frame(bool driving) {
-  if (falcon_rig_) falcon_rig_->followHand();
   if (falcon::FalconDriver* d = falconDriver(); d != nullptr && d->unplugged()) {
     std::cerr << "redline: the Falcon stopped answering (unplugged?); its force feedback and controls are off\n";
     closeFalcon();

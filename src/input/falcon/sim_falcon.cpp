@@ -108,6 +108,11 @@ void SimFalcon::setHand(const Vec3& p) {
   hand_ = p;
 }
 
+void SimFalcon::holdHandOnHomingPath() {
+  std::lock_guard lock(m_);
+  hand_on_path_ = true;
+}
+
 void SimFalcon::setButtons(std::uint8_t bits) {
   std::lock_guard lock(m_);
   buttons_ = static_cast<std::uint8_t>(bits & 0x0F);
@@ -132,6 +137,8 @@ void SimFalcon::onPacket(const Packet& bytes) {
   commands_ = h->commands;
   leds_ = h->leds;
   homing_mode_ = h->homing_mode;
+  // Where the hand is as this packet's step begins: the packets before it of device time.
+  if (hand_on_path_) hand_ = homingHandPath(static_cast<double>(packets_ - 1) * s_.step_s);
   step(s_.step_s);
   DevicePacket d;
   d.encoders = encoders();

@@ -54,6 +54,10 @@ class SimFalcon {
   // The world's side.
   /// Where the hand holds the grip (device frame); the spring pulls it there.
   void setHand(const Vec3& p_m);
+  /// From now on the hand follows homingHandPath in the device's own time, packet by packet (the
+  /// packets since power-on × step_s), rather than where setHand last put it: homing then takes
+  /// the same device cycles however the host's thread is scheduled.
+  void holdHandOnHomingPath();
   void setButtons(std::uint8_t bits);
   /// Time passing with no packet (the watchdog's clock; the grip keeps moving).
   void advance(double dt_s);
@@ -92,6 +96,7 @@ class SimFalcon {
   Counts commands_{};
   std::uint8_t leds_ = 0, buttons_ = 0, homed_ = 0;
   bool homing_mode_ = false;
+  bool hand_on_path_ = false;
   double since_packet_s_ = 0;
   long packets_ = 0, zero_packets_ = 0;
   int firmware_bytes_ = 0;

@@ -23,15 +23,9 @@ void SimFalconRig::run(double dt_s) {
   }
 }
 
-void SimFalconRig::start() { driver_.start(); }
-
-void SimFalconRig::followHand() {
-  // From the first call: a game's first frame may come a second or more after the start.
-  if (!following_) {
-    following_ = true;
-    started_ = std::chrono::steady_clock::now();
-  }
-  sim_.setHand(homingHandPath(std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count()));
+void SimFalconRig::start() {
+  sim_.holdHandOnHomingPath();
+  driver_.start();
 }
 
 Vec3 SimFalconRig::motorForce() const {

@@ -51,7 +51,7 @@ TEST(PlaySettings, TheSettingsFileDecidesResolutionFrameCapUnitsAndFeedback) {
 
 TEST(PlaySettings, TheSimulatedFalconIsDrivenAndHomedInTheGame) {
   // [feedback] device = "falcon-sim": the driver's 1 kHz thread against the simulated Falcon,
-  // its hand homing it in the first 0.6 s of frames; 40 frames at a 30 Hz cap last 1.3 s at least.
+  // its hand homing it in the first 0.6 s of device time; 40 frames at a 30 Hz cap last 1.3 s at least.
   const std::filesystem::path dir = test::scratch("play_falcon_sim");
   const CommandRun run = play(dir, "[display]\nwidth = 320\nheight = 240\nvsync = false\n[feedback]\ndevice = \"falcon-sim\"\n",
                               "--frames 40 --fps-cap 30 --autopilot");
@@ -59,8 +59,13 @@ TEST(PlaySettings, TheSimulatedFalconIsDrivenAndHomedInTheGame) {
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j.at("feedback_device"), "falcon-sim: simulated Falcon");
-  EXPECT_EQ(j.at("falcon_homed"), true);
-  EXPECT_GT(j.at("falcon_cycles").get<long>(), 0);
+  const long cycles = j.at("falcon_cycles").get<long>();
+  EXPECT_GT(cycles, 0);
+  // The hand homes it in the device's time: the 0.6 s sweep and the grip's lag behind the hand
+  // are done within 1000 cycles. A machine loaded enough to starve the 1 kHz thread below that in
+  // the run's 1.3 s or more cannot have homed it, and says so rather than failing.
+  if (cycles < 1000) GTEST_SKIP() << "the Falcon's thread ran only " << cycles << " cycles";
+  EXPECT_EQ(j.at("falcon_homed"), true) << cycles << " cycles";
 }
 
 TEST(PlaySettings, TheCommandLinesFrameCapOverridesTheFile) {

@@ -61,6 +61,21 @@ TEST(FalconDriver, HomesWhenTheGripIsPulledOutAndBackThenReadsTheTruePosition) {
   }
 }
 
+TEST(FalconDriver, AHandOnTheHomingPathInDeviceTimeHomesItWithNoHelpFromTheHost) {
+  // The game's simulated Falcon: no setHand from the host at all, the hand moves packet by
+  // packet. It homes within the sweep plus the grip's lag, and not before the sweep has gone out.
+  SimFalcon sim(loaded());
+  sim.holdHandOnHomingPath();
+  FalconDriver d(std::make_unique<SimFalconPort>(sim));
+  int homed_at = -1;
+  for (int k = 0; k < 1000 && homed_at < 0; ++k) {
+    ASSERT_TRUE(d.cycle());
+    if (d.homed()) homed_at = k;
+  }
+  ASSERT_GE(homed_at, 0) << "not homed in 1000 device cycles";
+  EXPECT_GT(homed_at, 50) << "homed before the grip had moved";
+}
+
 TEST(FalconDriver, ForceSentIsTheForceTheMotorsMakeWithinOnePercent) {
   SimFalcon sim(loaded());
   FalconDriver d(std::make_unique<SimFalconPort>(sim));
