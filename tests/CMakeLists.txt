@@ -49,6 +49,7 @@ redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/vehicle/classic_vehicle_test.cpp
   sim/vehicle/classic_wall_hit_test.cpp
   sim/vehicle/sim_vehicle_test.cpp
+  sim/vehicle/car_state_snapshot_test.cpp
   sim/simulation_test.cpp)
 redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp
   sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)

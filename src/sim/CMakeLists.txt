@@ -29,6 +29,7 @@ add_library(redline_sim STATIC
   vehicle/raycast_bump_stop.cpp
   vehicle/raycast_tire_vehicle.cpp
   vehicle/sim_vehicle.cpp
+  vehicle/car_state_snapshot.cpp
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp
   world/internal_edges.cpp

@@ -454,4 +454,37 @@ void SimVehicle::setForwardSpeed(double speed_mps) {
   refreshState();
 }
 
+CarStateSnapshot SimVehicle::saveState() const {
+  CarStateSnapshot out{saveBody(body_.body()),
+                       SimCarInternals{driveline_, gearbox_, clutch_, abs_, tc_, esc_, spin_, slip_, contact_, spin_angle_,
+                                       steer_, sliding_, accel_, drive_force_N_, nan_resets_, state_}};
+  return out;
+}
+
+bool SimVehicle::restoreState(const CarStateSnapshot& snapshot) {
+  if (!snapshot.sim) return false;
+  restoreBody(body_.body(), snapshot.body);
+  const SimCarInternals& m = *snapshot.sim;
+  driveline_ = m.driveline;
+  gearbox_ = m.gearbox;
+  clutch_ = m.clutch;
+  abs_ = m.abs;
+  tc_ = m.tc;
+  esc_ = m.esc;
+  spin_ = m.spin;
+  // Wheel inertias are the settings' (setSettings), not the snapshot's: a snapshot restores
+  // a state, never a car.
+  for (std::size_t i = 0; i < 4; ++i) spin_[i].inertia_kg_m2 = axleWheel(settings_, i < 2).inertia_kg_m2;
+  slip_ = m.slip;
+  contact_ = m.contact;
+  spin_angle_ = m.spin_angle;
+  steer_ = m.steer;
+  sliding_ = m.sliding;
+  accel_ = m.accel;
+  drive_force_N_ = m.drive_force_N;
+  nan_resets_ = m.nan_resets;
+  state_ = m.state;
+  return true;
+}
+
 }  // namespace redline

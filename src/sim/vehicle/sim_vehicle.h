@@ -27,6 +27,7 @@
 #include "sim/gearbox/gearbox.h"
 #include "sim/tire/tire_slip.h"
 #include "sim/vehicle/body_motion.h"
+#include "sim/vehicle/car_state_snapshot.h"
 #include "sim/vehicle/chassis_body.h"
 #include "sim/vehicle/vehicle.h"
 #include "sim/world/nearby_triangles.h"
@@ -57,6 +58,11 @@ class SimVehicle final : public Vehicle {
   void setSettings(const CarSettings& settings) override;
   void resetTo(const Pose& pose) override;
   void setForwardSpeed(double speed_mps) override;
+  /// The car's whole state between ticks (car_state_snapshot.h).
+  [[nodiscard]] CarStateSnapshot saveState() const;
+  /// Puts back a state saved from a car of the same settings; false for a snapshot with no
+  /// sim model's internals.
+  bool restoreState(const CarStateSnapshot& snapshot);
   [[nodiscard]] const btRigidBody& chassisBody() const override { return body_.body(); }
 
   [[nodiscard]] const Driveline& driveline() const { return driveline_; }
@@ -64,18 +70,7 @@ class SimVehicle final : public Vehicle {
   [[nodiscard]] btRigidBody& body() { return body_.body(); }
 
  private:
-  struct Contact {
-    bool hit = false;
-    Vec3 point;
-    Vec3 normal;
-    double compression_m = 0;
-    double compression_rate_mps = 0;
-    double load_N = 0;
-    Vec3 forward;   // Wheel heading in the ground plane.
-    Vec3 right;
-    double vx = 0;  // Contact-point velocity along forward / right (m/s).
-    double vy = 0;
-  };
+  using Contact = SimWheelContact;
 
   void castWheels();
   void computeLoads();
