@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "app/net/byte_stream.h"
+#include "assets/records/binary_codec.h"
 #include "assets/records/driver_name.h"
 
 namespace redline::net {
@@ -29,19 +29,19 @@ std::uint16_t quantiseUnsigned(double v, double scale) {
 
 std::uint8_t typeByte(MessageType t) { return static_cast<std::uint8_t>(t); }
 
-void putOptional(ByteWriter& w, const std::optional<double>& v) {
+void putOptional(codec::Writer& w, const std::optional<double>& v) {
   w.u8(v ? 1 : 0);
   if (v) w.f64(*v);
 }
 
-void encodeClassification(ByteWriter& w, const RaceClassification& c) {
+void encodeClassification(codec::Writer& w, const RaceClassification& c) {
   w.u8(c.finished ? 1 : 0);
   w.u8(static_cast<std::uint8_t>(std::min<std::size_t>(c.cars.size(), kMaxCars)));
   for (std::size_t i = 0; i < c.cars.size() && i < static_cast<std::size_t>(kMaxCars); ++i) {
     const ClassifiedCar& car = c.cars[i];
     w.u8(static_cast<std::uint8_t>(car.position));
     w.u8(static_cast<std::uint8_t>(car.car));
-    w.str(car.name);
+    w.str8(car.name);
     w.u8(static_cast<std::uint8_t>(car.status));
     w.u8(car.classified ? 1 : 0);
     w.u16(static_cast<std::uint16_t>(car.laps));
@@ -55,7 +55,7 @@ void encodeClassification(ByteWriter& w, const RaceClassification& c) {
   w.u8(c.fastest_lap ? 1 : 0);
   if (c.fastest_lap) {
     w.u8(static_cast<std::uint8_t>(c.fastest_lap->car));
-    w.str(c.fastest_lap->name);
+    w.str8(c.fastest_lap->name);
     w.u16(static_cast<std::uint16_t>(c.fastest_lap->lap));
     w.f64(c.fastest_lap->time_s);
   }
@@ -64,12 +64,12 @@ void encodeClassification(ByteWriter& w, const RaceClassification& c) {
 }
 
 struct Encoder {
-  ByteWriter& w;
+  codec::Writer& w;
   void operator()(const Hello& m) {
     w.u8(typeByte(MessageType::Hello));
     w.u16(m.version);
-    w.str(m.name);
-    w.str(m.car);
+    w.str8(m.name);
+    w.str8(m.car);
     w.u8(m.bot ? 1 : 0);
   }
   void operator()(const Welcome& m) {
@@ -77,14 +77,14 @@ struct Encoder {
     w.u8(m.slot);
     w.u16(m.tick_hz);
     w.u16(m.laps);
-    w.str(m.track);
-    w.str(m.car);
+    w.str8(m.track);
+    w.str8(m.car);
     w.u32(static_cast<std::uint32_t>(m.seed));
     w.u32(static_cast<std::uint32_t>(m.seed >> 32));
   }
   void operator()(const Refused& m) {
     w.u8(typeByte(MessageType::Refused));
-    w.str(m.reason);
+    w.str8(m.reason);
   }
   void operator()(const Ready& m) {
     w.u8(typeByte(MessageType::Ready));
@@ -95,7 +95,7 @@ struct Encoder {
     w.u8(static_cast<std::uint8_t>(m.entries.size()));
     for (const LobbyEntry& e : m.entries) {
       w.u8(e.slot);
-      w.str(e.name);
+      w.str8(e.name);
       w.u8(static_cast<std::uint8_t>((e.ready ? 1 : 0) | (e.bot ? 2 : 0)));
     }
     w.u8(m.opponents);
@@ -105,7 +105,7 @@ struct Encoder {
     w.u8(typeByte(MessageType::RaceStart));
     w.u8(m.your_slot);
     w.u8(static_cast<std::uint8_t>(m.names.size()));
-    for (const std::string& n : m.names) w.str(n);
+    for (const std::string& n : m.names) w.str8(n);
   }
   void operator()(const InputBatch& m) {
     w.u8(typeByte(MessageType::Input));
@@ -176,23 +176,23 @@ bool flag(std::uint8_t v) { return v <= 1; }
 
 bool finiteIn(float v, float limit) { return std::isfinite(v) && std::fabs(v) <= limit; }
 
-Result<double> optionalTime(ByteReader& r, std::optional<double>& out) {
-  const std::uint8_t present = r.u8();
+Result<double> optionalTime(codec::Reader& r, std::optional<double>& out) {
+  const std::uint8_t present = r.u8("time");
   if (!flag(present)) return Error{"", 0, "", "0 or 1", std::to_string(present)};
   if (present == 1) {
-    const double v = r.f64();
+    const double v = r.f64("time");
     if (r.ok() && (!std::isfinite(v) || v < 0 || v > 1.0e7)) return Error{"", 0, "", "a time from 0 to 1e7 s", std::to_string(v)};
     out = v;
   }
   return 0.0;
 }
 
-Result<Message> decodeHello(ByteReader& r) {
+Result<Message> decodeHello(codec::Reader& r) {
   Hello m;
-  m.version = r.u16();
-  m.name = r.str();
-  m.car = r.str();
-  const std::uint8_t bot = r.u8();
+  m.version = r.u16("hello");
+  m.name = r.str8("hello");
+  m.car = r.str8("hello");
+  const std::uint8_t bot = r.u8("hello");
   if (!r.done()) return bad("hello", "size", "2 + name + car + 1 bytes");
   if (const Result<std::string> n = validDriverName(m.name); !n) return bad("hello", "name", n.error().expected, m.name);
   if (!m.car.empty() && !validCarName(m.car)) return bad("hello", "car", "empty (the server's) or a stock car name of [a-z0-9_-]", m.car);
@@ -201,14 +201,14 @@ Result<Message> decodeHello(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeWelcome(ByteReader& r) {
+Result<Message> decodeWelcome(codec::Reader& r) {
   Welcome m;
-  m.slot = r.u8();
-  m.tick_hz = r.u16();
-  m.laps = r.u16();
-  m.track = r.str();
-  m.car = r.str();
-  const std::uint32_t lo = r.u32(), hi = r.u32();
+  m.slot = r.u8("welcome");
+  m.tick_hz = r.u16("welcome");
+  m.laps = r.u16("welcome");
+  m.track = r.str8("welcome");
+  m.car = r.str8("welcome");
+  const std::uint32_t lo = r.u32("welcome"), hi = r.u32("welcome");
   if (!r.done()) return bad("welcome", "size", "1 + 2 + 2 + track + car + 8 bytes");
   if (m.slot >= kMaxCars) return bad("welcome", "slot", "0.." + std::to_string(kMaxCars - 1), std::to_string(m.slot));
   if (m.tick_hz < 60 || m.tick_hz > 2000) return bad("welcome", "tick_hz", "60..2000", std::to_string(m.tick_hz));
@@ -221,9 +221,9 @@ Result<Message> decodeWelcome(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeRefused(ByteReader& r) {
+Result<Message> decodeRefused(codec::Reader& r) {
   Refused m;
-  m.reason = r.str();
+  m.reason = r.str8("refused");
   if (!r.done()) return bad("refused", "size", "1 + reason bytes");
   if (m.reason.empty() || m.reason.size() > kMaxReasonBytes || !printableText(m.reason)) {
     return bad("refused", "reason", "1.." + std::to_string(kMaxReasonBytes) + " printable bytes");
@@ -231,23 +231,23 @@ Result<Message> decodeRefused(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeReady(ByteReader& r) {
-  const std::uint8_t v = r.u8();
+Result<Message> decodeReady(codec::Reader& r) {
+  const std::uint8_t v = r.u8("ready");
   if (!r.done()) return bad("ready", "size", "1 byte");
   if (!flag(v)) return bad("ready", "ready", "0 or 1", std::to_string(v));
   return Message{Ready{v == 1}};
 }
 
-Result<Message> decodeLobby(ByteReader& r) {
+Result<Message> decodeLobby(codec::Reader& r) {
   Lobby m;
-  const std::uint8_t n = r.u8();
+  const std::uint8_t n = r.u8("lobby");
   if (!r.ok() || n > kMaxCars) return bad("lobby", "entries", "0.." + std::to_string(kMaxCars), std::to_string(n));
   std::vector<bool> seen(kMaxCars, false);
   for (int i = 0; i < n; ++i) {
     LobbyEntry e;
-    e.slot = r.u8();
-    e.name = r.str();
-    const std::uint8_t bits = r.u8();
+    e.slot = r.u8("lobby");
+    e.name = r.str8("lobby");
+    const std::uint8_t bits = r.u8("lobby");
     if (!r.ok()) return bad("lobby", "size", "every entry whole");
     if (e.slot >= kMaxCars || seen[e.slot]) return bad("lobby", "slot", "distinct slots 0.." + std::to_string(kMaxCars - 1), std::to_string(e.slot));
     seen[e.slot] = true;
@@ -257,20 +257,20 @@ Result<Message> decodeLobby(ByteReader& r) {
     e.bot = (bits & 2) != 0;
     m.entries.push_back(std::move(e));
   }
-  m.opponents = r.u8();
-  m.start_in_s = r.u16();
+  m.opponents = r.u8("lobby");
+  m.start_in_s = r.u16("lobby");
   if (!r.done()) return bad("lobby", "size", "entries + 3 bytes");
   if (m.opponents + n > kMaxCars) return bad("lobby", "opponents", "clients + opponents <= " + std::to_string(kMaxCars), std::to_string(m.opponents));
   return Message{m};
 }
 
-Result<Message> decodeRaceStart(ByteReader& r) {
+Result<Message> decodeRaceStart(codec::Reader& r) {
   RaceStart m;
-  m.your_slot = r.u8();
-  const std::uint8_t n = r.u8();
+  m.your_slot = r.u8("race_start");
+  const std::uint8_t n = r.u8("race_start");
   if (!r.ok() || n < 1 || n > kMaxCars) return bad("race_start", "cars", "1.." + std::to_string(kMaxCars), std::to_string(n));
   for (int i = 0; i < n; ++i) {
-    m.names.push_back(r.str());
+    m.names.push_back(r.str8("race_start"));
     if (r.ok() && !validDriverName(m.names.back())) return bad("race_start", "name", "a driver name", m.names.back());
   }
   if (!r.done()) return bad("race_start", "size", "2 + names bytes");
@@ -278,19 +278,19 @@ Result<Message> decodeRaceStart(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeInput(ByteReader& r) {
+Result<Message> decodeInput(codec::Reader& r) {
   InputBatch m;
-  m.last_tick = r.u32();
-  const std::uint8_t n = r.u8();
+  m.last_tick = r.u32("input");
+  const std::uint8_t n = r.u8("input");
   if (!r.ok() || n < 1 || n > kMaxInputsPerMessage) {
     return bad("input", "count", "1.." + std::to_string(kMaxInputsPerMessage), std::to_string(n));
   }
   if (m.last_tick + 1 < n) return bad("input", "last_tick", "at least count - 1", std::to_string(m.last_tick));
   for (int i = 0; i < n; ++i) {
     DriverInput in;
-    const std::int16_t steer = r.i16();
-    const std::uint16_t throttle = r.u16(), brake = r.u16(), clutch = r.u16();
-    const std::uint8_t bits = r.u8();
+    const std::int16_t steer = r.i16("input");
+    const std::uint16_t throttle = r.u16("input"), brake = r.u16("input"), clutch = r.u16("input");
+    const std::uint8_t bits = r.u8("input");
     if (!r.ok()) break;
     if (steer < -32767) return bad("input", "steer", "-32767..32767", std::to_string(steer));
     const unsigned gear = bits >> 1;
@@ -307,40 +307,40 @@ Result<Message> decodeInput(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeSnapshot(ByteReader& r) {
+Result<Message> decodeSnapshot(codec::Reader& r) {
   Snapshot m;
-  m.tick = r.u32();
-  const std::uint8_t phase = r.u8();
-  m.lights_lit = r.u8();
-  m.input_ack = r.u32();
-  const std::uint8_t n = r.u8();
+  m.tick = r.u32("snapshot");
+  const std::uint8_t phase = r.u8("snapshot");
+  m.lights_lit = r.u8("snapshot");
+  m.input_ack = r.u32("snapshot");
+  const std::uint8_t n = r.u8("snapshot");
   if (!r.ok() || n < 1 || n > kMaxCars) return bad("snapshot", "cars", "1.." + std::to_string(kMaxCars), std::to_string(n));
   if (phase > static_cast<std::uint8_t>(RacePhase::Done)) return bad("snapshot", "phase", "0..5", std::to_string(phase));
   if (m.lights_lit > 10) return bad("snapshot", "lights_lit", "0..10", std::to_string(m.lights_lit));
   m.phase = static_cast<RacePhase>(phase);
   for (int i = 0; i < n; ++i) {
     CarSnapshot c;
-    c.x_m = r.f32();
-    c.y_m = r.f32();
-    c.z_m = r.f32();
+    c.x_m = r.f32("snapshot");
+    c.y_m = r.f32("snapshot");
+    c.z_m = r.f32("snapshot");
     double norm2 = 0;
     for (float& q : c.orientation) {
-      const std::int16_t v = r.i16();
+      const std::int16_t v = r.i16("snapshot");
       q = static_cast<float>(v / kQuatScale);
       norm2 += static_cast<double>(q) * q;
     }
-    c.vx_mps = r.f32();
-    c.vy_mps = r.f32();
-    c.vz_mps = r.f32();
-    c.yaw_rate_radps = r.f32();
-    c.forward_speed_mps = r.f32();
-    c.lateral_accel_g = static_cast<float>(r.i16() / kGScale);
-    c.engine_rpm = static_cast<float>(r.u16());
-    c.gear = r.i8();
-    const std::uint8_t bits = r.u8();
-    c.lap_distance_m = r.f32();
-    c.laps = r.u16();
-    c.position = r.u8();
+    c.vx_mps = r.f32("snapshot");
+    c.vy_mps = r.f32("snapshot");
+    c.vz_mps = r.f32("snapshot");
+    c.yaw_rate_radps = r.f32("snapshot");
+    c.forward_speed_mps = r.f32("snapshot");
+    c.lateral_accel_g = static_cast<float>(r.i16("snapshot") / kGScale);
+    c.engine_rpm = static_cast<float>(r.u16("snapshot"));
+    c.gear = r.i8("snapshot");
+    const std::uint8_t bits = r.u8("snapshot");
+    c.lap_distance_m = r.f32("snapshot");
+    c.laps = r.u16("snapshot");
+    c.position = r.u8("snapshot");
     if (!r.ok()) break;
     if (!finiteIn(c.x_m, kMaxCoordinateM) || !finiteIn(c.y_m, kMaxCoordinateM) || !finiteIn(c.z_m, kMaxCoordinateM)) {
       return bad("snapshot", "position", "finite coordinates within 1e6 m");
@@ -367,25 +367,25 @@ Result<Message> decodeSnapshot(ByteReader& r) {
   return Message{m};
 }
 
-Result<Message> decodeClassification(ByteReader& r) {
+Result<Message> decodeClassification(codec::Reader& r) {
   RaceClassification m;
-  const std::uint8_t finished = r.u8();
-  const std::uint8_t n = r.u8();
+  const std::uint8_t finished = r.u8("classification");
+  const std::uint8_t n = r.u8("classification");
   if (!r.ok() || !flag(finished)) return bad("classification", "finished", "0 or 1");
   if (n > kMaxCars) return bad("classification", "cars", "0.." + std::to_string(kMaxCars), std::to_string(n));
   m.finished = finished == 1;
   std::vector<bool> positions(kMaxCars + 1, false), cars(kMaxCars, false);
   for (int i = 0; i < n; ++i) {
     ClassifiedCar c;
-    c.position = r.u8();
-    c.car = r.u8();
-    c.name = r.str();
-    const std::uint8_t status = r.u8(), classified = r.u8();
-    c.laps = r.u16();
+    c.position = r.u8("classification");
+    c.car = r.u8("classification");
+    c.name = r.str8("classification");
+    const std::uint8_t status = r.u8("classification"), classified = r.u8("classification");
+    c.laps = r.u16("classification");
     const bool times_ok = optionalTime(r, c.time_s).ok() && optionalTime(r, c.best_lap_s).ok() && optionalTime(r, c.gap_s).ok();
-    c.laps_down = r.u16();
-    c.penalty_s = r.f64();
-    const std::uint8_t jump = r.u8();
+    c.laps_down = r.u16("classification");
+    c.penalty_s = r.f64("classification");
+    const std::uint8_t jump = r.u8("classification");
     if (!r.ok()) break;
     if (c.position < 1 || c.position > n || positions[static_cast<std::size_t>(c.position)]) {
       return bad("classification", "position", "distinct positions 1..cars", std::to_string(c.position));
@@ -404,14 +404,14 @@ Result<Message> decodeClassification(ByteReader& r) {
     c.jump_start = jump == 1;
     m.cars.push_back(std::move(c));
   }
-  const std::uint8_t fastest = r.u8();
+  const std::uint8_t fastest = r.u8("classification");
   if (r.ok() && !flag(fastest)) return bad("classification", "fastest_lap", "0 or 1");
   if (fastest == 1) {
     FastestLap f;
-    f.car = r.u8();
-    f.name = r.str();
-    f.lap = r.u16();
-    f.time_s = r.f64();
+    f.car = r.u8("classification");
+    f.name = r.str8("classification");
+    f.lap = r.u16("classification");
+    f.time_s = r.f64("classification");
     if (r.ok()) {
       if (f.car >= n) return bad("classification", "fastest_lap.car", "a car of the classification", std::to_string(f.car));
       if (!validDriverName(f.name)) return bad("classification", "fastest_lap.name", "a driver name", f.name);
@@ -420,7 +420,7 @@ Result<Message> decodeClassification(ByteReader& r) {
     }
     m.fastest_lap = f;
   }
-  m.jump_starts = r.u8();
+  m.jump_starts = r.u8("classification");
   if (r.ok() && m.jump_starts > n) return bad("classification", "jump_starts", "0..cars", std::to_string(m.jump_starts));
   if (!optionalTime(r, m.lights_out_s).ok()) return bad("classification", "lights_out_s", "an optional time");
   if (!r.done()) return bad("classification", "size", "every car whole, then the fastest lap");
@@ -436,14 +436,24 @@ bool validCarName(const std::string& name) {
 }
 
 std::vector<std::uint8_t> encodeMessage(const Message& message) {
-  ByteWriter w;
+  codec::Writer w;
   std::visit(Encoder{w}, message);
-  return w.take();
+  const std::string& bytes = w.bytes();
+  return {bytes.begin(), bytes.end()};
+}
+
+DriverInput asSent(const DriverInput& input) {
+  InputBatch one;
+  one.last_tick = 1;
+  one.inputs.push_back(input);
+  const Result<Message> back = decodeMessage(encodeMessage(one));
+  return back ? std::get<InputBatch>(back.value()).inputs.front() : input;
 }
 
 Result<Message> decodeMessage(std::span<const std::uint8_t> bytes) {
   if (bytes.empty()) return Error{"", 0, "message", "at least a type byte", "0 bytes"};
-  ByteReader r(bytes.subspan(1));
+  // The codec reads from byte 1 on, after the type.
+  codec::Reader r(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "", 1);
   switch (bytes[0]) {
     case 0x01: return decodeHello(r);
     case 0x02: return decodeWelcome(r);
@@ -454,14 +464,14 @@ Result<Message> decodeMessage(std::span<const std::uint8_t> bytes) {
     case 0x10: return decodeInput(r);
     case 0x11: return decodeSnapshot(r);
     case 0x12: {
-      const Ping m{r.u32()};
+      const Ping m{r.u32("message")};
       if (!r.done()) return bad("ping", "size", "4 bytes");
       return Message{m};
     }
     case 0x13: {
       Pong m;
-      m.client_ms = r.u32();
-      m.server_tick = r.u32();
+      m.client_ms = r.u32("message");
+      m.server_tick = r.u32("message");
       if (!r.done()) return bad("pong", "size", "8 bytes");
       return Message{m};
     }

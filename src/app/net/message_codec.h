@@ -16,6 +16,10 @@ std::vector<std::uint8_t> encodeMessage(const Message& message);
 
 /// A race message (types 0x01-0x3F). A leaderboard type (0x40-0x4F) is refused here: the
 /// server hands those to its leaderboard hook before decoding.
+/// `input` as the server will have it: through the codec's quantisation (steer to 1/32767,
+/// pedals to 1/65535). The window client predicts its car from this, not from its own floats.
+DriverInput asSent(const DriverInput& input);
+
 Result<Message> decodeMessage(std::span<const std::uint8_t> bytes);
 
 /// A stock car name: 1..kMaxCarBytes of [a-z0-9_-].

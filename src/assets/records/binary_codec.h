@@ -24,6 +24,11 @@ class Writer {
  public:
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
+  void u16(std::uint16_t v) {
+    for (int i = 0; i < 2; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void i8(std::int8_t v) { u8(static_cast<std::uint8_t>(v)); }
+  void i16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
   void u32(std::uint32_t v) {
     for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
   }
@@ -35,6 +40,13 @@ class Writer {
   void str(const std::string& s) {
     u32(static_cast<std::uint32_t>(s.size()));
     out_ += s;
+  }
+  /// A one-byte length, then the bytes (at most 255: the LAN race's names and reasons, whose
+  /// decoders refuse anything longer than their own limits well under that).
+  void str8(const std::string& s) {
+    const std::size_t n = s.size() < 255 ? s.size() : 255;
+    u8(static_cast<std::uint8_t>(n));
+    out_.append(s, 0, n);
   }
   void raw(const char* p, std::size_t n) { out_.append(p, n); }
   [[nodiscard]] std::string& bytes() { return out_; }
@@ -56,6 +68,14 @@ class Reader {
     if (!need(1, key)) return 0;
     return static_cast<std::uint8_t>(bytes_[at_++]);
   }
+  std::uint16_t u16(const char* key) {
+    if (!need(2, key)) return 0;
+    std::uint16_t v = 0;
+    for (int i = 0; i < 2; ++i) v = static_cast<std::uint16_t>(v | std::uint16_t{static_cast<std::uint8_t>(bytes_[at_++])} << (8 * i));
+    return v;
+  }
+  std::int8_t i8(const char* key) { return static_cast<std::int8_t>(u8(key)); }
+  std::int16_t i16(const char* key) { return static_cast<std::int16_t>(u16(key)); }
   std::uint32_t u32(const char* key) {
     if (!need(4, key)) return 0;
     std::uint32_t v = 0;
@@ -88,6 +108,15 @@ class Reader {
     return s;
   }
 
+  /// Writer::str8's string.
+  std::string str8(const char* key) {
+    const std::uint8_t n = u8(key);
+    if (!need(n, key)) return {};
+    std::string s(bytes_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+
   [[nodiscard]] bool need(std::size_t n, const char* key) {
     if (!ok()) return false;
     if (bytes_.size() - at_ < n) {
@@ -104,6 +133,9 @@ class Reader {
   [[nodiscard]] const Error& error() const { return error_; }
   [[nodiscard]] std::size_t offset() const { return at_; }
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - at_; }
+  /// Every read so far was within the bytes, and every byte was read: a message with bytes
+  /// left over is as malformed as a short one.
+  [[nodiscard]] bool done() const { return ok() && remaining() == 0; }
 
  private:
   std::string_view bytes_;

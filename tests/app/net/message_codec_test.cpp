@@ -11,7 +11,7 @@
 #include <iterator>
 #include <limits>
 
-#include "app/net/byte_stream.h"
+#include "assets/records/binary_codec.h"
 #include "app/net/dead_reckoning.h"
 #include "app/net/race_server.h"
 
@@ -252,17 +252,36 @@ TEST(MessageCodec, RefusesFieldsOutOfRange) {
   EXPECT_TRUE(refused(encodeMessage(c)));
 }
 
-TEST(ByteStream, AReaderNeverReadsPastItsEnd) {
-  const std::vector<std::uint8_t> two{1, 2};
-  ByteReader r(two);
-  EXPECT_EQ(r.u16(), 0x0201);
+// The records' codec (assets/records/binary_codec.h) the messages are written with: its 16-bit
+// and signed fields little-endian, a short read failing and every later one a no-op.
+TEST(MessageCodec, TheCodecReadsItsFieldsBackAndNeverPastItsEnd) {
+  codec::Writer w;
+  w.u16(0x0201);
+  w.i8(-5);
+  w.i16(-30000);
+  w.str8("abc");
+  const std::string& bytes = w.bytes();
+  ASSERT_EQ(bytes.size(), 2u + 1 + 2 + 4);
+  EXPECT_EQ(static_cast<std::uint8_t>(bytes[0]), 1);  // Little-endian.
+  codec::Reader r(bytes, "", 0);
+  EXPECT_EQ(r.u16("a"), 0x0201);
+  EXPECT_EQ(r.i8("b"), -5);
+  EXPECT_EQ(r.i16("c"), -30000);
+  EXPECT_EQ(r.str8("d"), "abc");
   EXPECT_TRUE(r.done());
-  EXPECT_EQ(r.u32(), 0u);
+  EXPECT_EQ(r.u32("past"), 0u);
   EXPECT_FALSE(r.ok());
-  const std::vector<std::uint8_t> long_string{200, 'a'};
-  ByteReader s(long_string);
-  EXPECT_EQ(s.str(), "");
+  EXPECT_EQ(r.error().key, "past");
+  const std::string long_string{static_cast<char>(200), 'a'};
+  codec::Reader s(long_string, "", 0);
+  EXPECT_EQ(s.str8("name"), "");
   EXPECT_FALSE(s.ok());
+  EXPECT_FALSE(s.done());
+  // A string longer than a length byte holds is cut at 255 bytes, never wrapped.
+  codec::Writer big;
+  big.str8(std::string(300, 'x'));
+  EXPECT_EQ(big.bytes().size(), 256u);
+  EXPECT_EQ(static_cast<std::uint8_t>(big.bytes()[0]), 255);
 }
 
 TEST(ServerInputQueue, TakesEachTickOnceInOrderAndDropsTheOldestPastItsLength) {
