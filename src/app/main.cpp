@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000000));
   play_cmd->add_option("--name", play.name, "Driver name the laps are stored under (remembered)");
   play_cmd->add_option("--server", play.server, "Also submit each lap to this leaderboard server (HOST:PORT)");
+  play_cmd->add_option("--connect", play.connect, "Race on a `redline server` at HOST:PORT in the window");
   play_cmd->add_option("--db", play.db, "Lap records database (default: $XDG_DATA_HOME/redline/records.db)");
   play_cmd->add_option("--record", play.record, "Save the session as a replay file here on quitting");
   play_cmd->add_option("--replay", play.replay, "Watch a replay file (pause, seek, speed, camera)");
@@ -327,6 +328,18 @@ int main(int argc, char** argv) {
     play.fps_cap_given = fps_cap->count() > 0;
     // `redline` alone opens the main menu; `redline play` goes straight to the track.
     play.menu = !play_cmd->parsed();
+    if (!play.connect.empty()) {
+      // The server sets the race: its track, car, laps and field.
+      for (const char* flag : {"--car", "--track", "--model", "--mode", "--opponents", "--laps", "--grid", "--difficulty",
+                               "--replay", "--record", "--server", "--driver"}) {
+        const CLI::Option* given = app.get_option_no_throw(flag);
+        if (!given) given = play_cmd->get_option_no_throw(flag);
+        if (given && given->count() > 0) {
+          std::cerr << "redline: key '" << flag << "': expected no " << flag << " with --connect (the server sets the race)\n";
+          return kExitBadInput;
+        }
+      }
+    }
     if (!play.replay.empty()) {
       // As `replay`: a replay shows the car, track and model it was recorded with.
       for (const char* flag : {"--car", "--track", "--model"}) {

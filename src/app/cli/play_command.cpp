@@ -4,6 +4,10 @@
 #include <utility>
 
 #include "app/cli/drive_command.h"
+#include "app/cli/drive_connect.h"
+#include "app/net/enet_host.h"
+#include "app/net/net_window.h"
+#include "assets/records/driver_name.h"
 #include "app/game/game_window.h"
 #include "app/cli/replay_command.h"
 #include "app/game/replay_window.h"
@@ -54,6 +58,23 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
     if (game.competition.name.empty()) game.competition.name = "SCR client";
   }
   std::string why;
+  if (!play.connect.empty()) {
+    // A LAN race in the window (app/net/net_window.h); without a window, the AI drives it
+    // headless as `drive --connect` does, and the exit says the window did not open.
+    const std::string name = play.name.empty() ? (play.autopilot ? "Autopilot" : "Player") : play.name;
+    if (const Result<std::string> valid = validDriverName(name); !valid) {
+      std::cerr << "redline: " << valid.error().message() << '\n';
+      return kExitBadInput;
+    }
+    if (const Result<ENetAddress> address = net::parseAddress(play.connect); !address) {
+      std::cerr << "redline: " << address.error().message() << '\n';
+      return kExitBadInput;
+    }
+    if (const std::optional<int> code = runNetWindow({play.connect, name}, game, options, why)) return *code;
+    std::cerr << "redline: cannot open the game window (" << why << "); racing headless with the AI driver instead\n";
+    const int drove = runDriveConnect(play.connect, name, options);
+    return drove == kExitOk ? kExitRuntime : drove;
+  }
   if (!play.replay.empty()) {
     if (const std::optional<int> code = runReplayWindow(play.replay, game, options, why)) return *code;
     // No window: the replay runs headless instead, as `redline replay` runs it.

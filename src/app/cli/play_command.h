@@ -28,6 +28,7 @@ struct PlayOptions {
   int port = 3001;                     ///< --port, with --driver scr.
   std::string scr_address = "127.0.0.1";  ///< --scr-address, with --driver scr.
   std::string server;                  ///< --server HOST:PORT: each lap also to this leaderboard server.
+  std::string connect;                 ///< --connect HOST:PORT: race on a `redline server` (app/net/net_window.h).
 };
 
 int runPlayCommand(const PlayOptions& play, const CommonOptions& options);

@@ -123,7 +123,9 @@ struct Snapshot {
   std::uint32_t tick = 0;  ///< Ticks stepped since the race started.
   RacePhase phase = RacePhase::Grid;
   std::uint8_t lights_lit = 0;
-  /// The newest of this client's input ticks the server had when it stepped (0: none yet).
+  /// The client tick this client's car has reached (0: none yet): that of the input the server
+  /// took for its last step, plus a tick for each step since with no input waiting (the last
+  /// held). The window client compares its prediction after that tick with this snapshot.
   std::uint32_t input_ack = 0;
   std::vector<CarSnapshot> cars;  ///< 1..kMaxCars, by grid slot.
 };

@@ -89,11 +89,15 @@ void RaceServer::queueInputs(Client& client, const InputBatch& batch) {
     const std::uint32_t tick = batch.last_tick - (n - 1) + k;
     if (client.last_input_tick && tick <= *client.last_input_tick) continue;  // Had it (or older).
     client.inputs.push_back(sanitized(batch.inputs[k]));
+    client.input_ticks.push_back(tick);
     client.last_input_tick = tick;
   }
   // A client that stalled and sent a burst: drop its oldest, so its car answers its driver's
   // latest hands, not those of a second ago.
-  while (client.inputs.size() > kInputQueueTicks) client.inputs.pop_front();
+  while (client.inputs.size() > kInputQueueTicks) {
+    client.inputs.pop_front();
+    client.input_ticks.pop_front();
+  }
 }
 
 void RaceServer::broadcastLobby(double now_s) {
@@ -355,6 +359,8 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
       } else if (!c->inputs.empty()) {
         c->held = c->inputs.front();
         c->inputs.pop_front();
+        c->applied_tick = c->input_ticks.front();
+        c->input_ticks.pop_front();
         c->starved_ticks = 0;
         inputs[i] = c->held;
       } else if (!c->last_input_tick) {
@@ -379,7 +385,9 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
       }
       for (Client* c : impl_->by_grid) {
         if (!c || c->gone) continue;
-        snap.input_ack = c->last_input_tick.value_or(0);
+        // The client's tick its car has reached: the input last taken, and a tick more for each
+        // since that held it (none waiting); the window client compares its prediction there.
+        snap.input_ack = c->applied_tick == 0 ? 0 : c->applied_tick + static_cast<std::uint32_t>(c->starved_ticks);
         stats_.snapshot_bytes = sendBytes(c->peer, kRaceChannel, encodeMessage(snap), false);
       }
     }

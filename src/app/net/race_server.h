@@ -113,7 +113,10 @@ class RaceServer {
     std::string name;
     bool bot = false, ready = false, gone = false;
     std::deque<DriverInput> inputs;
+    std::deque<std::uint32_t> input_ticks;  ///< The client's tick of each of `inputs`.
     std::optional<std::uint32_t> last_input_tick;
+    /// The client's tick of the input that drove its car's last step (0: none yet).
+    std::uint32_t applied_tick = 0;
     DriverInput held;
     int starved_ticks = 0;  ///< Ticks in a row with no input of its own waiting.
     TokenBucket race_rate{150, 60}, control_rate{10, 10}, leaderboard_rate{20, 20}, byte_rate{32768, 65536};

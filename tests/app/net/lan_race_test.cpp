@@ -335,3 +335,48 @@ TEST(LanServer, LeaderboardMessagesOnChannel2GoToTheHookAndItsReplyComesBack) {
 
 }  // namespace
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+// Issue 20 item 2's window client: `play --connect --autopilot --json` offscreen, its car
+// predicted and corrected, beside a `drive --connect` bot, 1 lap: the race finishes, and the
+// window's classification is the server's, key for key; its prediction was compared with the
+// server's snapshots.
+TEST(LanRace, TheWindowClientRacesABotAndHasTheServersClassification) {
+  const std::filesystem::path dir = test::scratch("lan_window");
+  net::RaceServer server(test::shortLoop(), test::shippedR8(), shortLoopServer(1, 2));
+  ASSERT_TRUE(server.open().ok());
+  RaceClassification result;
+  std::thread host([&] { result = server.run(); });
+  const pid_t bot = spawnClient(server.port(), "Bot", dir / "bot");
+  const std::string env = "SDL_VIDEODRIVER=offscreen SDL_AUDIODRIVER=dummy XDG_CONFIG_HOME=" + (dir / "config").string();
+  const test::CommandRun play =
+      test::runRedline(dir, "play --connect 127.0.0.1:" + std::to_string(server.port()) + " --autopilot --json --name Window", env);
+  int status = 0;
+  ::waitpid(bot, &status, 0);
+  host.join();
+  if (play.err.find("cannot open the game window") != std::string::npos) GTEST_SKIP() << play.err;
+  ASSERT_EQ(play.code, 0) << play.err;
+  ASSERT_TRUE(result.finished);
+  ASSERT_EQ(result.cars.size(), 2u);
+  for (const ClassifiedCar& c : result.cars) EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+  const Json j = Json::parse(play.out);
+  EXPECT_EQ(j["race"], raceClassificationJson(result));
+  EXPECT_EQ(j["name"], "Window");
+  // Snapshots at 30 Hz over a lap of some 40 s: hundreds compared with our history.
+  const Json& p = j["prediction"];
+  std::printf("window client: %s\n", p.dump().c_str());
+  // How near it stayed depends on the frame rate (ticks run in the frame loop: a slow machine
+  // sends its inputs in bursts, and the server holds the last one meanwhile), so it is printed,
+  // not judged; that it compared and counted is.
+  EXPECT_GT(p["compared"].get<int>(), 0);
+  EXPECT_LE(p["corrections"].get<int>(), p["compared"].get<int>());
+  EXPECT_GT(p["ticks"].get<int>(), 240 * 20);  // A lap of the short loop is over 20 s.
+  EXPECT_GT(j["ping_ms"].get<double>(), 0.0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(Json::parse(test::slurp(dir / "bot"))["race"], raceClassificationJson(result));
+}
+
+}  // namespace
+}  // namespace redline
