@@ -264,7 +264,10 @@ TEST(LanCli, BadInputIsOneLineAndExitCode2) {
   for (const std::string args : {"server --model classic", "server --car ../audi_r8", "server --clients 20 --opponents 10",
                                  "server --port 70000", "drive --connect nohostport", "drive --connect 127.0.0.1:0",
                                  "drive --connect 127.0.0.1:99999", "drive --connect 127.0.0.1:24680 --name ' spaced'",
-                                 "drive --connect 127.0.0.1:24680 --laps 3", "drive --connect 127.0.0.1:24680 --record r.rlr"}) {
+                                 "drive --connect 127.0.0.1:24680 --laps 3", "drive --connect 127.0.0.1:24680 --record r.rlr",
+                                 "play --connect nohostport", "play --connect 127.0.0.1:24680 --laps 3",
+                                 "play --connect 127.0.0.1:24680 --track default", "play --connect 127.0.0.1:24680 --mode race",
+                                 "play --connect 127.0.0.1:24680 --name ' spaced'"}) {
     const test::CommandRun r = test::runRedline(dir, args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(test::lines(r.err), 1) << args << ": " << r.err;
