@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 
 #include "app/net/message_codec.h"
 
@@ -86,9 +85,7 @@ void WindowLink::onMessage(std::span<const std::uint8_t> bytes, double now_s) {
     }
   } else if (const Snapshot* s = std::get_if<Snapshot>(&m.value())) {
     if (!start_ || s->cars.size() != start_->names.size()) return;
-    if (!snapshots_.empty() || newest_snapshot_ > 0) {
-      if (s->tick <= newest_snapshot_) return;  // Sequenced, but a stale one is no use.
-    }
+    if (newest_snapshot_ > 0 && s->tick <= newest_snapshot_) return;  // Sequenced, but a stale one is no use.
     newest_snapshot_ = s->tick;
     snapshots_.emplace_back(*s, now_s);
   } else if (const Pong* p = std::get_if<Pong>(&m.value())) {
