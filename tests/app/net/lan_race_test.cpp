@@ -264,7 +264,10 @@ TEST(LanCli, BadInputIsOneLineAndExitCode2) {
   for (const std::string args : {"server --model classic", "server --car ../audi_r8", "server --clients 20 --opponents 10",
                                  "server --port 70000", "drive --connect nohostport", "drive --connect 127.0.0.1:0",
                                  "drive --connect 127.0.0.1:99999", "drive --connect 127.0.0.1:24680 --name ' spaced'",
-                                 "drive --connect 127.0.0.1:24680 --laps 3", "drive --connect 127.0.0.1:24680 --record r.rlr"}) {
+                                 "drive --connect 127.0.0.1:24680 --laps 3", "drive --connect 127.0.0.1:24680 --record r.rlr",
+                                 "play --connect nohostport", "play --connect 127.0.0.1:24680 --laps 3",
+                                 "play --connect 127.0.0.1:24680 --track default", "play --connect 127.0.0.1:24680 --mode race",
+                                 "play --connect 127.0.0.1:24680 --name ' spaced'"}) {
     const test::CommandRun r = test::runRedline(dir, args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(test::lines(r.err), 1) << args << ": " << r.err;
@@ -331,6 +334,51 @@ TEST(LanServer, LeaderboardMessagesOnChannel2GoToTheHookAndItsReplyComesBack) {
   EXPECT_EQ(reply, (std::vector<std::uint8_t>{0x41, 7}));
   EXPECT_EQ(reply_channel, net::kLeaderboardChannel);
   EXPECT_EQ(server.stats().out_of_turn, 2);
+}
+
+}  // namespace
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+// Issue 20 item 2's window client: `play --connect --autopilot --json` offscreen, its car
+// predicted and corrected, beside a `drive --connect` bot, 1 lap: the race finishes, and the
+// window's classification is the server's, key for key; its prediction was compared with the
+// server's snapshots.
+TEST(LanRace, TheWindowClientRacesABotAndHasTheServersClassification) {
+  const std::filesystem::path dir = test::scratch("lan_window");
+  net::RaceServer server(test::shortLoop(), test::shippedR8(), shortLoopServer(1, 2));
+  ASSERT_TRUE(server.open().ok());
+  RaceClassification result;
+  std::thread host([&] { result = server.run(); });
+  const pid_t bot = spawnClient(server.port(), "Bot", dir / "bot");
+  const std::string env = "SDL_VIDEODRIVER=offscreen SDL_AUDIODRIVER=dummy XDG_CONFIG_HOME=" + (dir / "config").string();
+  const test::CommandRun play =
+      test::runRedline(dir, "play --connect 127.0.0.1:" + std::to_string(server.port()) + " --autopilot --json --name Window", env);
+  int status = 0;
+  ::waitpid(bot, &status, 0);
+  host.join();
+  if (play.err.find("cannot open the game window") != std::string::npos) GTEST_SKIP() << play.err;
+  ASSERT_EQ(play.code, 0) << play.err;
+  ASSERT_TRUE(result.finished);
+  ASSERT_EQ(result.cars.size(), 2u);
+  for (const ClassifiedCar& c : result.cars) EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+  const Json j = Json::parse(play.out);
+  EXPECT_EQ(j["race"], raceClassificationJson(result));
+  EXPECT_EQ(j["name"], "Window");
+  // Snapshots at 30 Hz over a lap of some 40 s: hundreds compared with our history.
+  const Json& p = j["prediction"];
+  std::printf("window client: %s\n", p.dump().c_str());
+  // How near it stayed depends on the frame rate (ticks run in the frame loop: a slow machine
+  // sends its inputs in bursts, and the server holds the last one meanwhile), so it is printed,
+  // not judged; that it compared and counted is.
+  EXPECT_GT(p["compared"].get<int>(), 0);
+  EXPECT_LE(p["corrections"].get<int>(), p["compared"].get<int>());
+  EXPECT_GT(p["ticks"].get<int>(), 240 * 20);  // A lap of the short loop is over 20 s.
+  EXPECT_GT(j["ping_ms"].get<double>(), 0.0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(Json::parse(test::slurp(dir / "bot"))["race"], raceClassificationJson(result));
 }
 
 }  // namespace
