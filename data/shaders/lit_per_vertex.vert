@@ -7,6 +7,7 @@ layout(location = 2) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat4 u_view_projection;
 uniform mat4 u_light;
+uniform mat4 u_light_car;  // The car cascade's (RenderSettings::car_shadow_half_size_m).
 uniform vec3 u_eye;
 uniform vec3 u_sun;
 uniform vec3 u_sky;
@@ -22,6 +23,7 @@ uniform float u_alpha;
 out vec3 v_base;
 out vec3 v_sun;
 out vec3 v_light;
+out vec3 v_light_car;
 void main() {
   vec4 w = u_model * vec4(a_position, 1.0);
   vec3 n = normalize(mat3(u_model) * a_normal);
@@ -40,5 +42,6 @@ void main() {
   v_base = mix(u_sky, ambient, keep);
   v_sun = sun * keep;
   v_light = (u_light * w).xyz;
+  v_light_car = (u_light_car * w).xyz;
   gl_Position = u_view_projection * w;
 }

@@ -61,6 +61,7 @@ RenderSettings renderSettingsFor(QualityPreset resolved) {
   if (resolved == QualityPreset::Medium) return s;
   s.msaa_samples = 4;
   s.shadow_taps = 9;
+  s.contact_shadow = true;
   s.shadow_cascades = 2;
   if (resolved == QualityPreset::High) return s;
   s.shadow_taps = 16;

@@ -60,6 +60,18 @@ struct RenderSettings {
   /// that shadows reach past the near square, coarser (high, ultra); 1: the near map only.
   int shadow_cascades = 1;
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
+  /// Per-vertex lighting (low): a third map, of shadow_map_px texels over a square this wide either
+  /// side of the player's car (m; 0: none), read instead of the near map inside it. Low's one
+  /// nearest tap over the near map's 90 m / 1024 = 8.8 cm texels drew the car's shadow (and the
+  /// roof's on the fascia) as 10-pixel stairs from the chase camera; over 2 × 4 m the texels are
+  /// 7.8 mm, about a pixel 6 m away at 1280×720 (2·6·tan 30° / 1280 = 5.4 mm), which the edge blend
+  /// then smooths. 4 m: the car's half length (2.2 m) and its roof's shadow thrown 0.7 m per metre
+  /// of height by this sun, with room over.
+  float car_shadow_half_size_m = 4;
+  /// Tyre smoke and skid marks (passes/effects_emit.h, effects_pass.h).
+  bool effects = true;
+  /// A soft dark blob under each car, the sky's light its floor keeps off the road (high, ultra).
+  bool contact_shadow = false;
 };
 
 struct FrameStats {

@@ -62,6 +62,27 @@ float distanceToBox(Vec3f p, const Aabb& b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// The blob under a car (RenderSettings::contact_shadow): over its wheels' footprint, a little past
+// the tyres' outer edges and the axles, where the body still covers the road.
+ContactShadow contactShadowOf(const VehicleState& car) {
+  Vec3 mid;
+  for (const WheelState& w : car.wheels) {
+    const Vec3 c = contactPoint(w);
+    mid = {mid.x + c.x / 4, mid.y + c.y / 4, mid.z + c.z / 4};
+  }
+  const auto gap = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+    const Vec3 p = car.wheels[a].visual_centre, q = car.wheels[b].visual_centre;
+    const Vec3 r = car.wheels[c].visual_centre, t = car.wheels[d].visual_centre;
+    return 0.5 * std::hypot((p.x + q.x) - (r.x + t.x), (p.y + q.y) - (r.y + t.y));
+  };
+  ContactShadow s;
+  s.centre = toF(mid);
+  s.half_length_m = static_cast<float>(0.5 * gap(0, 1, 2, 3) + 0.8);   // FL+FR against RL+RR.
+  s.half_width_m = static_cast<float>(0.5 * gap(0, 2, 1, 3) + 0.35);   // Lefts against rights.
+  s.heading_rad = headingRad(car);
+  return s;
+}
+
 // The world box round `local` placed by `pose`.
 Aabb worldBox(const Aabb& local, const Mat4& pose) {
   Aabb out;
@@ -520,6 +541,26 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // The software rasteriser's own work (render/software/): only for the low preset there.
   const bool software_low = software_ && !hdr;
   timer_->beginFrame();
+  // The effects age and emit by the sim time this frame shows past the last (advanceEffects), or
+  // else the wall clock's, and are fed the cars as they are drawn: the player's first.
+  {
+    const auto now = std::chrono::steady_clock::now();
+    double fx_dt = effects_dt_s_;
+    if (fx_dt < 0) {
+      fx_dt = last_draw_ == std::chrono::steady_clock::time_point{}
+                  ? 0.0
+                  : std::min(0.1, std::chrono::duration<double>(now - last_draw_).count());
+    }
+    last_draw_ = now;
+    effects_dt_s_ = -1;
+    if (s.effects) {
+      effect_cars_.assign(1, &car);
+      for (const FieldCar& o : others) effect_cars_.push_back(&o.state);
+      effects_.step(fx_dt, effect_cars_);
+    } else if (effects_.marks().size() > 0 || effects_.smoke().alive() > 0) {
+      effects_.clear();
+    }
+  }
   if (hdr) ensurePerFragment();
   ensureTargets(width, height, s);
   // Per-fragment: MSAA where asked (high, ultra), else the edge blend after the tone map (medium).
@@ -545,13 +586,20 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   const SunView sun_far =
       sunView(kSun, toF(car.position), headingRad(car), 4.0f * s.shadow_half_size_m, s.shadow_map_px);
   if (far_cascade) shadow_map_far_.ensure(s.shadow_map_px);
+  // Low's car cascade (RenderSettings::car_shadow_half_size_m): drawn last, so cascade 2.
+  const bool car_cascade = !hdr && s.car_shadow_half_size_m > 0;
+  const SunView sun_car =
+      sunView(kSun, toF(car.position), headingRad(car), s.car_shadow_half_size_m, s.shadow_map_px, 0.0f);
+  if (car_cascade) shadow_map_car_.ensure(s.shadow_map_px);
   // No scene program in the shadow pass: drawCar's material uniforms are not the shadow program's.
   active_ = nullptr;
   if (s.shadows) {
     timer_->begin(GpuPass::Shadow);
-    for (int cascade = 0; cascade < (far_cascade ? 2 : 1); ++cascade) {
-      const SunView& view = cascade == 0 ? sun : sun_far;
-      glBindFramebuffer(GL_FRAMEBUFFER, (cascade == 0 ? shadow_map_ : shadow_map_far_).framebuffer());
+    for (int cascade = 0; cascade < 3; ++cascade) {
+      if ((cascade == 1 && !far_cascade) || (cascade == 2 && !car_cascade)) continue;
+      const SunView& view = cascade == 0 ? sun : cascade == 1 ? sun_far : sun_car;
+      const ShadowMap& map = cascade == 0 ? shadow_map_ : cascade == 1 ? shadow_map_far_ : shadow_map_car_;
+      glBindFramebuffer(GL_FRAMEBUFFER, map.framebuffer());
       glViewport(0, 0, s.shadow_map_px, s.shadow_map_px);
       glClear(GL_DEPTH_BUFFER_BIT);
       glEnable(GL_DEPTH_TEST);
@@ -601,6 +649,17 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glUniform3f(p->uniform("u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
     glUniform1f(p->uniform("u_fog_density"), s.fog ? kFogDensity : 0.0f);
     glUniform1f(p->uniform("u_alpha"), 1.0f);
+  }
+  if (!hdr) {
+    // Low's car cascade on texture unit 3 (the lit program only; the unshadowed one has no taps).
+    lit_.use();
+    glUniformMatrix4fv(lit_.uniform("u_light_car"), 1, GL_FALSE, sun_car.to_map.m.data());
+    glUniform1i(lit_.uniform("u_shadow_car"), 3);
+    glUniform1f(lit_.uniform("u_car_cascade"), car_cascade && s.shadows ? 1.0f : 0.0f);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, shadow_map_car_.texture());
+    if (car_cascade) shadow_map_car_.setFiltering(false);
+    glActiveTexture(GL_TEXTURE0);
   }
   if (hdr) {
     // Only pbr.frag filters its shadow taps, has a far cascade and the surface detail: the
@@ -687,6 +746,17 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;
+  // The effects on the road (passes/effects_pass.h): the skid marks, and the contact shadow on high.
+  if (s.effects || s.contact_shadow) {
+    if (!effects_pass_) effects_pass_ = std::make_unique<EffectsPass>();
+    contact_shadows_.clear();
+    if (s.contact_shadow) {
+      contact_shadows_.push_back(contactShadowOf(car));
+      for (const FieldCar* o : visible_others_) contact_shadows_.push_back(contactShadowOf(o->state));
+    }
+    stats.draw_calls += effects_pass_->drawGround(effects_, contact_shadows_, view_projection, hdr);
+    active_->use();
+  }
   timer_->end();
 
   // Sky pass (per-fragment lighting). Input: the opaque depth. Output: the sky where it is clear.
@@ -713,6 +783,25 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   }
   drawGhosts(ghosts, car, model, stats);
   timer_->end();
+  // Effects pass: the tyre smoke over everything drawn so far, facing the camera.
+  if (s.effects && effects_pass_ && effects_.smoke().alive() > 0) {
+    timer_->begin(GpuPass::Effects);
+    stats.draw_calls += effects_pass_->drawSmoke(effects_, cam.view, view_projection, hdr);
+    timer_->end();
+    active_->use();
+    if (sky_clear) {
+      // The smoothing pass leaves the sky above the skyline as cleared: the smoke must be under it.
+      Aabb smoke;
+      for (const SmokePuff& p : effects_.smoke().puffs()) {
+        if (!p.alive()) continue;
+        const Vec3f c = toF(p.position);
+        const float r = static_cast<float>(p.size_m);
+        smoke.add(c - Vec3f{r, r, r});
+        smoke.add(c + Vec3f{r, r, r});
+      }
+      skyline_.addBox(smoke);
+    }
+  }
   if (s.mirror) drawMirror(car, width, height, s.occlusion && !s.naive, hdr, stats);
 
   // Post pass. Input: the scene target. Output: the window's framebuffer, where the HUD draws next.

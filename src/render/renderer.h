@@ -22,6 +22,7 @@
 #include <epoxy/gl.h>
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <span>
 #include <vector>
@@ -36,6 +37,8 @@
 #include "render/gl/gpu_timer.h"
 #include "render/gl/program.h"
 #include "render/occlusion_culler.h"
+#include "render/passes/effects_emit.h"
+#include "render/passes/effects_pass.h"
 #include "render/passes/hdr_targets.h"
 #include "render/passes/shadow_map.h"
 #include "render/quality_preset.h"
@@ -80,6 +83,14 @@ class Renderer {
   void setMeasuring(bool on);
   /// The GPU timer's newest complete frame, per pass (ms; gl/gpu_timer.h).
   [[nodiscard]] const GpuTimer& gpuTimer() const { return *timer_; }
+  [[nodiscard]] GpuTimer& gpuTimer() { return *timer_; }
+  /// The sim time the next draw() shows past the last one (s): the effects (passes/effects_emit.h)
+  /// age and emit by it. Without it, draw() takes the wall clock's time since the last draw (at most
+  /// 0.1 s), right for a game shown at real time; `redline render`, slower than that, says.
+  void advanceEffects(double dt_s) { effects_dt_s_ = dt_s; }
+  /// Forgets the smoke and the marks (a new session, a replay restarted).
+  void clearEffects() { effects_.clear(); }
+  [[nodiscard]] const EffectsState& effects() const { return effects_; }
 
  private:
   struct Mesh {
@@ -139,6 +150,7 @@ class Renderer {
   Program pbr_, sky_, tonemap_;  ///< Built on the first per-fragment frame (ensurePerFragment).
   Program* active_ = nullptr;  ///< The scene program bound in the pass being drawn.
   ShadowMap shadow_map_, shadow_map_far_;  ///< The near square; the far cascade round it.
+  ShadowMap shadow_map_car_;  ///< Low: the square round the player's car (car_shadow_half_size_m).
   ColourTarget scene_target_;  ///< Low: the edge blend's input (RGBA8, linear, with depth).
   GLuint empty_vao_ = 0;
   GLuint detail_tex_ = 0;  ///< surface_detail.h's texture (per-fragment presets).
@@ -161,6 +173,12 @@ class Renderer {
   };
   std::vector<Solid> solids_;
   OcclusionCuller culler_, mirror_culler_{128, 32};
+  EffectsState effects_;
+  std::unique_ptr<EffectsPass> effects_pass_;  ///< Made on the first frame with effects.
+  double effects_dt_s_ = -1;                   ///< advanceEffects's, for the next draw only.
+  std::chrono::steady_clock::time_point last_draw_{};
+  std::vector<const VehicleState*> effect_cars_;  ///< This frame's cars, the player's first.
+  std::vector<ContactShadow> contact_shadows_;
 };
 
 }  // namespace redline

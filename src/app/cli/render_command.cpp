@@ -35,6 +35,16 @@ double percentile(std::vector<double> v, double p) {
 // Frames are 1/60 s of sim apart, as the game at its default cap.
 constexpr double kFrameS = 1.0 / 60.0;
 
+// The GPU timer's frames read since the last call, each once, into the run's samples.
+void takeGpuFrames(GpuTimer& timer, std::vector<double>& total_ms, std::array<std::vector<double>, kGpuPasses>& pass_ms) {
+  for (const GpuFrameTimes& t : timer.takeCompleted()) {
+    total_ms.push_back(t.total_ms);
+    for (std::size_t p = 0; p < kGpuPasses; ++p) {
+      if (t.pass_ms[p] >= 0) pass_ms[p].push_back(t.pass_ms[p]);
+    }
+  }
+}
+
 }  // namespace
 
 int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
@@ -105,6 +115,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
       tick_debt -= 1;
     }
     const VehicleState shown = interpolate(session.previous(), session.current(), tick_debt);
+    renderer.advanceEffects(kFrameS);  // The sim time each frame shows past the last.
     const FrameStats stats = renderer.draw(shown, *camera, settings, width, height);
     if (r.hud) {
       imgui.beginFrame();
@@ -124,14 +135,12 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     hidden.push_back(stats.chunks_hidden);
     draw_calls.push_back(stats.draw_calls);
     gl_errors += stats.gl_errors;
-    if (stats.gpu_ms >= 0) {
-      gpu_ms.push_back(stats.gpu_ms);
-      for (std::size_t p = 0; p < kGpuPasses; ++p) {
-        if (renderer.gpuTimer().lastPassMs()[p] >= 0) pass_ms[p].push_back(renderer.gpuTimer().lastPassMs()[p]);
-      }
-    }
+    takeGpuFrames(renderer.gpuTimer(), gpu_ms, pass_ms);
     smoothed_on_cpu = stats.smoothed_on_cpu;
   }
+  // The frames still in flight, each read once: a run of three frames has three figures.
+  renderer.gpuTimer().finish();
+  takeGpuFrames(renderer.gpuTimer(), gpu_ms, pass_ms);
   if (!writePng(r.out, width, height, pixels)) {
     std::cerr << "redline: key '--out': cannot write '" << r.out << "'\n";
     return kExitBadInput;
@@ -159,6 +168,12 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     if (!pass_ms[p].empty()) passes[gpuPassName(static_cast<GpuPass>(p))] = percentile(pass_ms[p], 0.5);
   }
   j["gpu_ms_by_pass_median"] = gpu_ms.empty() ? nlohmann::ordered_json(nullptr) : passes;
+  // How many frames gave a GPU time, and how many read as impossible (gl/gpu_timer.h) and were left out.
+  j["gpu_frames_timed"] = gpu_ms.size();
+  j["gpu_frames_rejected"] = renderer.gpuTimer().rejectedFrames();
+  // What the effects pass had at the last frame (render/passes/effects_emit.h).
+  j["smoke_puffs"] = renderer.effects().smoke().alive();
+  j["skid_segments"] = renderer.effects().marks().size();
   // KHR_debug's callback, where installed, sees every error glGetError would report (and the
   // high-severity messages too): counting both would count one error twice.
   j["gl_errors"] = glDebugOutputInstalled() ? glDebugErrors() : gl_errors;

@@ -207,6 +207,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   RenderSettings settings = renderSettingsFor(wantedQuality());
   bool paused = false, quit = false, panel = false, switch_stage = false, restart = false;
   double accumulator = 0, fps = 0;
+  double effects_shown_s = 0;  // The sim time the last frame showed: the effects age by the difference.
   auto last = Clock::now();
   long frames = 0;
   double first_frame_ms = 0, frames_s = 0;
@@ -305,6 +306,9 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     const double alpha = accumulator / session.tickS();
     const VehicleState shown = interpolate(session.previous(), session.current(), alpha);
     fieldCars(session, alpha, others);
+    const double shown_s = session.timeS() + accumulator;
+    stage->renderer->advanceEffects(std::max(0.0, shown_s - effects_shown_s));
+    effects_shown_s = shown_s;
     competition.countFrame(stage->renderer->draw(shown, camera, settings, width, height, competition.ghosts(session), others));
     imgui.beginFrame();
     if (in_menu) {

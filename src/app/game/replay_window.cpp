@@ -89,6 +89,7 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
   double fps = 0;
   long frames = 0;
   auto last = Clock::now();
+  double effects_shown_s = 0;  // The replay time the last frame showed: the effects age by the difference.
   while (!quit) {
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
@@ -120,6 +121,8 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
     // Every car of the field, the recorded player's followed, as the game window draws a race.
     const VehicleState shown = interpolate(s.previous(), s.current(), viewer.alpha());
     fieldCars(s, viewer.alpha(), others);
+    renderer.advanceEffects(std::max(0.0, viewer.timeS() - effects_shown_s));  // 0 paused or seeking back.
+    effects_shown_s = viewer.timeS();
     renderer.draw(shown, camera, settings, width, height, {}, others);
     imgui.beginFrame();
     HudData hud = s.hud(fps);

@@ -11,6 +11,7 @@ const char* gpuPassName(GpuPass pass) {
     case GpuPass::Sky: return "sky";
     case GpuPass::Transparent: return "transparent";
     case GpuPass::Post: return "post";
+    case GpuPass::Effects: return "effects";
     case GpuPass::Count: break;
   }
   return "?";
@@ -27,6 +28,11 @@ GpuTimer::~GpuTimer() {
   for (Frame& f : frames_) glDeleteQueries(static_cast<GLsizei>(f.queries.size()), f.queries.data());
 }
 
+bool plausibleGpuFrame(const GpuFrameTimes& times, double cpu_span_ms) {
+  if (!(times.total_ms >= 0) || times.total_ms > cpu_span_ms) return false;
+  return std::all_of(times.pass_ms.begin(), times.pass_ms.end(), [&](double ms) { return ms <= cpu_span_ms; });
+}
+
 bool GpuTimer::collect(Frame& f, bool wait) {
   if (!f.pending) return false;
   for (std::size_t p = 0; p < kGpuPasses; ++p) {
@@ -35,7 +41,7 @@ bool GpuTimer::collect(Frame& f, bool wait) {
     glGetQueryObjectiv(f.queries[p], GL_QUERY_RESULT_AVAILABLE, &ready);
     if (ready == 0) return false;
   }
-  double total = 0;
+  GpuFrameTimes times;
   for (std::size_t p = 0; p < kGpuPasses; ++p) {
     double ms = -1;  // Not drawn this frame.
     if (f.used[p]) {
@@ -43,12 +49,20 @@ bool GpuTimer::collect(Frame& f, bool wait) {
       glGetQueryObjectui64v(f.queries[p], GL_QUERY_RESULT, &ns);
       ms = static_cast<double>(ns) * 1e-6;
     }
-    last_pass_ms_[p] = ms;
-    total += std::max(ms, 0.0);
+    times.pass_ms[p] = ms;
+    times.total_ms += std::max(ms, 0.0);
   }
-  last_total_ms_ = total;
+  // Read after the results: with `wait` the reads above block until the GPU is done.
+  const double span_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f.begun).count();
   f.pending = false;
   f.used.fill(false);
+  if (!plausibleGpuFrame(times, span_ms)) {
+    ++rejected_;
+    return true;
+  }
+  last_pass_ms_ = times.pass_ms;
+  last_total_ms_ = times.total_ms;
+  completed_.push_back(times);
   return true;
 }
 
@@ -60,6 +74,18 @@ void GpuTimer::beginFrame() {
   // The ring has come round to a frame still in flight: wait for it (only a GPU three frames
   // behind gets here).
   collect(frames_[current_], true);
+  frames_[current_].begun = std::chrono::steady_clock::now();
+}
+
+void GpuTimer::finish() {
+  if (!available_ || open_) return;
+  for (std::size_t k = 1; k <= kFrames; ++k) collect(frames_[(current_ + k) % kFrames], true);
+}
+
+std::vector<GpuFrameTimes> GpuTimer::takeCompleted() {
+  std::vector<GpuFrameTimes> out;
+  out.swap(completed_);
+  return out;
 }
 
 void GpuTimer::begin(GpuPass pass) {

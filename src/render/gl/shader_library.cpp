@@ -27,6 +27,7 @@ const std::array<ProgramRecipe, static_cast<std::size_t>(ProgramId::Count)>& rec
       {"tonemap", {"version.glsl", "fullscreen.vert"}, {"version.glsl", "colour.glsl", "tonemap.frag"}},
       {"fxaa_bands", {"version.glsl", "fxaa_bands.vert"}, {"version.glsl", "fxaa.frag"}},
       {"copy", {"version.glsl", "copy.vert"}, {"version.glsl", "copy.frag"}},
+      {"effects", {"version.glsl", "effects.vert"}, {"version.glsl", "colour.glsl", "effects.frag"}},
   }};
   return r;
 }

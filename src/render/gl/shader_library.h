@@ -33,6 +33,7 @@ enum class ProgramId {
   Tonemap,                 ///< HDR to the display.
   FxaaBands,               ///< The edge blend (low and medium).
   Copy,                    ///< The CPU smoothing pass's result copied back (software rasterisers).
+  Effects,                 ///< Skid marks, the contact shadow, tyre smoke (passes/effects_pass.h).
   Count
 };
 

@@ -4,10 +4,10 @@
 
 namespace redline {
 
-SunView sunView(Vec3f sun, Vec3f car_m, double heading_rad, float half_size_m, int map_px) {
+SunView sunView(Vec3f sun, Vec3f car_m, double heading_rad, float half_size_m, int map_px, float ahead_share) {
   const Mat4 view = lookAt(sun * 400.0f, {0, 0, 0}, {0, 1, 0});
   const Vec3f ahead{static_cast<float>(std::sin(heading_rad)), static_cast<float>(std::cos(heading_rad)), 0};
-  Vec3f centre = transformPoint(view, car_m + ahead * (0.6f * half_size_m));
+  Vec3f centre = transformPoint(view, car_m + ahead * (ahead_share * half_size_m));
   const float texel = 2.0f * half_size_m / static_cast<float>(map_px);
   centre.x = std::round(centre.x / texel) * texel;
   centre.y = std::round(centre.y / texel) * texel;

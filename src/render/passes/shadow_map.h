@@ -17,8 +17,9 @@ struct SunView {
 
 /// The sun's orthographic view of a square ahead of `car_m` (heading `heading_rad`, 0 = +y),
 /// its centre snapped to whole texels of a `map_px` map, so that the shadows' edges do not crawl
-/// as the car moves; ±300 m deep along the sun.
-SunView sunView(Vec3f sun, Vec3f car_m, double heading_rad, float half_size_m, int map_px);
+/// as the car moves; ±300 m deep along the sun. `ahead_share`: how far ahead of the car the
+/// square's centre lies, in half sides (0: round the car itself, the car cascade's).
+SunView sunView(Vec3f sun, Vec3f car_m, double heading_rad, float half_size_m, int map_px, float ahead_share = 0.6f);
 
 class ShadowMap {
  public:

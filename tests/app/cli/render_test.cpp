@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -315,6 +316,32 @@ TEST(RenderOffscreen, EveryQualityPresetRendersWithNoGlError) {
       if (!seen[static_cast<std::size_t>(key)]) seen[static_cast<std::size_t>(key)] = true, ++distinct;
     }
     EXPECT_GT(distinct, 30) << q << ": the frame is (nearly) one colour";
+  }
+}
+
+TEST(RenderOffscreen, AShortRenderReportsAPossibleGpuTime) {
+  // gl/gpu_timer.h: `render --frames 3` once reported gpu_ms_median 41397554 (11.5 hours: llvmpipe's
+  // reading of a query whose begin no rasteriser thread recorded, the machine's uptime in ns). The
+  // GPU time of a frame cannot be longer than the whole command took, so it is null or under the
+  // command's own wall time, on both lighting paths, and every frame is read once (finish()).
+  for (const char* q : {"low", "high"}) {
+    std::string why, json;
+    const auto start = std::chrono::steady_clock::now();
+    const std::optional<Image> img = render(tempPng((std::string("gpu_ms_") + q).c_str()),
+                                            std::string("--no-hud --quality ") + q, why, &json);
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!img && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(img) << q << ": " << why;
+    const double timed = jsonNumber(json, "gpu_frames_timed"), rejected = jsonNumber(json, "gpu_frames_rejected");
+    EXPECT_LE(timed + rejected, 3.0) << json;
+    if (json.find("\"gpu_ms_median\":null") != std::string::npos) {
+      EXPECT_EQ(timed, 0.0) << json;
+      continue;
+    }
+    EXPECT_GT(timed, 0.0) << json;
+    const double gpu_ms = jsonNumber(json, "gpu_ms_median");
+    EXPECT_GT(gpu_ms, 0.0) << q << ": " << json;
+    EXPECT_LT(gpu_ms, wall_ms) << q << ": the GPU time is longer than the command took: " << json;
   }
 }
 
