@@ -10,6 +10,7 @@ uniform mat4 u_light;
 uniform mat4 u_light_car;  // The car cascade's (RenderSettings::car_shadow_half_size_m).
 uniform vec3 u_eye;
 uniform vec3 u_sun;
+uniform vec3 u_sun_colour;  // The time of day's (render/time_of_day.h): white at noon.
 uniform vec3 u_sky;
 // Another car of the race: its own paint where the body has the car mesh's paint colour
 // (u_paint_from, assets/car_mesh.h's kCarPaint); u_paint.a 0 leaves every colour as it is.
@@ -31,7 +32,7 @@ void main() {
   if (dot(n, to_eye) < 0.0) n = -n;  // Two-sided: walls and panes are seen from both sides.
   vec3 albedo = paintOf(a_colour.rgb);
   vec3 ambient = albedo * (0.36 + 0.14 * n.z);
-  vec3 sun = albedo * (0.8 * max(dot(n, u_sun), 0.0));
+  vec3 sun = albedo * u_sun_colour * (0.8 * max(dot(n, u_sun), 0.0));
   if (u_alpha < 1.0) {
     // Glass: the sky reflected more at grazing angles ((1 − cos θ)³, a softened Schlick).
     float f = pow(1.0 - abs(dot(n, normalize(to_eye))), 3.0);

@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--record", play.record, "Save the session as a replay file here on quitting");
   play_cmd->add_option("--replay", play.replay, "Watch a replay file (pause, seek, speed, camera)");
   play_cmd->add_option("--quality", play.quality, "auto|low|medium|high|ultra (default: settings.toml's display.quality)");
+  play_cmd->add_option("--time-of-day", play.time_of_day,
+                       "morning|noon|evening (default: settings.toml's display.time_of_day; a replay: noon)");
   play_cmd->add_option("--mode", play.mode, "race|trial|practice: AI opponents, the ghost, or alone")->capture_default_str();
   play_cmd->add_option("--opponents", play.opponents, "AI opponents in a race (0..23)")
       ->check(CLI::Range(0, 23))
@@ -158,6 +160,7 @@ int main(int argc, char** argv) {
                        "Run the smoothing pass as a shader on a software rasteriser too");
   render_cmd->add_option("--quality", render.quality,
                          "auto|low|medium|high|ultra (auto: low on a software rasteriser, high on a GPU)");
+  render_cmd->add_option("--time-of-day", render.time_of_day, "morning|noon|evening: where the sun stands (default noon)");
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");

@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "render/time_of_day.h"
+
 namespace redline {
 
 enum class QualityPreset { Auto, Low, Medium, High, Ultra };
@@ -72,6 +74,8 @@ struct RenderSettings {
   bool effects = true;
   /// A soft dark blob under each car, the sky's light its floor keeps off the road (high, ultra).
   bool contact_shadow = false;
+  /// Where the sun stands (time_of_day.h): settings.toml's display.time_of_day, --time-of-day.
+  TimeOfDay time_of_day = TimeOfDay::Noon;
 };
 
 struct FrameStats {

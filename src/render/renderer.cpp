@@ -12,6 +12,7 @@
 #include "render/passes/sky_pass.h"
 #include "render/smooth_normals.h"
 #include "render/surface_detail.h"
+#include "render/time_of_day.h"
 #include "assets/car_mesh.h"
 
 namespace redline {
@@ -151,6 +152,7 @@ void Renderer::setMeasuring(bool on) {
 void Renderer::setConstantUniforms(Program& p, bool per_fragment) {
   p.use();
   glUniform3f(p.uniform("u_sun"), kSun.x, kSun.y, kSun.z);
+  glUniform3f(p.uniform("u_sun_colour"), 1, 1, 1);  // Noon's; draw() sets the time of day's.
   // The glass's reflected sky per vertex; pbr.frag has its own (sky_common.glsl).
   if (!per_fragment) glUniform3f(p.uniform("u_sky"), kSky.x, kSky.y, kSky.z);
   // Another car of the field: its own paint where the body has the car mesh's (u_paint.a 1);
@@ -514,7 +516,7 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, bool o
   glClear(GL_COLOR_BUFFER_BIT);
   glScissor(x, y, w, h);
   glViewport(x, y, w, h);
-  const Vec3f sky = hdr ? kSkyLinear : kSky;
+  const Vec3f sky = hdr ? kSkyLinear : low_sky_;
   glClearColor(sky.x, sky.y, sky.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const CameraView m = mirrorView(car, car_, static_cast<float>(w) / static_cast<float>(h));
@@ -541,6 +543,14 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // The software rasteriser's own work (render/software/): only for the low preset there.
   const bool software_low = software_ && !hdr;
   timer_->beginFrame();
+  // The time of day (time_of_day.h): the sun, and on low the sky's clear and the sunlight's colour.
+  sun_dir_ = sunDirection(s.time_of_day);
+  low_sky_ = lowSkyColour(s.time_of_day);
+  // The car cascade reaches the end of the roof's shadow: the body's half length (2.2 m) and its
+  // 1.3 m roof's shadow thrown 1/tan(elevation) per metre of height, within the near map.
+  const float car_shadow_half_m = std::min(
+      s.shadow_half_size_m,
+      std::max(s.car_shadow_half_size_m, 2.2f + 1.3f * std::sqrt(1 - sun_dir_.z * sun_dir_.z) / std::max(sun_dir_.z, 0.05f)));
   // The effects age and emit by the sim time this frame shows past the last (advanceEffects), or
   // else the wall clock's, and are fed the cars as they are drawn: the player's first.
   {
@@ -580,16 +590,15 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
 
   // Shadow pass. Input: the casters. Output: the shadow map (passes/shadow_map.h), and on the
   // presets with two cascades the far map, four times as wide round it.
-  const SunView sun = sunView(kSun, toF(car.position), headingRad(car), s.shadow_half_size_m, s.shadow_map_px);
+  const SunView sun = sunView(sun_dir_, toF(car.position), headingRad(car), s.shadow_half_size_m, s.shadow_map_px);
   const Mat4& sun_vp = sun.view_projection;
   const bool far_cascade = hdr && s.shadow_cascades > 1;
   const SunView sun_far =
-      sunView(kSun, toF(car.position), headingRad(car), 4.0f * s.shadow_half_size_m, s.shadow_map_px);
+      sunView(sun_dir_, toF(car.position), headingRad(car), 4.0f * s.shadow_half_size_m, s.shadow_map_px);
   if (far_cascade) shadow_map_far_.ensure(s.shadow_map_px);
   // Low's car cascade (RenderSettings::car_shadow_half_size_m): drawn last, so cascade 2.
   const bool car_cascade = !hdr && s.car_shadow_half_size_m > 0;
-  const SunView sun_car =
-      sunView(kSun, toF(car.position), headingRad(car), s.car_shadow_half_size_m, s.shadow_map_px, 0.0f);
+  const SunView sun_car = sunView(sun_dir_, toF(car.position), headingRad(car), car_shadow_half_m, s.shadow_map_px, 0.0f);
   if (car_cascade) shadow_map_car_.ensure(s.shadow_map_px);
   // No scene program in the shadow pass: drawCar's material uniforms are not the shadow program's.
   active_ = nullptr;
@@ -633,7 +642,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   timer_->begin(GpuPass::Opaque);
   glBindFramebuffer(GL_FRAMEBUFFER, scene_target);
   glViewport(0, 0, width, height);
-  const Vec3f clear = hdr ? kSkyLinear : kSky;
+  const Vec3f clear = hdr ? kSkyLinear : low_sky_;
   glClearColor(clear.x, clear.y, clear.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -649,6 +658,12 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glUniform3f(p->uniform("u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
     glUniform1f(p->uniform("u_fog_density"), s.fog ? kFogDensity : 0.0f);
     glUniform1f(p->uniform("u_alpha"), 1.0f);
+    glUniform3f(p->uniform("u_sun"), sun_dir_.x, sun_dir_.y, sun_dir_.z);
+    if (!hdr) {
+      glUniform3f(p->uniform("u_sky"), low_sky_.x, low_sky_.y, low_sky_.z);
+      const Vec3f sun_colour = lowSunColour(s.time_of_day);
+      glUniform3f(p->uniform("u_sun_colour"), sun_colour.x, sun_colour.y, sun_colour.z);
+    }
   }
   if (!hdr) {
     // Low's car cascade on texture unit 3 (the lit program only; the unshadowed one has no taps).
@@ -762,7 +777,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // Sky pass (per-fragment lighting). Input: the opaque depth. Output: the sky where it is clear.
   if (hdr) {
     timer_->begin(GpuPass::Sky);
-    stats.draw_calls += drawSkyPass(sky_, empty_vao_, SkyPassInputs{view_projection, kSun, s.clouds});
+    stats.draw_calls += drawSkyPass(sky_, empty_vao_, SkyPassInputs{view_projection, sun_dir_, s.clouds});
     timer_->end();
     active_->use();
   }
@@ -820,8 +835,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
     if (cpu_smooth) {
-      const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
-                                (std::uint32_t{toByte(kSky.z)} << 16);
+      const std::uint32_t sky = 0xff000000u | toByte(low_sky_.x) | (std::uint32_t{toByte(low_sky_.y)} << 8) |
+                                (std::uint32_t{toByte(low_sky_.z)} << 16);
       stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky);
       stats.smoothed_on_cpu = true;
     } else {
@@ -846,7 +861,7 @@ void Renderer::smoothByShader(GLuint colour, int width, int height, bool sky_cle
     // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
     // taps are sky the pass writes the sky colour back: the same pixels either way. Without
     // sky_clear every band is the screen's full height (skyline_.addRect in draw()).
-    glClearColor(kSky.x, kSky.y, kSky.z, 1);
+    glClearColor(low_sky_.x, low_sky_.y, low_sky_.z, 1);
     glClear(GL_COLOR_BUFFER_BIT);
   }
   std::array<float, 3 * 32> bands{};

@@ -179,6 +179,8 @@ class Renderer {
   std::chrono::steady_clock::time_point last_draw_{};
   std::vector<const VehicleState*> effect_cars_;  ///< This frame's cars, the player's first.
   std::vector<ContactShadow> contact_shadows_;
+  Vec3f sun_dir_{0, 0, 1};  ///< This frame's, towards the sun (time_of_day.h).
+  Vec3f low_sky_{0.62f, 0.75f, 0.90f};  ///< This frame's low-preset sky clear (time_of_day.h).
 };
 
 }  // namespace redline

@@ -17,6 +17,7 @@ struct PlayOptions {
   std::string record;  ///< --record F: save the session as a replay on quitting.
   std::string replay;  ///< --replay F: watch a replay instead of driving.
   std::string quality; ///< --quality auto|low|medium|high|ultra; empty: settings.toml's.
+  std::string time_of_day;  ///< --time-of-day morning|noon|evening; empty: settings.toml's.
   std::string mode = "trial";          ///< --mode race|trial|practice.
   int opponents = 11;                  ///< --opponents K (0..23), in a race.
   int laps = 3;                        ///< --laps N, in a race.

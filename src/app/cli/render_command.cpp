@@ -11,6 +11,7 @@
 #include "app/game/game_session.h"
 #include "app/game/gl_window.h"
 #include "app/cli/quality_option.h"
+#include "app/cli/time_of_day_option.h"
 #include "app/cli/result_json.h"
 #include "app/game/screenshot.h"
 #include "assets/car_mesh.h"
@@ -55,6 +56,8 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   }
   const std::optional<QualityPreset> quality = parseQualityOption(r.quality);
   if (!quality) return kExitBadInput;
+  const std::optional<TimeOfDay> time_of_day = parseTimeOfDayOption(r.time_of_day);
+  if (!time_of_day) return kExitBadInput;
   const Result<SessionSelection> selection = loadSessionSelection(options);
   if (!selection) {
     std::cerr << "redline: " << selection.error().message() << '\n';
@@ -90,6 +93,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   const QualityPreset resolved = resolveQualityFor(*quality, renderer.softwareRasteriser());
   RenderSettings settings = renderSettingsFor(resolved);
   settings.naive = r.naive;
+  settings.time_of_day = *time_of_day;
   settings.shadows = r.shadows;
   settings.antialias = r.antialias;
   settings.mirror = r.mirror;
@@ -160,6 +164,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["naive"] = r.naive;
   j["smoothing_on_cpu"] = smoothed_on_cpu;
   j["quality"] = qualityPresetName(resolved);
+  j["time_of_day"] = timeOfDayName(*time_of_day);
   j["draw_calls_median"] = percentile(draw_calls, 0.5);
   // Timer queries (render/gl/gpu_timer.h): null where the driver has none or none arrived.
   j["gpu_ms_median"] = gpu_ms.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(percentile(gpu_ms, 0.5));

@@ -25,6 +25,7 @@ struct RenderOptions {
   int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
   bool shader_smoothing = false;  ///< --shader-smoothing: RenderSettings::cpu_smoothing off.
   std::string quality = "auto";   ///< --quality auto|low|medium|high|ultra (render/quality_preset.h).
+  std::string time_of_day = "noon";  ///< --time-of-day morning|noon|evening (render/time_of_day.h).
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);

@@ -306,6 +306,9 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     const double alpha = accumulator / session.tickS();
     const VehicleState shown = interpolate(session.previous(), session.current(), alpha);
     fieldCars(session, alpha, others);
+    // The time of day: --time-of-day, else the settings' (the menu's change applies at once).
+    settings.time_of_day = game.time_of_day.empty() ? io.settings().display.time_of_day
+                                                    : parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);
     const double shown_s = session.timeS() + accumulator;
     stage->renderer->advanceEffects(std::max(0.0, shown_s - effects_shown_s));
     effects_shown_s = shown_s;

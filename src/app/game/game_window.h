@@ -22,6 +22,7 @@ struct GameWindowOptions {
   int max_frames = 0;    ///< Quit after this many frames (0: when the player quits).
   CompetitionOptions competition;  ///< --name, --db, --record.
   std::string quality;   ///< --quality (checked); empty: settings.toml's display.quality.
+  std::string time_of_day;  ///< --time-of-day (checked); empty: settings.toml's display.time_of_day.
   RaceSetup race;        ///< --mode, --opponents, --laps, --difficulty.
   /// --autopilot: the AI drives the player's car, the menus are skipped, and the game quits by
   /// itself once the race (or, out of a race, --frames) is over and its results have been shown.

@@ -81,8 +81,9 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
   ReplayViewer viewer(scene.value());
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
   // The game's quality preset (--quality; else auto, by the rasteriser: render/quality_preset.h).
-  const RenderSettings settings = renderSettingsFor(
+  RenderSettings settings = renderSettingsFor(
       resolveQualityFor(parseQualityPreset(game.quality).value_or(QualityPreset::Auto), renderer.softwareRasteriser()));
+  settings.time_of_day = parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);  // --time-of-day.
   const Minimap minimap(scene.value().track.centerline);
   std::vector<FieldCar> others;
   bool quit = false;

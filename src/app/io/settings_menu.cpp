@@ -7,6 +7,7 @@
 
 #include "input/binding_label.h"
 #include "render/quality_preset.h"
+#include "render/time_of_day.h"
 
 namespace redline {
 namespace {
@@ -53,6 +54,15 @@ void displayTab(DisplaySettings& d, SettingsMenuResult& r) {
          {QualityPreset::Auto, QualityPreset::Low, QualityPreset::Medium, QualityPreset::High, QualityPreset::Ultra}) {
       if (ImGui::Selectable(qualityPresetName(q), d.quality == q)) {
         d.quality = q;
+        r.display = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::BeginCombo("Time of day", timeOfDayName(d.time_of_day))) {  // render/time_of_day.h
+    for (const TimeOfDay t : {TimeOfDay::Morning, TimeOfDay::Noon, TimeOfDay::Evening}) {
+      if (ImGui::Selectable(timeOfDayName(t), d.time_of_day == t)) {
+        d.time_of_day = t;
         r.display = true;
       }
     }

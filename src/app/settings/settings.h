@@ -23,6 +23,8 @@ struct DisplaySettings {
   int frame_cap_hz = 0;  ///< 0: no cap beyond vsync.
   /// The renderer's quality preset (render/quality_preset.h): auto, low, medium, high, ultra.
   QualityPreset quality = QualityPreset::Auto;
+  /// Where the sun stands (render/time_of_day.h): morning, noon or evening.
+  TimeOfDay time_of_day = TimeOfDay::Noon;
 };
 
 /// Bindings, axis shaping and keyboard ramps: exactly what the control mapper runs on.

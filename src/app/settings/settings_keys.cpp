@@ -4,6 +4,7 @@
 
 #include "assets/records/driver_name.h"
 #include "render/quality_preset.h"
+#include "render/time_of_day.h"
 
 namespace redline {
 namespace {
@@ -63,6 +64,14 @@ std::vector<SettingKey> makeKeys() {
                          return q.has_value();
                        },
                        [](const Settings& s) { return std::string(qualityPresetName(s.display.quality)); }, false}});
+  k.push_back({"display", "time_of_day",
+               TextKey{"morning, noon or evening",
+                       [](const std::string& v, Settings& s) {
+                         const std::optional<TimeOfDay> t = parseTimeOfDay(v);
+                         if (t) s.display.time_of_day = *t;
+                         return t.has_value();
+                       },
+                       [](const Settings& s) { return std::string(timeOfDayName(s.display.time_of_day)); }, false}});
 
   addAxis(k, "steer_axis", [](Settings& s) -> AxisSettings& { return s.controls.steer_axis; });
   addAxis(k, "throttle_axis", [](Settings& s) -> AxisSettings& { return s.controls.throttle_axis; });

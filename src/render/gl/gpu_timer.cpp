@@ -29,7 +29,10 @@ GpuTimer::~GpuTimer() {
 }
 
 bool plausibleGpuFrame(const GpuFrameTimes& times, double cpu_span_ms) {
-  if (!(times.total_ms >= 0) || times.total_ms > cpu_span_ms) return false;
+  // Each pass on its own, not their sum: on a tiled rasteriser (llvmpipe) the passes of one frame
+  // overlap in time (each thread runs its tiles' commands in order, the threads side by side), so
+  // their sum can be longer than the frame; no one pass can be.
+  if (!(times.total_ms >= 0)) return false;
   return std::all_of(times.pass_ms.begin(), times.pass_ms.end(), [&](double ms) { return ms <= cpu_span_ms; });
 }
 

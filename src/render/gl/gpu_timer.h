@@ -6,8 +6,10 @@
 // after another, never one inside another.
 //
 // A result is kept only if it is possible: a pass's GPU work starts after the CPU issued it (after
-// beginFrame) and has ended before its result is read, so no pass, and no frame's sum, can take
-// longer than the CPU's clock shows from the frame's beginFrame to the reading. Mesa's llvmpipe
+// beginFrame) and has ended before its result is read, so no pass can take longer than the CPU's
+// clock shows from the frame's beginFrame to the reading. (Their sum can: on a tiled rasteriser
+// such as llvmpipe the passes overlap in time, each thread running its tiles' commands in order
+// beside the others. 171 ms of frame held 216 ms of passes here on medium.) Mesa's llvmpipe
 // (22.3) breaks that: a GL_TIME_ELAPSED query whose begin no rasteriser thread recorded (a pass
 // spanning the low preset's mid-frame flushes, or one the driver saw no binned work for) reads as
 // the end's clock minus an unset start, ~0 - 1: the machine's uptime in nanoseconds (the
@@ -36,8 +38,8 @@ struct GpuFrameTimes {
   std::array<double, kGpuPasses> pass_ms{};
 };
 
-/// Whether `times`, read `cpu_span_ms` after its frame began on the CPU, can be true: every pass
-/// and their sum non-negative and no longer than that span (see the file's comment).
+/// Whether `times`, read `cpu_span_ms` after its frame began on the CPU, can be true: a total
+/// that is a number, and no pass longer than that span (see the file's comment).
 bool plausibleGpuFrame(const GpuFrameTimes& times, double cpu_span_ms);
 
 class GpuTimer {

@@ -321,9 +321,9 @@ TEST(RenderOffscreen, EveryQualityPresetRendersWithNoGlError) {
 
 TEST(RenderOffscreen, AShortRenderReportsAPossibleGpuTime) {
   // gl/gpu_timer.h: `render --frames 3` once reported gpu_ms_median 41397554 (11.5 hours: llvmpipe's
-  // reading of a query whose begin no rasteriser thread recorded, the machine's uptime in ns). The
-  // GPU time of a frame cannot be longer than the whole command took, so it is null or under the
-  // command's own wall time, on both lighting paths, and every frame is read once (finish()).
+  // reading of a query whose begin no rasteriser thread recorded, the machine's uptime in ns). No
+  // pass's GPU time can be longer than the whole command took, so each is under the command's own
+  // wall time, on both lighting paths, or null; and every frame is read once (finish()).
   for (const char* q : {"low", "high"}) {
     std::string why, json;
     const auto start = std::chrono::steady_clock::now();
@@ -341,7 +341,9 @@ TEST(RenderOffscreen, AShortRenderReportsAPossibleGpuTime) {
     EXPECT_GT(timed, 0.0) << json;
     const double gpu_ms = jsonNumber(json, "gpu_ms_median");
     EXPECT_GT(gpu_ms, 0.0) << q << ": " << json;
-    EXPECT_LT(gpu_ms, wall_ms) << q << ": the GPU time is longer than the command took: " << json;
+    for (const char* pass : {"shadow", "opaque", "post"}) {
+      EXPECT_LT(jsonNumber(json, pass), wall_ms) << q << ": the " << pass << " pass took longer than the command: " << json;
+    }
   }
 }
 

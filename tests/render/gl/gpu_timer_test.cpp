@@ -29,10 +29,11 @@ TEST(GpuTimer, LlvmpipesUptimeReadingIsRejected) {
   EXPECT_FALSE(plausibleGpuFrame(frame(47625280.374867, 68.8), 110.0));
 }
 
-TEST(GpuTimer, PassesSummingPastTheSpanAreRejected) {
-  // Each pass alone fits, their sum (the frame's GPU time) does not: the passes run one after
-  // another, never at once (queries cannot nest).
-  EXPECT_FALSE(plausibleGpuFrame(frame(60.0, 60.0), 100.0));
+TEST(GpuTimer, PassesThatOverlapAreKeptAndOneTooLongIsNot) {
+  // On llvmpipe a frame of 171 ms held passes summing to 216 ms (its tiles' threads run the passes
+  // side by side): each pass fits, so the frame is kept; one pass past the span is not.
+  EXPECT_TRUE(plausibleGpuFrame(frame(60.0, 60.0), 100.0));
+  EXPECT_FALSE(plausibleGpuFrame(frame(1.0, 100.5), 100.0));
 }
 
 TEST(GpuTimer, ANegativeOrNanTotalIsRejected) {
