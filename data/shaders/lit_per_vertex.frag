@@ -2,19 +2,21 @@ in vec3 v_base;
 in vec3 v_sun;
 in vec3 v_light;
 in vec3 v_light_car;
+// The near map; with u_car_cascade 1 its texture also holds, in its right half, the square round
+// the player's car (7.8 mm texels; RenderSettings::car_shadow_half_size_m), and v_light's x is
+// already in the left half.
 uniform sampler2DShadow u_shadow;
-uniform sampler2DShadow u_shadow_car;  // 7.8 mm texels round the player's car.
-uniform float u_car_cascade;           // 1: the car cascade is drawn this frame.
+uniform float u_car_cascade;
 uniform float u_alpha;
 out vec4 o_colour;
 void main() {
-  // Still one tap: the car's square where the fragment is in it, the near map elsewhere.
+  // Still one tap: the car's square where the fragment is in it, the near map elsewhere, picked by
+  // the coordinates (a second sampler behind a branch cost llvmpipe both taps).
   vec2 d = abs(v_light_car.xy - 0.5);
-  float lit;
-  if (u_car_cascade > 0.5 && max(d.x, d.y) < 0.5) {
-    lit = texture(u_shadow_car, v_light_car);
-  } else {
-    lit = texture(u_shadow, v_light);
-  }
+  bool in_car = u_car_cascade > 0.5 && max(d.x, d.y) < 0.5;
+  vec3 at = in_car ? vec3(0.5 + 0.5 * v_light_car.x, v_light_car.yz) : v_light;
+  float lit = texture(u_shadow, at);
+  // Past the near map's side the tap would land in the car's half: lit there, as the border is.
+  if (!in_car && u_car_cascade > 0.5 && (v_light.x < 0.0 || v_light.x > 0.5)) lit = 1.0;
   o_colour = vec4(v_base + v_sun * lit, u_alpha);
 }

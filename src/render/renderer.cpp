@@ -276,7 +276,10 @@ std::size_t Renderer::sceneTriangles() const {
 }
 
 void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
-  shadow_map_.ensure(s.shadow_map_px);
+  // Low's car cascade shares the near map's texture, side by side (an atlas twice as wide): one
+  // sampler and one tap, the square picked by the tap's coordinates (lit_per_vertex.frag).
+  const bool car_atlas = s.lighting == Lighting::PerVertex && s.car_shadow_half_size_m > 0;
+  shadow_map_.ensure(car_atlas ? 2 * s.shadow_map_px : s.shadow_map_px, s.shadow_map_px);
   // The scene's texture, for the smoothing shader to read; the CPU's pass reads the window.
   const bool shader_smooths =
       s.lighting == Lighting::PerVertex && s.antialias && !(s.cpu_smoothing && cpu_smoothing_ != nullptr);
@@ -599,7 +602,6 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // Low's car cascade (RenderSettings::car_shadow_half_size_m): drawn last, so cascade 2.
   const bool car_cascade = !hdr && s.car_shadow_half_size_m > 0;
   const SunView sun_car = sunView(sun_dir_, toF(car.position), headingRad(car), car_shadow_half_m, s.shadow_map_px, 0.0f);
-  if (car_cascade) shadow_map_car_.ensure(s.shadow_map_px);
   // No scene program in the shadow pass: drawCar's material uniforms are not the shadow program's.
   active_ = nullptr;
   if (s.shadows) {
@@ -607,10 +609,10 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     for (int cascade = 0; cascade < 3; ++cascade) {
       if ((cascade == 1 && !far_cascade) || (cascade == 2 && !car_cascade)) continue;
       const SunView& view = cascade == 0 ? sun : cascade == 1 ? sun_far : sun_car;
-      const ShadowMap& map = cascade == 0 ? shadow_map_ : cascade == 1 ? shadow_map_far_ : shadow_map_car_;
-      glBindFramebuffer(GL_FRAMEBUFFER, map.framebuffer());
-      glViewport(0, 0, s.shadow_map_px, s.shadow_map_px);
-      glClear(GL_DEPTH_BUFFER_BIT);
+      // The car's square is the right half of the near map's texture, cleared with it.
+      glBindFramebuffer(GL_FRAMEBUFFER, (cascade == 1 ? shadow_map_far_ : shadow_map_).framebuffer());
+      glViewport(cascade == 2 ? s.shadow_map_px : 0, 0, s.shadow_map_px, s.shadow_map_px);
+      if (cascade != 2) glClear(GL_DEPTH_BUFFER_BIT);
       glEnable(GL_DEPTH_TEST);
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(2.0f, 4.0f);
@@ -647,7 +649,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  const Mat4& light = sun.to_map;
+  // With the car's square beside it, the near map is the texture's left half.
+  const Mat4 light = car_cascade ? scaling({0.5f, 1.0f, 1.0f}) * sun.to_map : sun.to_map;
   const std::array<Program*, 2> programs = hdr ? std::array<Program*, 2>{&pbr_, nullptr}
                                                : std::array<Program*, 2>{&lit_unshadowed_, &lit_};
   for (Program* p : programs) {
@@ -666,15 +669,10 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     }
   }
   if (!hdr) {
-    // Low's car cascade on texture unit 3 (the lit program only; the unshadowed one has no taps).
+    // Low's car cascade, the atlas's right half (the lit program only; the unshadowed one has no taps).
     lit_.use();
     glUniformMatrix4fv(lit_.uniform("u_light_car"), 1, GL_FALSE, sun_car.to_map.m.data());
-    glUniform1i(lit_.uniform("u_shadow_car"), 3);
-    glUniform1f(lit_.uniform("u_car_cascade"), car_cascade && s.shadows ? 1.0f : 0.0f);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_2D, shadow_map_car_.texture());
-    if (car_cascade) shadow_map_car_.setFiltering(false);
-    glActiveTexture(GL_TEXTURE0);
+    glUniform1f(lit_.uniform("u_car_cascade"), car_cascade ? 1.0f : 0.0f);
   }
   if (hdr) {
     // Only pbr.frag filters its shadow taps, has a far cascade and the surface detail: the

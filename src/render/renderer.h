@@ -150,7 +150,6 @@ class Renderer {
   Program pbr_, sky_, tonemap_;  ///< Built on the first per-fragment frame (ensurePerFragment).
   Program* active_ = nullptr;  ///< The scene program bound in the pass being drawn.
   ShadowMap shadow_map_, shadow_map_far_;  ///< The near square; the far cascade round it.
-  ShadowMap shadow_map_car_;  ///< Low: the square round the player's car (car_shadow_half_size_m).
   ColourTarget scene_target_;  ///< Low: the edge blend's input (RGBA8, linear, with depth).
   GLuint empty_vao_ = 0;
   GLuint detail_tex_ = 0;  ///< surface_detail.h's texture (per-fragment presets).

@@ -25,8 +25,8 @@ ShadowMap::~ShadowMap() {
   glDeleteTextures(1, &tex_);
 }
 
-void ShadowMap::ensure(int map_px) {
-  if (px_ == map_px) return;
+void ShadowMap::ensure(int width_px, int height_px) {
+  if (w_ == width_px && h_ == height_px) return;
   if (fbo_ == 0) glGenFramebuffers(1, &fbo_);
   if (tex_ == 0) glGenTextures(1, &tex_);
   glBindTexture(GL_TEXTURE_2D, tex_);
@@ -35,7 +35,7 @@ void ShadowMap::ensure(int map_px) {
   // alternating rounds at 1280×720 on llvmpipe, 2.7 % faster at the median, 8 of 10 rounds
   // faster. 372 pixels changed, under the car's tail, where 24 bits and the same polygon
   // offset (in depth steps) had left streaks of the car shadowing itself.
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, map_px, map_px, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT,
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, width_px, height_px, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT,
                nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -51,7 +51,7 @@ void ShadowMap::ensure(int map_px) {
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  px_ = map_px;
+  w_ = width_px, h_ = height_px;
 }
 
 void ShadowMap::setFiltering(bool linear) const {

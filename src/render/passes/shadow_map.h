@@ -28,8 +28,10 @@ class ShadowMap {
   ShadowMap(const ShadowMap&) = delete;
   ShadowMap& operator=(const ShadowMap&) = delete;
 
-  /// (Re)makes the map where its side changed.
-  void ensure(int map_px);
+  /// (Re)makes the map where its size changed: `width_px` × `height_px` (low's near map with the
+  /// car's square beside it is twice as wide as high).
+  void ensure(int width_px, int height_px);
+  void ensure(int map_px) { ensure(map_px, map_px); }
   /// Linear: each tap a bilinear compare (a 2×2 percentage-closer filter; per-fragment presets).
   /// Nearest: one texel a tap (low: llvmpipe gathers four texels for the bilinear compare, 10 ms
   /// more a frame at 1280×720).
@@ -39,7 +41,7 @@ class ShadowMap {
 
  private:
   GLuint fbo_ = 0, tex_ = 0;
-  int px_ = 0;
+  int w_ = 0, h_ = 0;
 };
 
 }  // namespace redline

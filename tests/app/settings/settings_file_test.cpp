@@ -215,6 +215,7 @@ TEST(SettingsFile, EveryKeyOfTheTableIsWrittenAndReadBack) {
             ASSERT_TRUE(type.parse(key.name == "driver_name" ? "Ayrton"
                                    : key.name == "units"     ? "mph"
                                    : key.name == "quality"   ? "ultra"
+                                   : key.name == "time_of_day" ? "evening"
                                                              : "none",
                                    s))
                 << key.name;
