@@ -372,6 +372,21 @@ TEST(RenderOffscreen, BadQualityIsBadInputInOneLine) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
 }
 
+TEST(RenderOffscreen, BadTimeOfDayIsBadInputInOneLine) {
+  // render/time_of_day.h: morning, noon or evening; anything else names the flag, exit 2.
+  for (const char* command : {" render --out /dev/null --time-of-day dusk", " play --time-of-day midnight"}) {
+    const std::string log = tempPng("bad_time_of_day") + ".log";
+    const std::string cmd = std::string(REDLINE_BINARY) + command + " > /dev/null 2> " + log;
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << command;
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--time-of-day"), std::string::npos) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  }
+}
+
 TEST(RenderOffscreen, BadCameraIsBadInput) {
   const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --camera sideways > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
