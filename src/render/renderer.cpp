@@ -12,6 +12,7 @@
 #include "render/passes/sky_pass.h"
 #include "render/smooth_normals.h"
 #include "render/surface_detail.h"
+#include "render/time_of_day.h"
 #include "assets/car_mesh.h"
 
 namespace redline {
@@ -60,6 +61,27 @@ float distanceToBox(Vec3f p, const Aabb& b) {
   const float dy = std::max({b.low.y - p.y, 0.0f, p.y - b.high.y});
   const float dz = std::max({b.low.z - p.z, 0.0f, p.z - b.high.z});
   return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// The blob under a car (RenderSettings::contact_shadow): over its wheels' footprint, a little past
+// the tyres' outer edges and the axles, where the body still covers the road.
+ContactShadow contactShadowOf(const VehicleState& car) {
+  Vec3 mid;
+  for (const WheelState& w : car.wheels) {
+    const Vec3 c = contactPoint(w);
+    mid = {mid.x + c.x / 4, mid.y + c.y / 4, mid.z + c.z / 4};
+  }
+  const auto gap = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+    const Vec3 p = car.wheels[a].visual_centre, q = car.wheels[b].visual_centre;
+    const Vec3 r = car.wheels[c].visual_centre, t = car.wheels[d].visual_centre;
+    return 0.5 * std::hypot((p.x + q.x) - (r.x + t.x), (p.y + q.y) - (r.y + t.y));
+  };
+  ContactShadow s;
+  s.centre = toF(mid);
+  s.half_length_m = static_cast<float>(0.5 * gap(0, 1, 2, 3) + 0.8);   // FL+FR against RL+RR.
+  s.half_width_m = static_cast<float>(0.5 * gap(0, 2, 1, 3) + 0.35);   // Lefts against rights.
+  s.heading_rad = headingRad(car);
+  return s;
 }
 
 // The world box round `local` placed by `pose`.
@@ -130,6 +152,7 @@ void Renderer::setMeasuring(bool on) {
 void Renderer::setConstantUniforms(Program& p, bool per_fragment) {
   p.use();
   glUniform3f(p.uniform("u_sun"), kSun.x, kSun.y, kSun.z);
+  glUniform3f(p.uniform("u_sun_colour"), 1, 1, 1);  // Noon's; draw() sets the time of day's.
   // The glass's reflected sky per vertex; pbr.frag has its own (sky_common.glsl).
   if (!per_fragment) glUniform3f(p.uniform("u_sky"), kSky.x, kSky.y, kSky.z);
   // Another car of the field: its own paint where the body has the car mesh's (u_paint.a 1);
@@ -253,7 +276,10 @@ std::size_t Renderer::sceneTriangles() const {
 }
 
 void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
-  shadow_map_.ensure(s.shadow_map_px);
+  // Low's car cascade shares the near map's texture, side by side (an atlas twice as wide): one
+  // sampler and one tap, the square picked by the tap's coordinates (lit_per_vertex.frag).
+  const bool car_atlas = s.lighting == Lighting::PerVertex && s.car_shadow_half_size_m > 0;
+  shadow_map_.ensure(car_atlas ? 2 * s.shadow_map_px : s.shadow_map_px, s.shadow_map_px);
   // The scene's texture, for the smoothing shader to read; the CPU's pass reads the window.
   const bool shader_smooths =
       s.lighting == Lighting::PerVertex && s.antialias && !(s.cpu_smoothing && cpu_smoothing_ != nullptr);
@@ -493,7 +519,7 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, bool o
   glClear(GL_COLOR_BUFFER_BIT);
   glScissor(x, y, w, h);
   glViewport(x, y, w, h);
-  const Vec3f sky = hdr ? kSkyLinear : kSky;
+  const Vec3f sky = hdr ? kSkyLinear : low_sky_;
   glClearColor(sky.x, sky.y, sky.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const CameraView m = mirrorView(car, car_, static_cast<float>(w) / static_cast<float>(h));
@@ -520,6 +546,34 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // The software rasteriser's own work (render/software/): only for the low preset there.
   const bool software_low = software_ && !hdr;
   timer_->beginFrame();
+  // The time of day (time_of_day.h): the sun, and on low the sky's clear and the sunlight's colour.
+  sun_dir_ = sunDirection(s.time_of_day);
+  low_sky_ = lowSkyColour(s.time_of_day);
+  // The car cascade reaches the end of the roof's shadow: the body's half length (2.2 m) and its
+  // 1.3 m roof's shadow thrown 1/tan(elevation) per metre of height, within the near map.
+  const float car_shadow_half_m = std::min(
+      s.shadow_half_size_m,
+      std::max(s.car_shadow_half_size_m, 2.2f + 1.3f * std::sqrt(1 - sun_dir_.z * sun_dir_.z) / std::max(sun_dir_.z, 0.05f)));
+  // The effects age and emit by the sim time this frame shows past the last (advanceEffects), or
+  // else the wall clock's, and are fed the cars as they are drawn: the player's first.
+  {
+    const auto now = std::chrono::steady_clock::now();
+    double fx_dt = effects_dt_s_;
+    if (fx_dt < 0) {
+      fx_dt = last_draw_ == std::chrono::steady_clock::time_point{}
+                  ? 0.0
+                  : std::min(0.1, std::chrono::duration<double>(now - last_draw_).count());
+    }
+    last_draw_ = now;
+    effects_dt_s_ = -1;
+    if (s.effects) {
+      effect_cars_.assign(1, &car);
+      for (const FieldCar& o : others) effect_cars_.push_back(&o.state);
+      effects_.step(fx_dt, effect_cars_);
+    } else if (effects_.marks().size() > 0 || effects_.smoke().alive() > 0) {
+      effects_.clear();
+    }
+  }
   if (hdr) ensurePerFragment();
   ensureTargets(width, height, s);
   // Per-fragment: MSAA where asked (high, ultra), else the edge blend after the tone map (medium).
@@ -539,21 +593,26 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
 
   // Shadow pass. Input: the casters. Output: the shadow map (passes/shadow_map.h), and on the
   // presets with two cascades the far map, four times as wide round it.
-  const SunView sun = sunView(kSun, toF(car.position), headingRad(car), s.shadow_half_size_m, s.shadow_map_px);
+  const SunView sun = sunView(sun_dir_, toF(car.position), headingRad(car), s.shadow_half_size_m, s.shadow_map_px);
   const Mat4& sun_vp = sun.view_projection;
   const bool far_cascade = hdr && s.shadow_cascades > 1;
   const SunView sun_far =
-      sunView(kSun, toF(car.position), headingRad(car), 4.0f * s.shadow_half_size_m, s.shadow_map_px);
+      sunView(sun_dir_, toF(car.position), headingRad(car), 4.0f * s.shadow_half_size_m, s.shadow_map_px);
   if (far_cascade) shadow_map_far_.ensure(s.shadow_map_px);
+  // Low's car cascade (RenderSettings::car_shadow_half_size_m): drawn last, so cascade 2.
+  const bool car_cascade = !hdr && s.car_shadow_half_size_m > 0;
+  const SunView sun_car = sunView(sun_dir_, toF(car.position), headingRad(car), car_shadow_half_m, s.shadow_map_px, 0.0f);
   // No scene program in the shadow pass: drawCar's material uniforms are not the shadow program's.
   active_ = nullptr;
   if (s.shadows) {
     timer_->begin(GpuPass::Shadow);
-    for (int cascade = 0; cascade < (far_cascade ? 2 : 1); ++cascade) {
-      const SunView& view = cascade == 0 ? sun : sun_far;
-      glBindFramebuffer(GL_FRAMEBUFFER, (cascade == 0 ? shadow_map_ : shadow_map_far_).framebuffer());
-      glViewport(0, 0, s.shadow_map_px, s.shadow_map_px);
-      glClear(GL_DEPTH_BUFFER_BIT);
+    for (int cascade = 0; cascade < 3; ++cascade) {
+      if ((cascade == 1 && !far_cascade) || (cascade == 2 && !car_cascade)) continue;
+      const SunView& view = cascade == 0 ? sun : cascade == 1 ? sun_far : sun_car;
+      // The car's square is the right half of the near map's texture, cleared with it.
+      glBindFramebuffer(GL_FRAMEBUFFER, (cascade == 1 ? shadow_map_far_ : shadow_map_).framebuffer());
+      glViewport(cascade == 2 ? s.shadow_map_px : 0, 0, s.shadow_map_px, s.shadow_map_px);
+      if (cascade != 2) glClear(GL_DEPTH_BUFFER_BIT);
       glEnable(GL_DEPTH_TEST);
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(2.0f, 4.0f);
@@ -585,12 +644,13 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   timer_->begin(GpuPass::Opaque);
   glBindFramebuffer(GL_FRAMEBUFFER, scene_target);
   glViewport(0, 0, width, height);
-  const Vec3f clear = hdr ? kSkyLinear : kSky;
+  const Vec3f clear = hdr ? kSkyLinear : low_sky_;
   glClearColor(clear.x, clear.y, clear.z, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  const Mat4& light = sun.to_map;
+  // With the car's square beside it, the near map is the texture's left half.
+  const Mat4 light = car_cascade ? scaling({0.5f, 1.0f, 1.0f}) * sun.to_map : sun.to_map;
   const std::array<Program*, 2> programs = hdr ? std::array<Program*, 2>{&pbr_, nullptr}
                                                : std::array<Program*, 2>{&lit_unshadowed_, &lit_};
   for (Program* p : programs) {
@@ -601,6 +661,18 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glUniform3f(p->uniform("u_eye"), cam.eye.x, cam.eye.y, cam.eye.z);
     glUniform1f(p->uniform("u_fog_density"), s.fog ? kFogDensity : 0.0f);
     glUniform1f(p->uniform("u_alpha"), 1.0f);
+    glUniform3f(p->uniform("u_sun"), sun_dir_.x, sun_dir_.y, sun_dir_.z);
+    if (!hdr) {
+      glUniform3f(p->uniform("u_sky"), low_sky_.x, low_sky_.y, low_sky_.z);
+      const Vec3f sun_colour = lowSunColour(s.time_of_day);
+      glUniform3f(p->uniform("u_sun_colour"), sun_colour.x, sun_colour.y, sun_colour.z);
+    }
+  }
+  if (!hdr) {
+    // Low's car cascade, the atlas's right half (the lit program only; the unshadowed one has no taps).
+    lit_.use();
+    glUniformMatrix4fv(lit_.uniform("u_light_car"), 1, GL_FALSE, sun_car.to_map.m.data());
+    glUniform1f(lit_.uniform("u_car_cascade"), car_cascade ? 1.0f : 0.0f);
   }
   if (hdr) {
     // Only pbr.frag filters its shadow taps, has a far cascade and the surface detail: the
@@ -687,12 +759,23 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;
+  // The effects on the road (passes/effects_pass.h): the skid marks, and the contact shadow on high.
+  if (s.effects || s.contact_shadow) {
+    if (!effects_pass_) effects_pass_ = std::make_unique<EffectsPass>();
+    contact_shadows_.clear();
+    if (s.contact_shadow) {
+      contact_shadows_.push_back(contactShadowOf(car));
+      for (const FieldCar* o : visible_others_) contact_shadows_.push_back(contactShadowOf(o->state));
+    }
+    stats.draw_calls += effects_pass_->drawGround(effects_, contact_shadows_, view_projection, hdr);
+    active_->use();
+  }
   timer_->end();
 
   // Sky pass (per-fragment lighting). Input: the opaque depth. Output: the sky where it is clear.
   if (hdr) {
     timer_->begin(GpuPass::Sky);
-    stats.draw_calls += drawSkyPass(sky_, empty_vao_, SkyPassInputs{view_projection, kSun, s.clouds});
+    stats.draw_calls += drawSkyPass(sky_, empty_vao_, SkyPassInputs{view_projection, sun_dir_, s.clouds});
     timer_->end();
     active_->use();
   }
@@ -713,6 +796,25 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   }
   drawGhosts(ghosts, car, model, stats);
   timer_->end();
+  // Effects pass: the tyre smoke over everything drawn so far, facing the camera.
+  if (s.effects && effects_pass_ && effects_.smoke().alive() > 0) {
+    timer_->begin(GpuPass::Effects);
+    stats.draw_calls += effects_pass_->drawSmoke(effects_, cam.view, view_projection, hdr);
+    timer_->end();
+    active_->use();
+    if (sky_clear) {
+      // The smoothing pass leaves the sky above the skyline as cleared: the smoke must be under it.
+      Aabb smoke;
+      for (const SmokePuff& p : effects_.smoke().puffs()) {
+        if (!p.alive()) continue;
+        const Vec3f c = toF(p.position);
+        const float r = static_cast<float>(p.size_m);
+        smoke.add(c - Vec3f{r, r, r});
+        smoke.add(c + Vec3f{r, r, r});
+      }
+      skyline_.addBox(smoke);
+    }
+  }
   if (s.mirror) drawMirror(car, width, height, s.occlusion && !s.naive, hdr, stats);
 
   // Post pass. Input: the scene target. Output: the window's framebuffer, where the HUD draws next.
@@ -731,8 +833,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDisable(GL_DEPTH_TEST);
     if (cpu_smooth) {
-      const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
-                                (std::uint32_t{toByte(kSky.z)} << 16);
+      const std::uint32_t sky = 0xff000000u | toByte(low_sky_.x) | (std::uint32_t{toByte(low_sky_.y)} << 8) |
+                                (std::uint32_t{toByte(low_sky_.z)} << 16);
       stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky);
       stats.smoothed_on_cpu = true;
     } else {
@@ -757,7 +859,7 @@ void Renderer::smoothByShader(GLuint colour, int width, int height, bool sky_cle
     // The sky as the scene cleared it, then the pass below each band's skyline. Where all five
     // taps are sky the pass writes the sky colour back: the same pixels either way. Without
     // sky_clear every band is the screen's full height (skyline_.addRect in draw()).
-    glClearColor(kSky.x, kSky.y, kSky.z, 1);
+    glClearColor(low_sky_.x, low_sky_.y, low_sky_.z, 1);
     glClear(GL_COLOR_BUFFER_BIT);
   }
   std::array<float, 3 * 32> bands{};

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -318,6 +319,34 @@ TEST(RenderOffscreen, EveryQualityPresetRendersWithNoGlError) {
   }
 }
 
+TEST(RenderOffscreen, AShortRenderReportsAPossibleGpuTime) {
+  // gl/gpu_timer.h: `render --frames 3` once reported gpu_ms_median 41397554 (11.5 hours: llvmpipe's
+  // reading of a query whose begin no rasteriser thread recorded, the machine's uptime in ns). No
+  // pass's GPU time can be longer than the whole command took, so each is under the command's own
+  // wall time, on both lighting paths, or null; and every frame is read once (finish()).
+  for (const char* q : {"low", "high"}) {
+    std::string why, json;
+    const auto start = std::chrono::steady_clock::now();
+    const std::optional<Image> img = render(tempPng((std::string("gpu_ms_") + q).c_str()),
+                                            std::string("--no-hud --quality ") + q, why, &json);
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!img && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(img) << q << ": " << why;
+    const double timed = jsonNumber(json, "gpu_frames_timed"), rejected = jsonNumber(json, "gpu_frames_rejected");
+    EXPECT_LE(timed + rejected, 3.0) << json;
+    if (json.find("\"gpu_ms_median\":null") != std::string::npos) {
+      EXPECT_EQ(timed, 0.0) << json;
+      continue;
+    }
+    EXPECT_GT(timed, 0.0) << json;
+    const double gpu_ms = jsonNumber(json, "gpu_ms_median");
+    EXPECT_GT(gpu_ms, 0.0) << q << ": " << json;
+    for (const char* pass : {"shadow", "opaque", "post"}) {
+      EXPECT_LT(jsonNumber(json, pass), wall_ms) << q << ": the " << pass << " pass took longer than the command: " << json;
+    }
+  }
+}
+
 TEST(RenderOffscreen, AutoQualityIsLowOnASoftwareRasteriser) {
   std::string why, json;
   const std::optional<Image> img = render(tempPng("auto"), "--no-hud", why, &json);
@@ -341,6 +370,21 @@ TEST(RenderOffscreen, BadQualityIsBadInputInOneLine) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("--quality"), std::string::npos) << text;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+}
+
+TEST(RenderOffscreen, BadTimeOfDayIsBadInputInOneLine) {
+  // render/time_of_day.h: morning, noon or evening; anything else names the flag, exit 2.
+  for (const char* command : {" render --out /dev/null --time-of-day dusk", " play --time-of-day midnight"}) {
+    const std::string log = tempPng("bad_time_of_day") + ".log";
+    const std::string cmd = std::string(REDLINE_BINARY) + command + " > /dev/null 2> " + log;
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << command;
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--time-of-day"), std::string::npos) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  }
 }
 
 TEST(RenderOffscreen, BadCameraIsBadInput) {
