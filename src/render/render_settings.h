@@ -12,6 +12,12 @@ enum class QualityPreset { Auto, Low, Medium, High, Ultra };
 /// PerFragment: the light per fragment in linear HDR, the sky pass, tone mapping to sRGB.
 enum class Lighting { PerVertex, PerFragment };
 
+/// A rectangle of the render target in pixels, x right and y down from the target's top-left
+/// corner (the window's and the HUD's coordinates); w or h 0: the whole target.
+struct ViewportPx {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
 struct RenderSettings {
   QualityPreset quality = QualityPreset::Low;  ///< The preset these came from (resolved).
   Lighting lighting = Lighting::PerVertex;
@@ -60,6 +66,10 @@ struct RenderSettings {
   /// that shadows reach past the near square, coarser (high, ultra); 1: the near map only.
   int shadow_cascades = 1;
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
+  /// Where in the target the frame goes (split screen, app/game/split_layout.h): the frame is
+  /// drawn at the viewport's size and aspect, every pass as for a window that size; empty: the
+  /// whole target.
+  ViewportPx viewport;
 };
 
 struct FrameStats {

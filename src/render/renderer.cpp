@@ -514,8 +514,19 @@ void Renderer::drawMirror(const VehicleState& car, int width, int height, bool o
   glViewport(0, 0, width, height);
 }
 
-FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int width,
-                          int height, std::span<const GhostPose> ghosts, std::span<const FieldCar> others) {
+FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const RenderSettings& s, int target_width,
+                          int target_height, std::span<const GhostPose> ghosts, std::span<const FieldCar> others) {
+  // A viewport short of the whole target (split screen): every pass below runs as for a window
+  // the viewport's size, into viewport_target_ where they would write the window, and the
+  // result is copied into the viewport's rectangle at the end.
+  const ViewportPx port = s.viewport.w > 0 && s.viewport.h > 0 ? s.viewport : ViewportPx{0, 0, target_width, target_height};
+  const bool part = port.x != 0 || port.y != 0 || port.w != target_width || port.h != target_height;
+  const int width = port.w, height = port.h;
+  if (part && (viewport_w_ != width || viewport_h_ != height)) {
+    viewport_target_.make(width, height, GL_RGBA8, GL_NEAREST, true);
+    viewport_w_ = width, viewport_h_ = height;
+  }
+  const GLuint window = part ? viewport_target_.framebuffer() : 0;
   const bool hdr = s.lighting == Lighting::PerFragment;
   // The software rasteriser's own work (render/software/): only for the low preset there.
   const bool software_low = software_ && !hdr;
@@ -581,7 +592,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // Low, smoothed on the CPU: the window itself (the pass then rewrites only what it changes
   // there); smoothed by the shader: a texture for the pass to read. Per-fragment: the HDR target.
   const bool cpu_smooth = !hdr && s.antialias && s.cpu_smoothing && cpu_smoothing_ != nullptr;
-  const GLuint scene_target = hdr ? hdr_.sceneFramebuffer() : s.antialias && !cpu_smooth ? scene_target_.framebuffer() : 0;
+  const GLuint scene_target = hdr ? hdr_.sceneFramebuffer() : s.antialias && !cpu_smooth ? scene_target_.framebuffer() : window;
   timer_->begin(GpuPass::Opaque);
   glBindFramebuffer(GL_FRAMEBUFFER, scene_target);
   glViewport(0, 0, width, height);
@@ -720,20 +731,20 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   glBindVertexArray(empty_vao_);
   if (hdr) {
     hdr_.resolve();
-    stats.draw_calls += hdr_.toneMap(tonemap_, empty_vao_, hdr_blend ? hdr_.ldrFramebuffer() : 0, s.exposure);
+    stats.draw_calls += hdr_.toneMap(tonemap_, empty_vao_, hdr_blend ? hdr_.ldrFramebuffer() : window, s.exposure);
     if (hdr_blend) {
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glBindFramebuffer(GL_FRAMEBUFFER, window);
       glDisable(GL_DEPTH_TEST);
       smoothByShader(hdr_.ldrTexture(), width, height, false, stats);
       glEnable(GL_DEPTH_TEST);
     }
   } else if (s.antialias) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, window);
     glDisable(GL_DEPTH_TEST);
     if (cpu_smooth) {
       const std::uint32_t sky = 0xff000000u | toByte(kSky.x) | (std::uint32_t{toByte(kSky.y)} << 8) |
                                 (std::uint32_t{toByte(kSky.z)} << 16);
-      stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky);
+      stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky, window);
       stats.smoothed_on_cpu = true;
     } else {
       smoothByShader(scene_target_.texture(), width, height, sky_clear, stats);
@@ -741,6 +752,13 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glEnable(GL_DEPTH_TEST);
   }
   timer_->end();
+  if (part) {
+    // Into the viewport's rectangle; GL counts rows from the bottom.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, window);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    const int y0 = target_height - port.y - height;
+    glBlitFramebuffer(0, 0, width, height, port.x, y0, port.x + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);
   glUseProgram(0);

@@ -57,7 +57,8 @@ class Renderer {
   /// Replaces the car's meshes (the tuning panel's car dropdown).
   void setCar(const CarSettings& car, const TriangleMesh* body = nullptr);
 
-  /// Draws into the default framebuffer, `width`×`height` pixels; `ghosts` translucent after
+  /// Draws into the default framebuffer, `width`×`height` pixels (or its part
+  /// RenderSettings::viewport); `ghosts` translucent after
   /// the opaque scene and the glass (ghost_car.h); `others`, the race's other cars, opaque in
   /// their own paint with their shadows (field_car.h).
   FrameStats draw(const VehicleState& car, CameraMode mode, const RenderSettings& settings,
@@ -140,6 +141,10 @@ class Renderer {
   Program* active_ = nullptr;  ///< The scene program bound in the pass being drawn.
   ShadowMap shadow_map_, shadow_map_far_;  ///< The near square; the far cascade round it.
   ColourTarget scene_target_;  ///< Low: the edge blend's input (RGBA8, linear, with depth).
+  /// A viewport short of the whole target: the frame drawn here as if it were the window, then
+  /// copied into its rectangle (RGBA8 with depth, the viewport's size).
+  ColourTarget viewport_target_;
+  int viewport_w_ = 0, viewport_h_ = 0;
   GLuint empty_vao_ = 0;
   GLuint detail_tex_ = 0;  ///< surface_detail.h's texture (per-fragment presets).
   HdrTargets hdr_;

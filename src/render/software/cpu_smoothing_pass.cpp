@@ -27,7 +27,7 @@ CpuSmoothingPass::~CpuSmoothingPass() {
   glDeleteTextures(1, &smoothed_tex_);
 }
 
-int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::uint32_t sky) {
+int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::uint32_t sky, GLuint framebuffer) {
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const int spans = SmoothingFilter::changedSpans(width);
   read_back_.resize(pixels);
@@ -41,7 +41,7 @@ int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::ui
   // back in pieces while the filter's other threads smooth those already in: the read-back
   // converts the window's BGRX to RGBA pixel by pixel, on this thread alone (0.95 ms a frame at
   // 1280×720, more than the filter on two threads).
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   constexpr int kPieceRows = 96;
   filter_->run(ImageView{read_back_.data(), width, height}, smoothed_, bands_, sky, changed_, [&](int from) {

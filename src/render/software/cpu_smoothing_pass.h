@@ -26,7 +26,8 @@ class CpuSmoothingPass {
 
   /// Smooths the bound window framebuffer (`width`×`height`) below `skyline`; `sky` (RGBA8 as
   /// a little-endian word, R low) is what the open sky above holds. Returns the draw calls made.
-  int run(const Skyline& skyline, int width, int height, std::uint32_t sky);
+  /// `framebuffer`: the one bound, read back (0, the window's; a split-screen viewport's own).
+  int run(const Skyline& skyline, int width, int height, std::uint32_t sky, GLuint framebuffer = 0);
 
  private:
   std::unique_ptr<SmoothingFilter> filter_;
