@@ -74,12 +74,12 @@ ImU32 rgb(const std::array<float, 3>& c, int alpha = 255) {
 }
 
 // Five red lights in a dark housing at the top centre; all dark once they are out.
-void drawStartLights(ImDrawList* dl, ImVec2 screen, const HudRace& r) {
+void drawStartLights(ImDrawList* dl, ImVec2 o, ImVec2 screen, const HudRace& r) {
   if (r.lights_lit < 0 && !r.lights_out_flash) return;
   const float radius = std::clamp(screen.y * 0.03f, 12.0f, 30.0f);
   const float gap = radius * 0.6f;
   const float width = 5 * 2 * radius + 6 * gap;
-  const ImVec2 at{(screen.x - width) / 2, screen.y * 0.12f};
+  const ImVec2 at{o.x + (screen.x - width) / 2, o.y + screen.y * 0.12f};
   dl->AddRectFilled(at, {at.x + width, at.y + 2 * radius + 2 * gap}, IM_COL32(15, 15, 18, 230), radius * 0.5f);
   for (int k = 0; k < 5; ++k) {
     const ImVec2 c{at.x + gap + radius + static_cast<float>(k) * (2 * radius + gap), at.y + gap + radius};
@@ -91,7 +91,7 @@ void drawStartLights(ImDrawList* dl, ImVec2 screen, const HudRace& r) {
     ImFont* font = ImGui::GetFont();
     const float size = ImGui::GetFontSize() * 3.0f;
     const ImVec2 e = font->CalcTextSizeA(size, 1e9f, 0, "GO");
-    dl->AddText(font, size, {(screen.x - e.x) / 2, at.y + 2 * radius + 2 * gap + 8}, IM_COL32(60, 230, 90, 255), "GO");
+    dl->AddText(font, size, {o.x + (screen.x - e.x) / 2, at.y + 2 * radius + 2 * gap + 8}, IM_COL32(60, 230, 90, 255), "GO");
   }
 }
 
@@ -127,10 +127,10 @@ void bandStrip(ImDrawList* dl, ImVec2 corner, const MinimapLayout& m, int first,
 // then its road, so that where two parts of the lap run side by side they merge into one road;
 // then the bridges, edges and road again, over the pass below them; then the start line, a bar
 // across the road (a dot there read as a white car); the cars last.
-void drawMinimap(ImDrawList* dl, ImVec2 screen, const HudData& h) {
+void drawMinimap(ImDrawList* dl, ImVec2 o, ImVec2 screen, const HudData& h) {
   if (h.minimap == nullptr || h.minimap->samples().size() < 2) return;
   const float side = std::clamp(screen.y * 0.28f, 120.0f, 260.0f);
-  const ImVec2 corner{screen.x - side - 14, 40};
+  const ImVec2 corner{o.x + screen.x - side - 14, o.y + 40};
   const MinimapLayout& m = h.minimap->layout(side);
   const float edge = h.minimap->settings().outline_px;
   const int n = static_cast<int>(m.centre.size());
@@ -179,39 +179,53 @@ std::string gapText(double s) {
 }  // namespace
 
 void drawHud(const HudData& h) {
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
   const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  drawHud(h, HudViewport{0, 0, screen.x, screen.y});
+}
+
+void drawHud(const HudData& h, const HudViewport& v) {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  // Every place below is from the viewport's corners: `o` its top left, `screen` its size.
+  const ImVec2 o{v.x, v.y};
+  const ImVec2 screen{v.w, v.h};
+  const float x0 = o.x + 14;
   char buf[96];
 
+  // Top centre: whose view this is (split screen).
+  if (!h.driver_name.empty()) {
+    const ImVec2 e = ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * 1.3f, 1e9f, 0, h.driver_name.c_str());
+    label(dl, {o.x + (screen.x - e.x) / 2, o.y + 10}, h.driver_name.c_str(), 1.3f);
+  }
+
   // Top left: place in the race, lap, times, distance and place on the lap.
-  float y = 12;
+  float y = o.y + 12;
   if (h.race) {
     std::snprintf(buf, sizeof buf, "P%d/%d", h.race->position, h.race->cars);
-    label(dl, {14, y}, buf, 2.4f);
+    label(dl, {x0, y}, buf, 2.4f);
     std::snprintf(buf, sizeof buf, "LAP %d/%d", std::min(h.lap, h.race->laps), h.race->laps);
-    label(dl, {150, y + 8}, buf, 1.8f);
+    label(dl, {o.x + 150, y + 8}, buf, 1.8f);
     y += 46;
     if (h.race->gap_ahead_s) {
       std::snprintf(buf, sizeof buf, "AHEAD   %s  %s", gapText(*h.race->gap_ahead_s).c_str(), h.race->ahead_name.c_str());
-      label(dl, {14, y}, buf, 1.1f);
+      label(dl, {x0, y}, buf, 1.1f);
       y += 20;
     }
     if (h.race->gap_behind_s) {
       std::snprintf(buf, sizeof buf, "BEHIND  %s  %s", gapText(*h.race->gap_behind_s).c_str(), h.race->behind_name.c_str());
-      label(dl, {14, y}, buf, 1.1f);
+      label(dl, {x0, y}, buf, 1.1f);
       y += 20;
     }
     y += 6;
   } else {
     std::snprintf(buf, sizeof buf, "LAP %d", h.lap);
-    label(dl, {14, y}, buf, 1.8f);
+    label(dl, {x0, y}, buf, 1.8f);
     y += 34;
   }
   char t[32];
   // Before lights out the clock stands at zero (the lap is timed from the start signal).
   formatTime(t, sizeof t, std::max(0.0, h.lap_time_s));
   std::snprintf(buf, sizeof buf, "TIME  %s", t);
-  label(dl, {14, y}, buf, 1.3f);
+  label(dl, {x0, y}, buf, 1.3f);
   y += 24;
   if (h.best_lap_s) {
     formatTime(t, sizeof t, *h.best_lap_s);
@@ -219,7 +233,7 @@ void drawHud(const HudData& h) {
     std::snprintf(t, sizeof t, "--:--.---");
   }
   std::snprintf(buf, sizeof buf, "BEST  %s", t);
-  label(dl, {14, y}, buf, 1.3f);
+  label(dl, {x0, y}, buf, 1.3f);
   y += 24;
   // Green while ahead of the reference lap, red while behind it, white while level to the
   // hundredth shown.
@@ -228,17 +242,17 @@ void drawHud(const HudData& h) {
   };
   if (h.delta_s) {
     std::snprintf(buf, sizeof buf, "DELTA %+.2f  stored best", *h.delta_s);
-    label(dl, {14, y}, buf, 1.3f, deltaColour(*h.delta_s));
+    label(dl, {x0, y}, buf, 1.3f, deltaColour(*h.delta_s));
     y += 24;
   }
   if (h.session_delta_s) {
     std::snprintf(buf, sizeof buf, "DELTA %+.2f  session best", *h.session_delta_s);
-    label(dl, {14, y}, buf, 1.3f, deltaColour(*h.session_delta_s));
+    label(dl, {x0, y}, buf, 1.3f, deltaColour(*h.session_delta_s));
     y += 24;
   }
   // Sectors: this lap's so far, coloured against the session's bests.
   if (!h.sectors.empty()) {
-    float x = 14;
+    float x = x0;
     for (std::size_t k = 0; k < h.sectors.size(); ++k) {
       formatTime(t, sizeof t, h.sectors[k].time_s);
       std::snprintf(buf, sizeof buf, "S%zu %s", k + 1, t);
@@ -257,25 +271,25 @@ void drawHud(const HudData& h) {
   const double pct = h.lap_length_m > 0 ? 100.0 * along_m / h.lap_length_m : 0;
   std::snprintf(buf, sizeof buf, "%s / %s  (%.1f %%)", hudDistance(along_m, h.mph).c_str(),
                 hudDistance(h.lap_length_m, h.mph).c_str(), pct);
-  label(dl, {14, y}, buf, 1.1f);
+  label(dl, {x0, y}, buf, 1.1f);
   y += 20;
   std::snprintf(buf, sizeof buf, "DIST  %s", hudDistance(h.distance_m, h.mph).c_str());
-  label(dl, {14, y}, buf, 1.1f);
+  label(dl, {x0, y}, buf, 1.1f);
   y += 20;
   if (!h.not_counted.empty()) {
     std::snprintf(buf, sizeof buf, "lap not counted: %s", h.not_counted.c_str());
-    label(dl, {14, y}, buf, 1.1f, IM_COL32(255, 150, 40, 255));
+    label(dl, {x0, y}, buf, 1.1f, IM_COL32(255, 150, 40, 255));
   }
 
   // Top right: frame rate, the minimap below it.
   std::snprintf(buf, sizeof buf, "%.0f FPS", h.fps);
-  label(dl, {screen.x - 90, 12}, buf, 1.1f);
-  drawMinimap(dl, screen, h);
+  label(dl, {o.x + screen.x - 90, o.y + 12}, buf, 1.1f);
+  drawMinimap(dl, o, screen, h);
 
   // Bottom right: the tachometer. A 240° dial from 0 to the limiter + 1000 rpm, needle angle
   // θ = θ0 + (rpm / max)·240°, with the red zone from the redline to the end.
   const float radius = std::clamp(screen.y * 0.13f, 50.0f, 120.0f);
-  const ImVec2 c{screen.x - radius - 24, screen.y - radius - 24};
+  const ImVec2 c{o.x + screen.x - radius - 24, o.y + screen.y - radius - 24};
   const double max_rpm = std::ceil((h.redline_rpm + 1000) / 1000) * 1000;
   const float start = static_cast<float>(std::numbers::pi * 0.75), sweep = static_cast<float>(std::numbers::pi * 1.5);
   const auto angle = [&](double rpm) { return start + sweep * static_cast<float>(std::clamp(rpm / max_rpm, 0.0, 1.0)); };
@@ -319,12 +333,12 @@ void drawHud(const HudData& h) {
   dl->AddText({c.x - ue.x / 2, c.y + radius * 0.92f - ue.y / 2}, IM_COL32(190, 190, 190, 255), "x1000 rpm");
 
   // The middle: the start lights, then what the player must know now.
-  float mid_y = screen.y * 0.3f;
-  if (h.race) drawStartLights(dl, screen, *h.race);
+  float mid_y = o.y + screen.y * 0.3f;
+  if (h.race) drawStartLights(dl, o, screen, *h.race);
   const auto banner = [&](const std::string& text, ImU32 fill, float scale) {
     const float size = ImGui::GetFontSize() * scale;
     const ImVec2 e = font->CalcTextSizeA(size, 1e9f, 0, text.c_str());
-    const ImVec2 at{(screen.x - e.x) / 2, mid_y};
+    const ImVec2 at{o.x + (screen.x - e.x) / 2, mid_y};
     dl->AddRectFilled({at.x - 12, at.y - 6}, {at.x + e.x + 12, at.y + e.y + 6}, fill, 8);
     dl->AddText(font, size, at, kText, text.c_str());
     mid_y += e.y + 20;
@@ -340,7 +354,7 @@ void drawHud(const HudData& h) {
     banner("CHEQUERED FLAG: last lap to the line", IM_COL32(0, 0, 0, 200), 1.6f);
   }
   if (h.wrong_way) banner("WRONG WAY", IM_COL32(180, 0, 0, 200), 4.0f);
-  drawStuckHint(h);
+  drawStuckHint(h, v);
 }
 
 void clearHudMiddle(HudData& hud) {

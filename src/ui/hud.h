@@ -80,6 +80,15 @@ struct HudData {
   /// The track's minimap; null: none. The caller's (made once per track), not a copy each frame.
   const Minimap* minimap = nullptr;
   std::vector<HudMapCar> map_cars;
+  /// The driver's name, shown at the top of the HUD (split screen: whose viewport it is);
+  /// empty: none.
+  std::string driver_name;
+};
+
+/// Where the HUD is laid out: a rectangle of the window in ImGui's pixels, x right and y down
+/// from the window's top-left corner (split screen: one player's viewport).
+struct HudViewport {
+  float x = 0, y = 0, w = 0, h = 0;
 };
 
 /// The speed as the HUD shows it: in the player's units, with their label.
@@ -94,6 +103,8 @@ HudSpeed hudSpeed(const HudData& hud);
 std::string hudDistance(double metres, bool imperial);
 
 void drawHud(const HudData& hud);
+/// The HUD laid out within `viewport`, every part placed and sized from its corners.
+void drawHud(const HudData& hud, const HudViewport& viewport);
 /// The HUD with nothing in the middle of the screen (the start lights, the banners): a menu,
 /// the results or the controls overlay is there, and the HUD is drawn over every window.
 void clearHudMiddle(HudData& hud);

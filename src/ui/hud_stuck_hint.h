@@ -5,6 +5,7 @@
 
 namespace redline {
 
-void drawStuckHint(const HudData& hud);
+/// Under the middle of `viewport` (the whole window outside split screen).
+void drawStuckHint(const HudData& hud, const HudViewport& viewport);
 
 }  // namespace redline
