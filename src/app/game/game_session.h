@@ -17,6 +17,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct SessionField {
   /// The player's car is driven by a person (false under the autopilot): the sim does not put
   /// it back on the road for standing still (stuck_watch.h).
   bool player_is_person = true;
+  /// Split screen (split_window.h): the names of the other people at the wheel, each with a car
+  /// of their own in the slots just behind the player's (the player's slot moved up where they
+  /// would not fit behind it). Empty: the player alone.
+  std::vector<std::string> more_players;
 };
 
 class GameSession {
@@ -66,6 +71,20 @@ class GameSession {
   /// jump start is the player's to make). Returns the player's lap completed this tick, if
   /// any; every car's is in lapsThisTick().
   std::optional<LapRecord> tick(const DriverInput* player);
+  /// One tick of a split-screen session: person k's input in `persons[k]` (null: the AI drives
+  /// that car). Returns the seated player's lap, if any.
+  std::optional<LapRecord> tick(std::span<const DriverInput* const> persons);
+  /// The people at the wheel (1 but in split screen), and which of them "the player" means
+  /// for everything below (the HUD, the records, resetCar, retirePlayer): each viewport and
+  /// each player's records seat theirs before reading.
+  [[nodiscard]] std::size_t seats() const { return persons_.size(); }
+  void seat(std::size_t k) {
+    seat_ = std::min(k, persons_.size() - 1);
+    player_ = persons_[seat_];
+  }
+  [[nodiscard]] std::size_t seated() const { return seat_; }
+  /// The car of person k.
+  [[nodiscard]] std::size_t seatCar(std::size_t k) const { return persons_[k]; }
   /// One tick with every car's input given (a replay's), one per car.
   std::optional<LapRecord> tick(const std::vector<DriverInput>& inputs);
   /// Race control, in a race.
@@ -114,7 +133,7 @@ class GameSession {
   [[nodiscard]] const std::vector<DriverInput>& carInputs() const { return car_inputs_; }
 
   /// The player's input of every tick so far, in order.
-  [[nodiscard]] const std::vector<DriverInput>& inputs() const { return inputs_; }
+  [[nodiscard]] const std::vector<DriverInput>& inputs() const { return seats_[seat_].inputs; }
   /// Whether a person drives the player's car (SessionField::player_is_person).
   [[nodiscard]] bool playerIsPerson() const { return player_is_person_; }
   /// The player's input of the last tick.
@@ -127,8 +146,8 @@ class GameSession {
   [[nodiscard]] int wallHits() const { return field_->result(player_).wall_hits; }
   /// Why the player's car was last put back on the road ("car reset", "left the track",
   /// "stuck, car reset") and when (s); empty before the first time.
-  [[nodiscard]] const std::string& lastResetReason() const { return last_reset_reason_; }
-  [[nodiscard]] double lastResetS() const { return last_reset_s_; }
+  [[nodiscard]] const std::string& lastResetReason() const { return seats_[seat_].reset_reason; }
+  [[nodiscard]] double lastResetS() const { return seats_[seat_].reset_s; }
   /// Every car's sector times as driven.
   [[nodiscard]] const SectorClock& sectors() const { return *sectors_; }
   /// The car was tuned since the start (its laps are on a modified setup).
@@ -153,11 +172,19 @@ class GameSession {
   void start(const CarSettings& car, VehicleModel model, const SessionField& field);
   void build(const CarSettings& car);
   /// The step after every car's input is set; `player`: the person's input, for the stuck hint.
-  std::optional<LapRecord> stepField(const DriverInput* player);
+  std::optional<LapRecord> stepField(std::span<const DriverInput* const> persons);
+  /// What is kept for each person at the wheel (seat()).
+  struct Seat {
+    StuckHint stuck_hint;  ///< "Backspace: back on the road".
+    std::vector<DriverInput> inputs;  ///< Their car's input of every tick.
+    std::string reset_reason;
+    double reset_s = -1;
+  };
   struct Done {
     std::uint64_t state_hash = 0;
     std::vector<CarRaceResult> results;
   };
+  /// The player's slot (the first person's: the others follow it).
   static std::size_t slotOf(const SessionField& field, int cars);
 
   const Track* track_;
@@ -166,19 +193,18 @@ class GameSession {
   std::vector<Difficulty> ai_levels_;
   std::unique_ptr<RaceField> field_;
   bool player_is_person_ = true;  ///< SessionField's, kept for the session's replay.
-  StuckHint stuck_hint_;  ///< The player's "Backspace: back on the road".
-  std::size_t player_ = 0;
+  std::size_t player_ = 0;  ///< The seated person's car.
+  std::vector<std::size_t> persons_{0};  ///< Each person's car.
+  std::vector<Seat> seats_{1};
+  std::size_t seat_ = 0;
   std::vector<std::string> names_;
   std::vector<VehicleState> previous_;
   std::vector<DriverInput> car_inputs_;
   const std::vector<std::optional<LapRecord>>* laps_ = nullptr;
-  std::vector<DriverInput> inputs_;
   std::vector<DriverInput> field_inputs_;
   std::optional<Done> done_;
   std::unique_ptr<SectorClock> sectors_;
-  std::string last_reset_reason_;
-  double last_reset_s_ = -1;
-  int manual_resets_ = 0;
+  int manual_resets_ = 0;  ///< Everyone's.
   bool tuned_ = false;
 };
 
