@@ -10,6 +10,7 @@ add_library(redline_input STATIC
   control_mapper.cpp
   speed_sensitive_steering.cpp
   brake_to_reverse.cpp
+  split_controls.cpp
   joystick_reading.cpp
   feedback/feedback_model.cpp
   feedback/haptic3_device.cpp

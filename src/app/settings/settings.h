@@ -10,6 +10,7 @@
 #include "input/control_mapper.h"
 #include "input/feedback/feedback_settings.h"
 #include "input/feedback/haptic3_device.h"
+#include "input/split_controls.h"
 #include "sim/assists/assist_preset.h"
 #include "render/render_settings.h"  // QualityPreset
 
@@ -31,6 +32,12 @@ using ControlSettings = ControlMapperSettings;
 
 enum class SpeedUnits { Kmh, Mph };
 
+/// Split screen's keyboard halves ([split.player1], [split.player2]; input/split_controls.h).
+struct SplitSettings {
+  std::vector<ControlBindings> player1 = keyboardHalf(1);
+  std::vector<ControlBindings> player2 = keyboardHalf(2);
+};
+
 struct Settings {
   DisplaySettings display;
   ControlSettings controls;
@@ -47,6 +54,7 @@ struct Settings {
   /// the pause menu still open it).
   bool controls_help_seen = false;
   AssistPreset assists = AssistPreset::All;  ///< [assists] preset, for the player's car.
+  SplitSettings split;
 };
 
 }  // namespace redline

@@ -134,7 +134,7 @@ class Reader {
 
 // [controls.bindings]: every key is a control's name; each is read on its own, so one bad
 // binding keeps only its control's default.
-void readBindings(Reader& r, Settings& s) {
+void readBindings(Reader& r, std::vector<ControlBindings>& bindings) {
   const toml::table* t = r.all();
   if (t == nullptr) return;
   for (const auto& [key, node] : *t) {
@@ -159,7 +159,7 @@ void readBindings(Reader& r, Settings& s) {
       r.bad(node, key.str(), "an array of bindings like \"key:Left\", \"button:a\", \"axis:leftx-\"");
       continue;
     }
-    for (ControlBindings& cb : s.controls.bindings) {
+    for (ControlBindings& cb : bindings) {
       if (cb.control == *control) cb.sources = sources;
     }
   }
@@ -179,7 +179,7 @@ void readKey(Reader& r, const SettingKey& key, Settings& s) {
         } else if constexpr (std::is_same_v<Type, TextKey>) {
           r.string(name, type.expected, [&](const std::string& v) { return type.parse(v, s); });
         } else {
-          readBindings(r, s);
+          readBindings(r, type.field(s));
         }
       },
       key.type);
@@ -254,7 +254,7 @@ void writeKey(std::ostringstream& o, const SettingKey& key, const Settings& s) {
           const std::string text = type.print(s);
           if (!text.empty() || !type.omitted_when_empty) o << key.name << " = " << quoted(text) << '\n';
         } else {
-          for (const ControlBindings& cb : s.controls.bindings) {
+          for (const ControlBindings& cb : type.field(fields)) {
             o << controlName(cb.control) << " = [";
             for (std::size_t i = 0; i < cb.sources.size(); ++i) o << (i ? ", " : "") << quoted(bindingText(cb.sources[i]));
             o << "]\n";

@@ -80,6 +80,10 @@ std::vector<SettingKey> makeKeys() {
   k.push_back({keyboard, "pedal_release_per_s",
                number(rate, "1/s", [](Settings& s) -> double& { return s.controls.keyboard.pedal_release_per_s; })});
   k.push_back({"controls.bindings", "", BindingsKey{}});
+  // Split screen's keyboard halves (input/split_controls.h); their pads and wheels take the
+  // buttons and axes of [controls.bindings].
+  k.push_back({"split.player1", "", BindingsKey{[](Settings& s) -> std::vector<ControlBindings>& { return s.split.player1; }}});
+  k.push_back({"split.player2", "", BindingsKey{[](Settings& s) -> std::vector<ControlBindings>& { return s.split.player2; }}});
   // Speed-sensitive steering for keys and pads (input/speed_sensitive_steering.h).
   k.push_back({"controls.speed_steer", "enabled",
                BooleanKey{[](Settings& s) -> bool& { return s.controls.speed_steer.enabled; }}});

@@ -39,9 +39,14 @@ struct TextKey {
   bool omitted_when_empty = false;                            ///< Not written while empty.
 };
 
-/// The bindings table: one key per control (named by controlName), each an array of binding
-/// texts ("key:Left", "axis:leftx-@GUID").
-struct BindingsKey {};
+/// A bindings table: one key per control (named by controlName), each an array of binding
+/// texts ("key:Left", "axis:leftx-@GUID"): [controls.bindings], and split screen's keyboard
+/// halves [split.player1] and [split.player2] (input/split_controls.h).
+struct BindingsKey {
+  std::vector<ControlBindings>& (*field)(Settings&) = [](Settings& s) -> std::vector<ControlBindings>& {
+    return s.controls.bindings;
+  };
+};
 
 struct SettingKey {
   std::string table;  ///< "" (the top level), "display", "controls.steer_axis", ...
