@@ -127,6 +127,12 @@ redline_cli_test(client_tests)
 # client_tests so that `ctest -R PlayRace` runs it alone.
 redline_test(play_race_tests LINKS redline_app SOURCES app/cli/play_race_test.cpp)
 redline_cli_test(play_race_tests)
+# Split screen (issue 20 item 1): `play --players 2 ... --autopilot --json` offscreen to the flag
+# (about a minute and a half of wall time), the viewports' layout, the seats of a session, and
+# the refusals of --players and --names.
+redline_test(play_split_tests LINKS redline_app SOURCES app/cli/play_split_test.cpp)
+redline_cli_test(play_split_tests)
+redline_test(split_layout_tests LINKS redline_app SOURCES app/game/split_layout_test.cpp)
 # The race HUD's pure parts: sector times marked against the session's bests, distances in the
 # player's units; the race session's start (the AI held, a player's jump start) and finish.
 redline_test(game_race_tests LINKS redline_app SOURCES app/game/sector_clock_test.cpp ui/hud_distance_test.cpp
@@ -172,7 +178,7 @@ redline_test(input_tests LINKS redline_input SOURCES input/axis_curve_test.cpp
   input/joystick_reading_test.cpp input/speed_steer_reverse_test.cpp
   input/feedback/haptic3_device_test.cpp input/falcon/falcon_kinematics_test.cpp
   input/falcon/falcon_protocol_test.cpp input/falcon/falcon_driver_test.cpp
-  input/falcon/falcon_crash_test.cpp)
+  input/falcon/falcon_crash_test.cpp input/split_controls_test.cpp)
 # The interface's pure parts (tests/ui): the telemetry panel's span and zoom, the minimap's geometry.
 redline_test(ui_tests LINKS redline_ui SOURCES ui/telemetry_window_test.cpp ui/minimap_test.cpp)
 # The player's settings file: round trip, corrupt-file recovery, bad values.

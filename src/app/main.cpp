@@ -104,6 +104,8 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--port", play.port, "--driver scr: the client's UDP port")->check(CLI::Range(1, 65535))->capture_default_str();
   play_cmd->add_option("--scr-address", play.scr_address, "--driver scr: the address to listen on (loopback unless given)")
       ->capture_default_str();
+  play_cmd->add_option("--players", play.players, "People at the wheel, 1..4: 2 to 4 race in split screen");
+  play_cmd->add_option("--names", play.names, "Split screen: the players' names, comma-separated (A,B,...)");
   play_cmd->add_flag("--autopilot", play.autopilot,
                      "The AI drives your car through the game's loop; no menus; quits after the results");
 

@@ -8,6 +8,9 @@
 #include "app/cli/replay_command.h"
 #include "app/game/replay_window.h"
 #include "app/cli/quality_option.h"
+#include "app/game/split_window.h"
+#include "app/settings/settings_file.h"
+#include "input/split_controls.h"
 #include "sim/ai/difficulty.h"
 
 namespace redline {
@@ -29,6 +32,10 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
               << Error{"", 0, "--grid", "a slot from 1 to --opponents + 1 (" + std::to_string(play.opponents + 1) + "), or 0 for last",
                        std::to_string(play.grid)}.message()
               << '\n';
+    return kExitBadInput;
+  }
+  if (play.players < 1 || play.players > kMaxSplitPlayers) {
+    std::cerr << "redline: " << Error{"", 0, "--players", "1 to 4 people at the wheel", std::to_string(play.players)}.message() << '\n';
     return kExitBadInput;
   }
   GameWindowOptions game;
@@ -61,13 +68,48 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
     const int code = runReplayCommand(play.replay, options);
     return code == kExitOk ? kExitRuntime : code;
   }
+  // Split screen: its own window loop, a race (the ghost of a time trial is one driver's).
+  const auto split = [&](const GameWindowOptions& g, const CommonOptions& o) -> std::optional<int> {
+    const std::filesystem::path settings = defaultSettingsPath();
+    const std::string known = settings.empty() ? "" : loadSettings(settings).settings.driver_name;
+    const std::vector<std::string> names = splitPlayerNames(g.race.players, play.name, play.names, known);
+    for (std::size_t a = 0; a < names.size(); ++a) {
+      for (std::size_t b = a + 1; b < names.size(); ++b) {
+        if (names[a] != names[b]) continue;
+        std::cerr << "redline: " << Error{"", 0, "--names", "a different name for each player", "'" + names[a] + "' twice"}.message()
+                  << '\n';
+        return kExitBadInput;
+      }
+    }
+    return runSplitWindow(g, o, names, why);
+  };
+  if (play.players > 1 && play.replay.empty()) {
+    game.race.players = play.players;
+    game.race.mode = GameMode::Race;
+    if (std::optional<int> code = split(game, options)) return *code;
+    std::cerr << "redline: cannot open the game window (" << why << ")\n";
+    return kExitRuntime;
+  }
   std::string replay_chosen;
-  std::optional<int> code = runGameWindow(game, options, why, &replay_chosen);
-  // A replay picked in the main menu: watched in its own window, then back to the menu.
-  while (code && *code == kExitOk && !replay_chosen.empty()) {
-    const std::string file = std::exchange(replay_chosen, {});
-    if (const std::optional<int> watched = runReplayWindow(file, game, options, why); !watched) break;
-    code = runGameWindow(game, options, why, &replay_chosen);
+  std::optional<SplitChoice> split_chosen;
+  std::optional<int> code = runGameWindow(game, options, why, &replay_chosen, &split_chosen);
+  // A replay picked in the main menu: watched in its own window, then back to the menu; a
+  // split-screen race started there, raced in its own window, then back to the menu.
+  while (code && *code == kExitOk && (!replay_chosen.empty() || split_chosen)) {
+    if (split_chosen) {
+      GameWindowOptions g = game;
+      g.race = split_chosen->race;
+      CommonOptions o = options;
+      o.track = split_chosen->track;
+      o.car = split_chosen->car;
+      split_chosen.reset();
+      if (const std::optional<int> raced = split(g, o); !raced || *raced == kExitBadInput) return raced.value_or(kExitRuntime);
+      game.race = g.race;  // The menu opens again on the race just run.
+    } else {
+      const std::string file = std::exchange(replay_chosen, {});
+      if (const std::optional<int> watched = runReplayWindow(file, game, options, why); !watched) break;
+    }
+    code = runGameWindow(game, options, why, &replay_chosen, &split_chosen);
   }
   if (code) return *code;
   // shared/CLI.md: with no display, say so in one line, run a one-lap headless race with the AI

@@ -28,6 +28,8 @@ struct PlayOptions {
   int port = 3001;                     ///< --port, with --driver scr.
   std::string scr_address = "127.0.0.1";  ///< --scr-address, with --driver scr.
   std::string server;                  ///< --server HOST:PORT: each lap also to this leaderboard server.
+  int players = 1;                     ///< --players N (1..4): more than 1 races in split screen.
+  std::string names;                   ///< --names A,B,..: the split-screen players' names.
 };
 
 int runPlayCommand(const PlayOptions& play, const CommonOptions& options);

@@ -32,7 +32,7 @@ void fieldCars(const GameSession& session, double alpha, std::vector<FieldCar>& 
 }
 
 void drawNameTags(const GameSession& session, const std::vector<FieldCar>& cars, const CameraView& view,
-                  int width_px, int height_px) {
+                  int width_px, int height_px, float x0_px, float y0_px) {
   const Mat4 vp = view.projection * view.view;
   struct Tag {
     float x, y, distance;
@@ -54,8 +54,8 @@ void drawNameTags(const GameSession& session, const std::vector<FieldCar>& cars,
     if (w < 0.5f) continue;
     const float nx = row(0) / w, ny = row(1) / w;
     if (std::abs(nx) > 1.1f || std::abs(ny) > 1.1f) continue;
-    tags.push_back({(nx + 1) * 0.5f * static_cast<float>(width_px), (1 - ny) * 0.5f * static_cast<float>(height_px),
-                    distance, i});
+    tags.push_back({x0_px + (nx + 1) * 0.5f * static_cast<float>(width_px),
+                    y0_px + (1 - ny) * 0.5f * static_cast<float>(height_px), distance, i});
   }
   // The nearest first; a farther name that would overlap one already placed is left out (a pack
   // far ahead would otherwise be a smear of names).

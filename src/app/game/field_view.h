@@ -21,8 +21,9 @@ void fieldCars(const GameSession& session, double alpha, std::vector<FieldCar>& 
 
 /// The names over the cars in `cars` (fieldCars' order) seen from `view`, nearest last, within
 /// 150 m; needs a current ImGui frame.
+/// `x0_px`, `y0_px`: the view's top-left corner in the window (split screen's viewports).
 void drawNameTags(const GameSession& session, const std::vector<FieldCar>& cars, const CameraView& view,
-                  int width_px, int height_px);
+                  int width_px, int height_px, float x0_px = 0, float y0_px = 0);
 
 /// Every car's dot on the minimap.
 void fillMap(const GameSession& session, HudData& hud);

@@ -89,7 +89,7 @@ Result<GameCompetition> GameCompetition::open(const CompetitionOptions& options,
   Result<GameRecords> records = GameRecords::open(setup);
   if (!records) return records.error();
   SessionSource source{common.track, setup.track_hash, common.car, car.value().toml, setup.run.model, common.seed};
-  if (!options.name.empty()) rememberName(driver);
+  if (!options.name.empty() && options.remember_name) rememberName(driver);
   GameCompetition c(options, std::move(records.value()), std::move(source), driver.empty());
   c.ghost_loaded_ = c.records_.best().has_value();
   c.claims_stock_ = !car.value().modified;

@@ -31,6 +31,8 @@ struct CompetitionOptions {
   std::string record;  ///< --record: save the session as a replay here on quitting.
   bool ask_name = true;  ///< Ask for a name where none is known (not under --autopilot).
   std::string server;  ///< --server HOST:PORT: each lap also goes to this leaderboard server.
+  /// `name` is kept in settings.toml as the driver's (not split screen's other players' names).
+  bool remember_name = true;
 };
 
 class GameCompetition {

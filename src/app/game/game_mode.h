@@ -36,6 +36,9 @@ struct RaceSetup {
   Difficulty difficulty = Difficulty::Pro;
   /// The player's place on the grid, 1 (pole) to opponents + 1; 0: last, behind the field.
   int grid_slot = 0;
+  /// People at the wheel, 1..4 (kMaxSplitPlayers): more than one races in split screen
+  /// (split_window.h), the others' cars in the slots behind the first's.
+  int players = 1;
 };
 
 }  // namespace redline

@@ -167,7 +167,8 @@ SessionChoice choiceFor(const CommonOptions& options) {
 }  // namespace
 
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
-                                 std::string& why_no_window, std::string* replay_chosen) {
+                                 std::string& why_no_window, std::string* replay_chosen,
+                                 std::optional<SplitChoice>* split_chosen) {
   // From the first line of main().
   const auto started = processStart();
   CompetitionOptions competition_options = game.competition;
@@ -310,6 +311,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     if (in_menu) {
       switch (menu.draw()) {
         case MainMenuAction::Start: {
+          if (split_chosen && menu.setup().mode == GameMode::Race && menu.setup().players > 1) {
+            // Split screen has a window loop of its own (split_window.h): the caller runs it.
+            *split_chosen = SplitChoice{menu.setup(), menu.track(), menu.car()};
+            quit = true;
+            break;
+          }
           in_menu = false;
           stage->race = menu.setup();
           const bool same = menu.track() == choice.tracks[static_cast<std::size_t>(choice.track)] &&

@@ -31,9 +31,17 @@ struct GameWindowOptions {
   std::optional<ScrServerOptions> scr;
 };
 
+/// A race the main menu started with Players > 1: the caller runs it in split screen
+/// (split_window.h) on this track and car, then may open the menu again.
+struct SplitChoice {
+  RaceSetup race;
+  std::string track, car;
+};
+
 /// `replay_chosen`: set where the player picked a replay to watch in the main menu (the caller
-/// shows it and may open the menu again).
+/// shows it and may open the menu again); `split_chosen`, where they started a split-screen race.
 std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOptions& options,
-                                 std::string& why_no_window, std::string* replay_chosen = nullptr);
+                                 std::string& why_no_window, std::string* replay_chosen = nullptr,
+                                 std::optional<SplitChoice>* split_chosen = nullptr);
 
 }  // namespace redline

@@ -104,6 +104,8 @@ MainMenuAction MainMenu::draw() {
   ImGui::TextUnformatted("Race");
   ImGui::SliderInt("Laps", &setup_.laps, 1, kMaxLaps);
   ImGui::SliderInt("Opponents", &setup_.opponents, 0, kMaxOpponents);
+  // More than one: a split-screen race (keyboard halves, then a pad each; README, "Split screen").
+  ImGui::SliderInt("Players", &setup_.players, 1, 4);
   // 0 reads "last"; a slot past the field is last too (GameSession::slotOf).
   setup_.grid_slot = std::clamp(setup_.grid_slot, 0, setup_.opponents + 1);
   ImGui::SliderInt("Grid slot", &setup_.grid_slot, 0, setup_.opponents + 1, setup_.grid_slot == 0 ? "last" : "%d");
