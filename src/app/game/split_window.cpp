@@ -86,6 +86,9 @@ void drawStandings(const GameSession& session, const ViewportPx& v) {
   }
 }
 
+// Player k has something to drive with: a keyboard half (players 1 and 2) or their own device.
+bool hasControls(int k, const RawInputs& raw) { return k < 2 || static_cast<std::size_t>(k) < raw.devices.size(); }
+
 }  // namespace
 
 std::vector<std::string> splitPlayerNames(int players, const std::string& first, const std::string& given,
@@ -244,8 +247,9 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
       for (int k = 0; k < players; ++k) {
         const auto i = static_cast<std::size_t>(k);
         inputs[i] = controls.tickInput(k);
-        // The AI drives under the autopilot and after a player's flag (the cool-down lap).
-        given[i] = game.autopilot || flag_s[i] >= 0 ? nullptr : &inputs[i];
+        // The AI drives under the autopilot, after a player's flag (the cool-down lap), and for
+        // a player with no keyboard half whose pad is not connected yet.
+        given[i] = game.autopilot || flag_s[i] >= 0 || !hasControls(k, raw) ? nullptr : &inputs[i];
       }
       session.tick(std::span<const DriverInput* const>(given));
       for (int k = 0; k < players; ++k) {
@@ -300,9 +304,7 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
       hud.minimap = &minimap;
       fillMap(session, hud);
       hud.driver_name = names[i];
-      if (!game.autopilot && k >= 2 && static_cast<std::size_t>(k) >= raw.devices.size()) {
-        hud.message = "Connect a pad for " + names[i];
-      }
+      if (!game.autopilot && !hasControls(k, raw)) hud.message = "AI driving: connect a pad for " + names[i];
       const ImVec2 lo{static_cast<float>(v.x), static_cast<float>(v.y)};
       const ImVec2 hi{lo.x + static_cast<float>(v.w), lo.y + static_cast<float>(v.h)};
       fg->PushClipRect(lo, hi, false);

@@ -290,5 +290,40 @@ TEST(SettingsFile, TheMenusSaveKeepsTheKeysSavedElsewhere) {
   EXPECT_EQ(now.display.vsync, !at_start.display.vsync);
 }
 
+// Split screen's keyboard halves (input/split_controls.h) are tables of their own: a player's key
+// read back as written, the other player's half left at its default, and both written out.
+std::vector<std::string> bindingTexts(const std::vector<ControlBindings>& bindings) {
+  std::vector<std::string> out;
+  for (const ControlBindings& cb : bindings) {
+    std::string line(controlName(cb.control));
+    for (const Binding& b : cb.sources) line += " " + bindingText(b);
+    out.push_back(line);
+  }
+  return out;
+}
+
+TEST(SettingsFile, SplitScreensKeyboardHalvesAreReadAndWritten) {
+  const LoadedSettings l = parseSettings("[split.player2]\nthrottle = [\"key:I\"]\n", "s.toml");
+  EXPECT_TRUE(l.warnings.empty());
+  const Settings d;
+  for (const ControlBindings& cb : l.settings.split.player2) {
+    if (cb.control == Control::Throttle) {
+      ASSERT_EQ(cb.sources.size(), 1u);
+      EXPECT_EQ(bindingText(cb.sources[0]), "key:I");
+    }
+  }
+  EXPECT_EQ(bindingTexts(l.settings.split.player1), bindingTexts(d.split.player1));
+  EXPECT_EQ(bindingTexts(l.settings.controls.bindings), bindingTexts(d.controls.bindings));  // [controls.bindings] untouched.
+  const fs::path path = scratch("split") / "settings.toml";
+  ASSERT_TRUE(saveSettings(path, l.settings));
+  const std::string text = slurp(path);
+  EXPECT_NE(text.find("[split.player1]"), std::string::npos);
+  EXPECT_NE(text.find("[split.player2]"), std::string::npos);
+  const LoadedSettings again = loadSettings(path);
+  EXPECT_TRUE(again.warnings.empty());
+  EXPECT_EQ(bindingTexts(again.settings.split.player2), bindingTexts(l.settings.split.player2));
+  EXPECT_EQ(bindingTexts(again.settings.split.player1), bindingTexts(d.split.player1));
+}
+
 }  // namespace
 }  // namespace redline
