@@ -312,10 +312,18 @@ void drawHud(const HudData& h, const HudViewport& v) {
   const HudSpeed speed = hudSpeed(h);
   std::snprintf(buf, sizeof buf, "%.0f", speed.value);
   ImFont* font = ImGui::GetFont();
-  const float big = ImGui::GetFontSize() * 2.6f;
+  // A dial smaller than a 720-pixel-high view's (split screen's halves and quadrants) gets its
+  // figures smaller in step, the unit beside the speed: below it, it ran into "x1000 rpm".
+  const float dial = std::clamp(radius / (0.13f * 720.0f), 0.55f, 1.0f);
+  const float big = ImGui::GetFontSize() * 2.6f * dial;
   const ImVec2 ext = font->CalcTextSizeA(big, 1e9f, 0, buf);
   dl->AddText(font, big, {c.x - ext.x / 2, c.y + radius * 0.25f}, kText, buf);
-  dl->AddText({c.x - 14, c.y + radius * 0.25f + ext.y}, kText, speed.unit);
+  if (dial < 1.0f) {
+    const ImVec2 ue = ImGui::CalcTextSize(speed.unit);
+    dl->AddText({c.x + ext.x / 2 + 3, c.y + radius * 0.25f + ext.y - ue.y}, kText, speed.unit);
+  } else {
+    dl->AddText({c.x - 14, c.y + radius * 0.25f + ext.y}, kText, speed.unit);
+  }
   if (h.gear < 0) {
     std::snprintf(buf, sizeof buf, "R");
   } else if (h.gear == 0) {
@@ -335,8 +343,10 @@ void drawHud(const HudData& h, const HudViewport& v) {
   // The middle: the start lights, then what the player must know now.
   float mid_y = o.y + screen.y * 0.3f;
   if (h.race) drawStartLights(dl, o, screen, *h.race);
+  // In a view under 720 pixels high the banners shrink with it (to half in split screen's).
+  const float fit = std::clamp(screen.y / 720.0f, 0.5f, 1.0f);
   const auto banner = [&](const std::string& text, ImU32 fill, float scale) {
-    const float size = ImGui::GetFontSize() * scale;
+    const float size = ImGui::GetFontSize() * scale * fit;
     const ImVec2 e = font->CalcTextSizeA(size, 1e9f, 0, text.c_str());
     const ImVec2 at{o.x + (screen.x - e.x) / 2, mid_y};
     dl->AddRectFilled({at.x - 12, at.y - 6}, {at.x + e.x + 12, at.y + e.y + 6}, fill, 8);

@@ -304,7 +304,7 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
       hud.minimap = &minimap;
       fillMap(session, hud);
       hud.driver_name = names[i];
-      if (!game.autopilot && !hasControls(k, raw)) hud.message = "AI driving: connect a pad for " + names[i];
+
       const ImVec2 lo{static_cast<float>(v.x), static_cast<float>(v.y)};
       const ImVec2 hi{lo.x + static_cast<float>(v.w), lo.y + static_cast<float>(v.h)};
       fg->PushClipRect(lo, hi, false);
@@ -316,6 +316,14 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
         clearHudMiddle(hud);
       }
       drawHud(hud, HudViewport{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y});
+      if (!game.autopilot && !hasControls(k, raw)) {
+        // At the bottom of the view, clear of the HUD's columns.
+        const std::string text = "AI driving: connect a pad for " + names[i];
+        const ImVec2 ext = ImGui::CalcTextSize(text.c_str());
+        const ImVec2 at{lo.x + (hi.x - lo.x - ext.x) / 2, hi.y - ext.y - 14};
+        fg->AddRectFilled({at.x - 8, at.y - 4}, {at.x + ext.x + 8, at.y + ext.y + 4}, IM_COL32(0, 0, 0, 170), 4);
+        fg->AddText(at, IM_COL32(255, 210, 80, 255), text.c_str());
+      }
       fg->PopClipRect();
     }
     session.seat(0);
