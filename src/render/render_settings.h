@@ -14,6 +14,12 @@ enum class QualityPreset { Auto, Low, Medium, High, Ultra };
 /// PerFragment: the light per fragment in linear HDR, the sky pass, tone mapping to sRGB.
 enum class Lighting { PerVertex, PerFragment };
 
+/// A rectangle of the render target in pixels, x right and y down from the target's top-left
+/// corner (the window's and the HUD's coordinates); w or h 0: the whole target.
+struct ViewportPx {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
 struct RenderSettings {
   QualityPreset quality = QualityPreset::Low;  ///< The preset these came from (resolved).
   Lighting lighting = Lighting::PerVertex;
@@ -76,6 +82,10 @@ struct RenderSettings {
   bool contact_shadow = false;
   /// Where the sun stands (time_of_day.h): settings.toml's display.time_of_day, --time-of-day.
   TimeOfDay time_of_day = TimeOfDay::Noon;
+  /// Where in the target the frame goes (split screen, app/game/split_layout.h): the frame is
+  /// drawn at the viewport's size and aspect, every pass as for a window that size; empty: the
+  /// whole target.
+  ViewportPx viewport;
 };
 
 struct FrameStats {
