@@ -336,7 +336,7 @@ int main(int argc, char** argv) {
     if (!play.connect.empty()) {
       // The server sets the race: its track, car, laps and field.
       for (const char* flag : {"--car", "--track", "--model", "--mode", "--opponents", "--laps", "--grid", "--difficulty",
-                               "--replay", "--record", "--server", "--driver"}) {
+                               "--replay", "--record", "--server", "--driver", "--players", "--names"}) {
         const CLI::Option* given = app.get_option_no_throw(flag);
         if (!given) given = play_cmd->get_option_no_throw(flag);
         if (given && given->count() > 0) {
