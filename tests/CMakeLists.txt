@@ -84,6 +84,8 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/cockpit_mesh_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)
+# The circuit's dressing placed from the built track (assets/scenery).
+redline_test(scenery_tests LINKS redline_assets SOURCES assets/scenery/scenery_layout_test.cpp)
 # Tracks from other formats (assets/track_import): TORCS track XML to a TUMFTM CSV and a spec,
 # on small XML files of tests/data/torcs; and the TORCS tracks installed on the machine, if any.
 redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track_import/xml_text_test.cpp

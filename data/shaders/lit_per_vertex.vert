@@ -4,7 +4,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
 layout(location = 2) in vec3 a_normal;
-uniform mat4 u_model;
+// u_model: model_uniform.glsl, or model_instanced.glsl's per instance.
 uniform mat4 u_view_projection;
 uniform mat4 u_light;
 uniform vec3 u_eye;
@@ -39,6 +39,11 @@ void main() {
   float keep = exp(-u_fog_density * length(to_eye));
   v_base = mix(u_sky, ambient, keep);
   v_sun = sun * keep;
+  if (abs(a_colour.a * 255.0 - 4.0) < 0.5) {
+    // Emissive (the start lights; scenery_pass.cpp's kEmissive): its own colour, unlit.
+    v_base = mix(u_sky, albedo, keep);
+    v_sun = vec3(0.0);
+  }
   v_light = (u_light * w).xyz;
   gl_Position = u_view_projection * w;
 }

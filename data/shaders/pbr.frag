@@ -114,6 +114,8 @@ void main() {
   } else {
     colour += albedo * sky * 0.55 + reflected;
   }
+  // Emissive (the start lights; scenery_pass.cpp's kEmissive): half again a sunlit face's light.
+  if (v_material == 4) colour = albedo * sunIlluminance() * 0.5;
   float keep = exp(-u_fog_density * dist);
   vec3 air = skyRadiance(normalize(vec3(-v.xy, max(-v.z, 0.0) + 0.02)));
   o_colour = vec4(mix(air, colour, keep), alpha);

@@ -3,7 +3,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
 layout(location = 2) in vec3 a_normal;
-uniform mat4 u_model;
+// u_model: model_uniform.glsl, or model_instanced.glsl's per instance.
 uniform mat4 u_view_projection;
 uniform mat4 u_light;
 uniform mat4 u_light_far;  // The far cascade's (pbr.frag).

@@ -60,6 +60,11 @@ struct RenderSettings {
   /// that shadows reach past the near square, coarser (high, ultra); 1: the near map only.
   int shadow_cascades = 1;
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
+  /// The share of the circuit's trees and bushes drawn (passes/scenery_pass.h): low draws a
+  /// third, an even thinning, for llvmpipe's frame rate.
+  float scenery_density = 0.35f;
+  /// The circuit's dressing (barriers, stands, boards) farther than this is not drawn (m).
+  float scenery_distance_m = 600;
 };
 
 struct FrameStats {

@@ -109,6 +109,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   setConstantUniforms(lit_, false);
   setConstantUniforms(lit_unshadowed_, false);
   glGenVertexArrays(1, &empty_vao_);
+  scenery_ = std::make_unique<SceneryPass>(track);
   setCar(car, body);
   for (const Occluder& o : track.occluders) {
     Solid solid;
@@ -568,6 +569,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
                                       s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
       stats.triangles_drawn += sh.triangles_drawn;
       stats.draw_calls += sh.draw_calls;
+      scenery_->drawCasters(shadow_, sun_box, s, hdr, stats);
       drawCar(car, mode == CameraMode::Bumper ? CameraMode::Chase : mode, model, stats);
       for (std::size_t i = 0; i < others.size(); ++i) {
         if (sun_box.intersects(other_boxes_[i])) drawCar(others[i].state, CameraMode::Chase, model, stats);
@@ -687,6 +689,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;
+  scenery_->drawOpaque(*active_, hdr ? pbr_ : lit_unshadowed_, hdr, frustum, cam.eye, s, stats);
   timer_->end();
 
   // Sky pass (per-fragment lighting). Input: the opaque depth. Output: the sky where it is clear.
@@ -711,6 +714,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
+  scenery_->drawTransparent(*active_, frustum, cam.eye, s, stats);
   drawGhosts(ghosts, car, model, stats);
   timer_->end();
   if (s.mirror) drawMirror(car, width, height, s.occlusion && !s.naive, hdr, stats);

@@ -37,6 +37,7 @@
 #include "render/gl/program.h"
 #include "render/occlusion_culler.h"
 #include "render/passes/hdr_targets.h"
+#include "render/passes/scenery_pass.h"
 #include "render/passes/shadow_map.h"
 #include "render/quality_preset.h"
 #include "render/render_settings.h"
@@ -80,6 +81,8 @@ class Renderer {
   void setMeasuring(bool on);
   /// The GPU timer's newest complete frame, per pass (ms; gl/gpu_timer.h).
   [[nodiscard]] const GpuTimer& gpuTimer() const { return *timer_; }
+  /// The start lights on the gantry over the grid: red lights lit, 0..5 (passes/scenery_pass.h).
+  void setStartLights(int lit) { scenery_->setStartLights(lit); }
 
  private:
   struct Mesh {
@@ -161,6 +164,7 @@ class Renderer {
   };
   std::vector<Solid> solids_;
   OcclusionCuller culler_, mirror_culler_{128, 32};
+  std::unique_ptr<SceneryPass> scenery_;  ///< The circuit's dressing (passes/scenery_pass.h).
 };
 
 }  // namespace redline

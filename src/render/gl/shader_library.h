@@ -33,6 +33,9 @@ enum class ProgramId {
   Tonemap,                 ///< HDR to the display.
   FxaaBands,               ///< The edge blend (low and medium).
   Copy,                    ///< The CPU smoothing pass's result copied back (software rasterisers).
+  LitPerVertexInstanced,   ///< Low: the scenery's instanced props, unshadowed.
+  PbrInstanced,            ///< Medium and up: the same, lit per fragment.
+  ShadowInstanced,         ///< The props' depth from the sun.
   Count
 };
 

@@ -1,0 +1,80 @@
+#pragma once
+// The circuit's dressing (assets/scenery/): barriers, fences, stands, the gantry and its start
+// lights, distance boards, street lamps, painted lines (one static mesh, in grid cells culled to
+// the view), and the trees and bushes, instanced: one glDrawElementsInstanced a kind.
+//
+// Reads: the scene program the renderer has bound and set up for the frame (view, sun, fog,
+// shadow maps); the instanced programs take its uniforms' values each draw (copyUniforms), so
+// that they always light as the scene does. Writes: the bound framebuffer's colour and depth.
+// Needs a current OpenGL 3.3 core context for its whole life.
+
+#include <epoxy/gl.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "assets/scenery/scenery_meshes.h"
+#include "render/frustum.h"
+#include "render/gl/program.h"
+#include "render/render_settings.h"
+#include "sim/track/track.h"
+
+namespace redline {
+
+class SceneryPass {
+ public:
+  explicit SceneryPass(const Track& track);
+  ~SceneryPass();
+  SceneryPass(const SceneryPass&) = delete;
+  SceneryPass& operator=(const SceneryPass&) = delete;
+
+  /// The red lights lit on the gantry, 0..5 (race control's lightsLit; 0 before and after).
+  void setStartLights(int lit) { lights_lit_ = lit; }
+
+  /// Shadow pass, the shadow program bound: the static dressing in the sun's box; the trees too
+  /// where `props` (per-fragment presets: the cost of their shadows is not low's).
+  void drawCasters(Program& shadow, const Frustum& sun_box, const RenderSettings& s, bool props, FrameStats& stats);
+  /// Opaque pass, `scene` bound and set up for the frame; `props_from` is the program whose
+  /// uniforms the instanced props take (low: the unshadowed one, the trees' shadows not drawn).
+  void drawOpaque(Program& scene, Program& props_from, bool per_fragment, const Frustum& view, Vec3f eye,
+                  const RenderSettings& s, FrameStats& stats);
+  /// Transparent pass, blending on and depth writes off, `scene` bound: the catch fences' mesh.
+  void drawTransparent(Program& scene, const Frustum& view, Vec3f eye, const RenderSettings& s, FrameStats& stats);
+
+  [[nodiscard]] std::size_t trees() const { return trees_; }
+  [[nodiscard]] std::size_t bushes() const { return bushes_; }
+
+ private:
+  struct Cell {
+    Aabb box;
+    GLint first = 0;
+    GLsizei count = 0;
+  };
+  struct Static {
+    GLuint vao = 0, vbo = 0;
+    std::vector<Cell> cells;
+  };
+  struct Prop {
+    GLuint vao = 0, vbo = 0, ibo = 0, instances = 0;
+    GLsizei indices = 0, count = 0;
+  };
+  Static uploadStatic(const TriangleMesh& mesh, bool emissive);
+  Prop uploadProp(const TriangleMesh& mesh, const std::vector<PropPlacement>& at);
+  int drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats);
+  void drawProps(const RenderSettings& s, FrameStats& stats);
+
+  Static opaque_, fence_, lights_off_, lights_on_;
+  int pod_triangles_ = 0;
+  Prop tree_, bush_;
+  std::size_t trees_ = 0, bushes_ = 0;
+  int lights_lit_ = 0;
+  Program lit_instanced_, pbr_instanced_, shadow_instanced_;  ///< Built on first use.
+  std::vector<GLsizei> counts_;
+  std::vector<GLint> firsts_;
+};
+
+/// Sets every active uniform of `to` that `from` also has to `from`'s current value (floats,
+/// vectors, matrices, ints and samplers): an instanced variant of a program lit as it is.
+void copyUniforms(const Program& from, const Program& to);
+
+}  // namespace redline
