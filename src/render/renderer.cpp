@@ -689,7 +689,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;
-  scenery_->drawOpaque(*active_, hdr ? pbr_ : lit_unshadowed_, hdr, frustum, cam.eye, s, stats);
+  scenery_->drawOpaque(*active_, hdr ? pbr_ : lit_unshadowed_, hdr, frustum, cam.eye, s, sky_clear ? &skyline_ : nullptr, stats);
   timer_->end();
 
   // Sky pass (per-fragment lighting). Input: the opaque depth. Output: the sky where it is clear.

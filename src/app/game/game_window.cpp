@@ -305,6 +305,8 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     const double alpha = accumulator / session.tickS();
     const VehicleState shown = interpolate(session.previous(), session.current(), alpha);
     fieldCars(session, alpha, others);
+    // The gantry's start lights as race control has them (0 off the grid and after lights out).
+    stage->renderer->setStartLights(session.race() != nullptr ? session.race()->lightsLit() : 0);
     competition.countFrame(stage->renderer->draw(shown, camera, settings, width, height, competition.ghosts(session), others));
     imgui.beginFrame();
     if (in_menu) {

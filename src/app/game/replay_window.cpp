@@ -120,6 +120,7 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
     // Every car of the field, the recorded player's followed, as the game window draws a race.
     const VehicleState shown = interpolate(s.previous(), s.current(), viewer.alpha());
     fieldCars(s, viewer.alpha(), others);
+    renderer.setStartLights(s.race() != nullptr ? s.race()->lightsLit() : 0);  // As the game drew them.
     renderer.draw(shown, camera, settings, width, height, {}, others);
     imgui.beginFrame();
     HudData hud = s.hud(fps);

@@ -22,7 +22,8 @@ constexpr Colour kTyre{0.07f, 0.07f, 0.075f};
 constexpr Colour kTyreLight{0.13f, 0.13f, 0.14f};
 constexpr Colour kTyreWhite{0.88f, 0.88f, 0.86f};
 constexpr Colour kFencePost{0.30f, 0.32f, 0.30f};
-constexpr Colour kFenceMesh{0.62f, 0.65f, 0.66f};
+constexpr Colour kFenceMesh{0.40f, 0.42f, 0.43f};
+constexpr Colour kFenceWire{0.45f, 0.47f, 0.48f};
 constexpr Colour kStandFrame{0.74f, 0.74f, 0.76f};
 constexpr Colour kRoof{0.22f, 0.26f, 0.34f};
 constexpr Colour kBlack{0.04f, 0.04f, 0.045f};
@@ -167,8 +168,10 @@ void fenceSegment(TriangleMesh& opaque, TriangleMesh& fence, const CenterlinePoi
        beyondWall(p, side, b, kLeanFromM), kFenceMesh);
   quad(fence, beyondWall(p, side, b, kLeanFromM), beyondWall(q, side, b, kLeanFromM),
        beyondWall(q, side, b - kLeanM, top), beyondWall(p, side, b - kLeanM, top), kFenceMesh);
-  // Cables along the top, the lean and the middle: the fence's lines seen from afar.
-  for (double z : {2.1, kLeanFromM}) band(opaque, p, q, side, b, b, z, z + 0.04, kFencePost);
+  // The mesh's horizontal wires every 40 cm, and the cables at the lean and the top: what of a
+  // chain-link fence the eye resolves from a car; the translucent panel is the rest of it.
+  for (double z = 1.3; z < kLeanFromM - 0.1; z += 0.4) band(opaque, p, q, side, b, b, z, z + 0.02, kFenceWire);
+  band(opaque, p, q, side, b, b, kLeanFromM, kLeanFromM + 0.04, kFencePost);
   band(opaque, p, q, side, b - kLeanM, b - kLeanM, top - 0.05, top, kFencePost);
   if (i % 2 != 0) return;
   // A post every other section, bent over at the lean as the fence is.
@@ -191,7 +194,7 @@ void grandstand(TriangleMesh& m, const Grandstand& g, std::uint32_t seed) {
   constexpr double kFrontWallM = 1.8, kRiseM = 0.48;
   const double tier_depth = g.depth_m / kTiers;
   box(m, f, -half, half, 0, 0.3, -0.2, kFrontWallM, kStandFrame);
-  constexpr int kBlocks = 24;
+  constexpr int kBlocks = 64;  // Seats of a metre or so: a crowd, not a mosaic.
   for (int t = 0; t < kTiers; ++t) {
     const double z = kFrontWallM + kRiseM * t, b0 = tier_depth * t, b1 = b0 + tier_depth;
     for (int k = 0; k < kBlocks; ++k) {

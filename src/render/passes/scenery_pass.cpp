@@ -204,10 +204,27 @@ SceneryPass::Prop SceneryPass::uploadProp(const TriangleMesh& mesh, const std::v
   glBindVertexArray(0);
   out.indices = static_cast<GLsizei>(indices.size());
   out.count = static_cast<GLsizei>(at.size());
+  // Each instance's bounds (the mesh's, scaled and turned: its radius round z) into its cell's box.
+  Aabb local;
+  for (const Vec3& v : mesh.vertices) local.add({static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+  const float radius = std::max({std::fabs(local.low.x), std::fabs(local.high.x), std::fabs(local.low.y), std::fabs(local.high.y)});
+  std::vector<std::pair<std::int64_t, Aabb>> by_cell;
+  for (const PropPlacement& p : at) {
+    const auto key = static_cast<std::int64_t>(std::floor(p.base.x / kCellM)) * 1000003 +
+                     static_cast<std::int64_t>(std::floor(p.base.y / kCellM));
+    auto it = std::find_if(by_cell.begin(), by_cell.end(), [&](const auto& c) { return c.first == key; });
+    if (it == by_cell.end()) it = by_cell.insert(by_cell.end(), {key, Aabb{}});
+    const auto k = static_cast<float>(p.scale);
+    const Vec3f b{static_cast<float>(p.base.x), static_cast<float>(p.base.y), static_cast<float>(p.base.z)};
+    it->second.add({b.x - k * radius, b.y - k * radius, b.z + k * local.low.z});
+    it->second.add({b.x + k * radius, b.y + k * radius, b.z + k * local.high.z});
+  }
+  for (const auto& c : by_cell) out.cells.push_back(c.second);
   return out;
 }
 
-int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats) {
+int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats,
+                           Skyline* skyline) {
   if (m.vao == 0) return 0;
   counts_.clear();
   firsts_.clear();
@@ -215,6 +232,7 @@ int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, floa
     if (!view.intersects(c.box) || distanceToBox(eye, c.box) > max_distance_m) continue;
     firsts_.push_back(c.first);
     counts_.push_back(c.count);
+    if (skyline != nullptr) skyline->addBox(c.box);
     stats.triangles_drawn += static_cast<std::size_t>(c.count / 3);
   }
   if (counts_.empty()) return 0;
@@ -251,11 +269,11 @@ void SceneryPass::drawCasters(Program& shadow, const Frustum& sun_box, const Ren
 }
 
 void SceneryPass::drawOpaque(Program& scene, Program& props_from, bool per_fragment, const Frustum& view, Vec3f eye,
-                             const RenderSettings& s, FrameStats& stats) {
+                             const RenderSettings& s, Skyline* skyline, FrameStats& stats) {
   scene.use();
   const Mat4 identity;
   glUniformMatrix4fv(scene.uniform("u_model"), 1, GL_FALSE, identity.m.data());
-  drawCells(opaque_, view, eye, s.scenery_distance_m, stats);
+  drawCells(opaque_, view, eye, s.scenery_distance_m, stats, skyline);
   // The start lights: pods [0, lit) on, the rest off.
   const int lit = std::clamp(lights_lit_, 0, kStartLights);
   if (lights_on_.vao != 0 && pod_triangles_ > 0) {
@@ -275,6 +293,13 @@ void SceneryPass::drawOpaque(Program& scene, Program& props_from, bool per_fragm
   if (props.id() == 0) {
     props = Program(programRecipe(per_fragment ? ProgramId::PbrInstanced : ProgramId::LitPerVertexInstanced));
   }
+  if (skyline != nullptr) {
+    for (const Prop* p : {&tree_, &bush_}) {
+      for (const Aabb& box : p->cells) {
+        if (view.intersects(box)) skyline->addBox(box);
+      }
+    }
+  }
   props.use();
   copyUniforms(props_from, props);
   drawProps(s, stats);
@@ -291,7 +316,7 @@ void SceneryPass::drawTransparent(Program& scene, const Frustum& view, Vec3f eye
   glDepthMask(GL_FALSE);
   const Mat4 identity;
   glUniformMatrix4fv(scene.uniform("u_model"), 1, GL_FALSE, identity.m.data());
-  glUniform1f(scene.uniform("u_alpha"), 0.42f);
+  glUniform1f(scene.uniform("u_alpha"), 0.3f);
   // The mesh is a thin wire: no farther than the road's own detail reaches.
   drawCells(fence_, view, eye, std::min(s.scenery_distance_m, 400.0f), stats);
   glUniform1f(scene.uniform("u_alpha"), 1.0f);

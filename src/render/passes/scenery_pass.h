@@ -17,6 +17,7 @@
 #include "render/frustum.h"
 #include "render/gl/program.h"
 #include "render/render_settings.h"
+#include "render/skyline.h"
 #include "sim/track/track.h"
 
 namespace redline {
@@ -36,8 +37,10 @@ class SceneryPass {
   void drawCasters(Program& shadow, const Frustum& sun_box, const RenderSettings& s, bool props, FrameStats& stats);
   /// Opaque pass, `scene` bound and set up for the frame; `props_from` is the program whose
   /// uniforms the instanced props take (low: the unshadowed one, the trees' shadows not drawn).
+  /// With `skyline` (low's sky clear), every drawn cell's box and the props' goes into it, as
+  /// the scene's chunks do: what stands above the skyline would be cleared to the sky.
   void drawOpaque(Program& scene, Program& props_from, bool per_fragment, const Frustum& view, Vec3f eye,
-                  const RenderSettings& s, FrameStats& stats);
+                  const RenderSettings& s, Skyline* skyline, FrameStats& stats);
   /// Transparent pass, blending on and depth writes off, `scene` bound: the catch fences' mesh.
   void drawTransparent(Program& scene, const Frustum& view, Vec3f eye, const RenderSettings& s, FrameStats& stats);
 
@@ -57,10 +60,12 @@ class SceneryPass {
   struct Prop {
     GLuint vao = 0, vbo = 0, ibo = 0, instances = 0;
     GLsizei indices = 0, count = 0;
+    std::vector<Aabb> cells;  ///< The instances' bounds, by grid cell (for the skyline).
   };
   Static uploadStatic(const TriangleMesh& mesh, bool emissive);
   Prop uploadProp(const TriangleMesh& mesh, const std::vector<PropPlacement>& at);
-  int drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats);
+  int drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats,
+                Skyline* skyline = nullptr);
   void drawProps(const RenderSettings& s, FrameStats& stats);
 
   Static opaque_, fence_, lights_off_, lights_on_;
