@@ -58,6 +58,7 @@ RenderSettings renderSettingsFor(QualityPreset resolved) {
   s.lighting = Lighting::PerFragment;
   s.scenery_density = 1.0f;
   s.scenery_distance_m = 1500;
+  s.scenery_props_distance_m = 1200;
   s.shadow_taps = 1;  // One bilinear compare: a 2×2 percentage-closer filter.
   s.shadow_map_px = 2048;
   if (resolved == QualityPreset::Medium) return s;

@@ -65,6 +65,9 @@ struct RenderSettings {
   float scenery_density = 0.35f;
   /// The circuit's dressing (barriers, stands, boards) farther than this is not drawn (m).
   float scenery_distance_m = 600;
+  /// Trees and bushes farther than this are not drawn (m): on low a tree at 300 m is a few
+  /// pixels that llvmpipe would transform for nothing.
+  float scenery_props_distance_m = 300;
 };
 
 struct FrameStats {

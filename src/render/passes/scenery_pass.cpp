@@ -144,12 +144,18 @@ SceneryPass::Static SceneryPass::uploadStatic(const TriangleMesh& mesh, bool emi
   sorted.reserve(corners.size());
   for (std::size_t k = 0; k < n; ++k) {
     if (k == 0 || keyed[k].first != keyed[k - 1].first) {
-      out.cells.push_back({Aabb{}, static_cast<GLint>(sorted.size()), 0});
+      out.cells.push_back({Aabb{}, static_cast<GLint>(sorted.size()), 0, {}});
     }
+    // A part box every 48 triangles, in the order they were built (a few metres of one wall, a
+    // board, a stand's tier): low's skyline takes these, since a whole cell's box, 4 m tall
+    // round the eye, would put it at the top of the screen.
+    Cell& cell = out.cells.back();
+    if (cell.count % (3 * 48) == 0) cell.parts.emplace_back();
     for (int c = 0; c < 3; ++c) {
       const SceneVertex& v = corners[3 * keyed[k].second + static_cast<std::size_t>(c)];
       sorted.push_back(v);
-      out.cells.back().box.add({v.x, v.y, v.z});
+      cell.box.add({v.x, v.y, v.z});
+      cell.parts.back().add({v.x, v.y, v.z});
     }
     out.cells.back().count += 3;
   }
@@ -189,8 +195,7 @@ SceneryPass::Prop SceneryPass::uploadProp(const TriangleMesh& mesh, const std::v
   sceneAttributes();
   glGenBuffers(1, &out.instances);
   glBindBuffer(GL_ARRAY_BUFFER, out.instances);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)), instances.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
   glEnableVertexAttribArray(3);
   glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
   glVertexAttribDivisor(3, 1);
@@ -204,22 +209,12 @@ SceneryPass::Prop SceneryPass::uploadProp(const TriangleMesh& mesh, const std::v
   glBindVertexArray(0);
   out.indices = static_cast<GLsizei>(indices.size());
   out.count = static_cast<GLsizei>(at.size());
-  // Each instance's bounds (the mesh's, scaled and turned: its radius round z) into its cell's box.
+  // The mesh's reach round z and its height span, for the per-draw culling.
   Aabb local;
   for (const Vec3& v : mesh.vertices) local.add({static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
   const float radius = std::max({std::fabs(local.low.x), std::fabs(local.high.x), std::fabs(local.low.y), std::fabs(local.high.y)});
-  std::vector<std::pair<std::int64_t, Aabb>> by_cell;
-  for (const PropPlacement& p : at) {
-    const auto key = static_cast<std::int64_t>(std::floor(p.base.x / kCellM)) * 1000003 +
-                     static_cast<std::int64_t>(std::floor(p.base.y / kCellM));
-    auto it = std::find_if(by_cell.begin(), by_cell.end(), [&](const auto& c) { return c.first == key; });
-    if (it == by_cell.end()) it = by_cell.insert(by_cell.end(), {key, Aabb{}});
-    const auto k = static_cast<float>(p.scale);
-    const Vec3f b{static_cast<float>(p.base.x), static_cast<float>(p.base.y), static_cast<float>(p.base.z)};
-    it->second.add({b.x - k * radius, b.y - k * radius, b.z + k * local.low.z});
-    it->second.add({b.x + k * radius, b.y + k * radius, b.z + k * local.high.z});
-  }
-  for (const auto& c : by_cell) out.cells.push_back(c.second);
+  out.all = std::move(instances);
+  out.radius_m = radius, out.low_m = local.low.z, out.high_m = local.high.z;
   return out;
 }
 
@@ -232,7 +227,9 @@ int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, floa
     if (!view.intersects(c.box) || distanceToBox(eye, c.box) > max_distance_m) continue;
     firsts_.push_back(c.first);
     counts_.push_back(c.count);
-    if (skyline != nullptr) skyline->addBox(c.box);
+    if (skyline != nullptr) {
+      for (const Aabb& part : c.parts) skyline->addBox(part);
+    }
     stats.triangles_drawn += static_cast<std::size_t>(c.count / 3);
   }
   if (counts_.empty()) return 0;
@@ -242,20 +239,47 @@ int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, floa
   return 1;
 }
 
-void SceneryPass::drawProps(const RenderSettings& s, FrameStats& stats) {
+void SceneryPass::drawProps(const Frustum& view, Vec3f eye, float max_distance_m, float density, FrameStats& stats,
+                            Skyline* skyline) {
   for (const Prop* p : {&tree_, &bush_}) {
-    // The first k of a shuffled list: an even thinning (scenery_layout.h).
-    const auto k = static_cast<GLsizei>(std::lround(std::clamp(s.scenery_density, 0.0f, 1.0f) * static_cast<float>(p->count)));
-    if (p->vao == 0 || k == 0) continue;
+    if (p->vao == 0) continue;
+    // The first k of a shuffled list: an even thinning (scenery_layout.h); of those, the ones in
+    // reach and in the view, each by the box round its scaled mesh.
+    const auto k = static_cast<std::size_t>(std::lround(std::clamp(density, 0.0f, 1.0f) * static_cast<float>(p->count)));
+    visible_.clear();
+    const float reach2 = max_distance_m * max_distance_m;
+    for (std::size_t i = 0; i < k; ++i) {
+      const float* in = &p->all[5 * i];
+      const float dx = in[0] - eye.x, dy = in[1] - eye.y;
+      if (dx * dx + dy * dy > reach2) continue;
+      const float r = p->radius_m * in[4];
+      Aabb box;
+      box.low = {in[0] - r, in[1] - r, in[2] + p->low_m * in[4]};
+      box.high = {in[0] + r, in[1] + r, in[2] + p->high_m * in[4]};
+      if (!view.intersects(box)) continue;
+      visible_.insert(visible_.end(), in, in + 5);
+      // Each tree's own box, not its cell's: a 100 m cell's box, 10 m tall round the eye, put
+      // low's skyline at the top of the screen and the CPU's smoothing over all of it.
+      if (skyline != nullptr) skyline->addBox(box);
+    }
+    const auto n = static_cast<GLsizei>(visible_.size() / 5);
+    if (n == 0) continue;
+    // Orphaned and refilled: the draw before this one keeps the storage it read.
+    glBindBuffer(GL_ARRAY_BUFFER, p->instances);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(p->all.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(visible_.size() * sizeof(float)), visible_.data());
     glBindVertexArray(p->vao);
-    glDrawElementsInstanced(GL_TRIANGLES, p->indices, GL_UNSIGNED_INT, nullptr, k);
+    glDrawElementsInstanced(GL_TRIANGLES, p->indices, GL_UNSIGNED_INT, nullptr, n);
     ++stats.draw_calls;
-    stats.triangles_drawn += static_cast<std::size_t>(p->indices / 3) * static_cast<std::size_t>(k);
+    stats.triangles_drawn += static_cast<std::size_t>(p->indices / 3) * static_cast<std::size_t>(n);
   }
 }
 
 void SceneryPass::drawCasters(Program& shadow, const Frustum& sun_box, const RenderSettings& s, bool props,
                               FrameStats& stats) {
+  // Low (per-vertex light) leaves the dressing out of the sun's map: on llvmpipe its barriers
+  // and posts doubled the shadow pass for shadows a few centimetres wide.
+  if (s.lighting == Lighting::PerVertex) return;
   const Mat4 identity;
   glUniformMatrix4fv(shadow.uniform("u_model"), 1, GL_FALSE, identity.m.data());
   // The sun's box has no eye: every cell in it.
@@ -264,7 +288,7 @@ void SceneryPass::drawCasters(Program& shadow, const Frustum& sun_box, const Ren
   if (shadow_instanced_.id() == 0) shadow_instanced_ = Program(programRecipe(ProgramId::ShadowInstanced));
   shadow_instanced_.use();
   copyUniforms(shadow, shadow_instanced_);
-  drawProps(s, stats);
+  drawProps(sun_box, Vec3f{0, 0, 0}, 1e30f, s.scenery_density, stats);
   shadow.use();
 }
 
@@ -293,23 +317,18 @@ void SceneryPass::drawOpaque(Program& scene, Program& props_from, bool per_fragm
   if (props.id() == 0) {
     props = Program(programRecipe(per_fragment ? ProgramId::PbrInstanced : ProgramId::LitPerVertexInstanced));
   }
-  if (skyline != nullptr) {
-    for (const Prop* p : {&tree_, &bush_}) {
-      for (const Aabb& box : p->cells) {
-        if (view.intersects(box)) skyline->addBox(box);
-      }
-    }
-  }
   props.use();
   copyUniforms(props_from, props);
-  drawProps(s, stats);
+  drawProps(view, eye, s.scenery_props_distance_m, s.scenery_density, stats, skyline);
   glBindVertexArray(0);
   scene.use();
 }
 
 void SceneryPass::drawTransparent(Program& scene, const Frustum& view, Vec3f eye, const RenderSettings& s,
                                   FrameStats& stats) {
-  if (fence_.vao == 0) return;
+  // Low draws the fences' wires and posts only: the translucent panel between them is blended
+  // over a third of the screen beside the straight, which a software rasteriser pays per pixel.
+  if (fence_.vao == 0 || s.lighting == Lighting::PerVertex) return;
   scene.use();
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

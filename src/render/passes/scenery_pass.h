@@ -52,6 +52,7 @@ class SceneryPass {
     Aabb box;
     GLint first = 0;
     GLsizei count = 0;
+    std::vector<Aabb> parts;  ///< Boxes of its runs of triangles (for low's skyline).
   };
   struct Static {
     GLuint vao = 0, vbo = 0;
@@ -60,13 +61,21 @@ class SceneryPass {
   struct Prop {
     GLuint vao = 0, vbo = 0, ibo = 0, instances = 0;
     GLsizei indices = 0, count = 0;
-    std::vector<Aabb> cells;  ///< The instances' bounds, by grid cell (for the skyline).
+    /// Every instance's five floats (base x, y, z, heading, scale), in the layout's shuffled
+    /// order; each draw sends the GPU those in view (culled here: a software rasteriser would
+    /// otherwise transform every tree of the lap each frame).
+    std::vector<float> all;
+    float radius_m = 0, low_m = 0, high_m = 0;  ///< The mesh's reach round z and its height span.
   };
   Static uploadStatic(const TriangleMesh& mesh, bool emissive);
   Prop uploadProp(const TriangleMesh& mesh, const std::vector<PropPlacement>& at);
   int drawCells(const Static& m, const Frustum& view, Vec3f eye, float max_distance_m, FrameStats& stats,
                 Skyline* skyline = nullptr);
-  void drawProps(const RenderSettings& s, FrameStats& stats);
+  /// The first `density` share of each kind, those in `view` within `max_distance_m` of `eye`,
+  /// one glDrawElementsInstanced a kind.
+  void drawProps(const Frustum& view, Vec3f eye, float max_distance_m, float density, FrameStats& stats,
+                 Skyline* skyline = nullptr);
+  std::vector<float> visible_;
 
   Static opaque_, fence_, lights_off_, lights_on_;
   int pod_triangles_ = 0;
