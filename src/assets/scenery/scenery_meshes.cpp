@@ -356,8 +356,10 @@ void streetLamp(TriangleMesh& m, const PropPlacement& l) {
        {0.95f, 0.93f, 0.80f});
 }
 
-// A cone's side from radius r at z0 to a point at z1, `sides` facets, its colour from base to tip.
-void cone(TriangleMesh& m, double r, double z0, double z1, int sides, const Colour& base, const Colour& tip) {
+// A cone's side from radius r at z0 to a point at z1, `sides` facets, its colour from base to tip;
+// with `underside`, the tier's underside too.
+void cone(TriangleMesh& m, double r, double z0, double z1, int sides, const Colour& base, const Colour& tip,
+          bool underside = true) {
   for (int k = 0; k < sides; ++k) {
     const double a0 = 2 * std::numbers::pi * k / sides, a1 = 2 * std::numbers::pi * (k + 1) / sides;
     const auto i = static_cast<std::uint32_t>(m.vertices.size());
@@ -366,6 +368,7 @@ void cone(TriangleMesh& m, double r, double z0, double z1, int sides, const Colo
     m.vertices.push_back({0, 0, z1});
     m.colours.insert(m.colours.end(), {base, base, tip});
     m.triangles.push_back({i, i + 1, i + 2});
+    if (!underside) continue;
     // The tier's underside, a shallow cone back to the trunk.
     tri(m, {r * std::cos(a1), r * std::sin(a1), z0}, {r * std::cos(a0), r * std::sin(a0), z0},
         {0, 0, z0 + 0.35 * (z1 - z0)}, kNeedles);
@@ -414,6 +417,21 @@ TriangleMesh coniferMesh() {
   return m;
 }
 
+TriangleMesh coniferMeshLow() {
+  TriangleMesh m;
+  frustum(m, 0.22, 0.14, -0.3, 1.6, 4, kTrunk, kTrunk);
+  cone(m, 2.2, 1.3, 5.0, 6, kNeedles, kNeedlesLight, false);
+  cone(m, 1.5, 3.6, 7.6, 6, kNeedles, kNeedlesLight, false);
+  return m;
+}
+
+TriangleMesh bushMeshLow() {
+  TriangleMesh m;
+  frustum(m, 1.0, 1.3, -0.2, 0.6, 5, kLeaves, kLeaves);
+  frustum(m, 1.3, 0.0, 0.6, 1.45, 5, kLeaves, kNeedlesLight);
+  return m;
+}
+
 TriangleMesh bushMesh() {
   TriangleMesh m;
   frustum(m, 0.9, 1.3, -0.2, 0.6, 7, kLeaves, kLeaves);
@@ -452,6 +470,8 @@ SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout
   roadMarkings(out.opaque, track, layout);
   out.tree = coniferMesh();
   out.bush = bushMesh();
+  out.tree_low = coniferMeshLow();
+  out.bush_low = bushMeshLow();
   return out;
 }
 

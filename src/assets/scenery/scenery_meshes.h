@@ -35,6 +35,8 @@ struct SceneryMeshes {
   int pod_triangles = 0;
   /// One of each prop in its own frame (base at the origin, z up), for instancing.
   TriangleMesh tree, bush;
+  /// The same for a software rasteriser's low preset: fewer facets, no undersides.
+  TriangleMesh tree_low, bush_low;
 };
 
 SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout);
@@ -42,6 +44,10 @@ SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout
 /// A conifer about 7.5 m tall, trunk and three tiers; a bush about 1.4 m.
 TriangleMesh coniferMesh();
 TriangleMesh bushMesh();
+/// The low preset's: a conifer in two tiers of six facets, a bush in two rings (a third of the
+/// triangles: on llvmpipe the trees were a quarter of a frame).
+TriangleMesh coniferMeshLow();
+TriangleMesh bushMeshLow();
 
 /// The seven segments lit for a digit 0–9 (a, b, c, d, e, f, g: top, top right, bottom right,
 /// bottom, bottom left, top left, middle), as on the boards' numbers.

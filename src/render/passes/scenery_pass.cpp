@@ -107,6 +107,8 @@ SceneryPass::SceneryPass(const Track& track) {
   pod_triangles_ = meshes.pod_triangles;
   tree_ = uploadProp(meshes.tree, layout.trees);
   bush_ = uploadProp(meshes.bush, layout.bushes);
+  tree_low_ = uploadProp(meshes.tree_low, layout.trees);
+  bush_low_ = uploadProp(meshes.bush_low, layout.bushes);
   trees_ = layout.trees.size();
   bushes_ = layout.bushes.size();
 }
@@ -117,7 +119,7 @@ SceneryPass::~SceneryPass() {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(1, &m->vbo);
   }
-  for (Prop* p : {&tree_, &bush_}) {
+  for (Prop* p : {&tree_, &bush_, &tree_low_, &bush_low_}) {
     if (p->vao == 0) continue;
     glDeleteVertexArrays(1, &p->vao);
     glDeleteBuffers(1, &p->vbo);
@@ -241,7 +243,7 @@ int SceneryPass::drawCells(const Static& m, const Frustum& view, Vec3f eye, floa
 
 void SceneryPass::drawProps(const Frustum& view, Vec3f eye, float max_distance_m, float density, FrameStats& stats,
                             Skyline* skyline) {
-  for (const Prop* p : {&tree_, &bush_}) {
+  for (const Prop* p : low_ ? std::array<const Prop*, 2>{&tree_low_, &bush_low_} : std::array<const Prop*, 2>{&tree_, &bush_}) {
     if (p->vao == 0) continue;
     // The first k of a shuffled list: an even thinning (scenery_layout.h); of those, the ones in
     // reach and in the view, each by the box round its scaled mesh.
@@ -287,6 +289,7 @@ void SceneryPass::drawCasters(Program& shadow, const Frustum& sun_box, const Ren
   if (!props) return;
   if (shadow_instanced_.id() == 0) shadow_instanced_ = Program(programRecipe(ProgramId::ShadowInstanced));
   shadow_instanced_.use();
+  low_ = false;
   copyUniforms(shadow, shadow_instanced_);
   drawProps(sun_box, Vec3f{0, 0, 0}, 1e30f, s.scenery_density, stats);
   shadow.use();
@@ -319,6 +322,7 @@ void SceneryPass::drawOpaque(Program& scene, Program& props_from, bool per_fragm
   }
   props.use();
   copyUniforms(props_from, props);
+  low_ = !per_fragment;
   drawProps(view, eye, s.scenery_props_distance_m, s.scenery_density, stats, skyline);
   glBindVertexArray(0);
   scene.use();

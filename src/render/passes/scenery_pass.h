@@ -80,6 +80,8 @@ class SceneryPass {
   Static opaque_, fence_, lights_off_, lights_on_;
   int pod_triangles_ = 0;
   Prop tree_, bush_;
+  Prop tree_low_, bush_low_;  ///< Low's meshes over the same placements.
+  bool low_ = false;          ///< This draw is low's (per-vertex light): drawProps takes *_low_.
   std::size_t trees_ = 0, bushes_ = 0;
   int lights_lit_ = 0;
   Program lit_instanced_, pbr_instanced_, shadow_instanced_;  ///< Built on first use.

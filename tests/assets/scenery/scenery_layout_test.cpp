@@ -189,6 +189,18 @@ TEST(SceneryLayout, GrandstandsFaceTheMainStraightFromOutsideTheLap) {
   }
 }
 
+TEST(SceneryMeshes, LowsPropsHaveFewerTrianglesAndTheSameSize) {
+  const TriangleMesh tree = coniferMesh(), low = coniferMeshLow();
+  EXPECT_LT(2 * low.triangleCount(), tree.triangleCount());
+  auto top = [](const TriangleMesh& m) {
+    double z = 0;
+    for (const Vec3& v : m.vertices) z = std::max(z, v.z);
+    return z;
+  };
+  EXPECT_NEAR(top(low), top(tree), 0.01);  // The same tree from afar, not a smaller one.
+  EXPECT_LT(bushMeshLow().triangleCount(), bushMesh().triangleCount());
+}
+
 TEST(SceneryMeshes, SevenSegmentDigits) {
   int lit[10] = {};
   for (int d = 0; d < 10; ++d) {
