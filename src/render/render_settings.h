@@ -86,6 +86,14 @@ struct RenderSettings {
   /// drawn at the viewport's size and aspect, every pass as for a window that size; empty: the
   /// whole target.
   ViewportPx viewport;
+  /// The share of the circuit's trees and bushes drawn (passes/scenery_pass.h): low draws a
+  /// third, an even thinning, for llvmpipe's frame rate.
+  float scenery_density = 0.35f;
+  /// The circuit's dressing (barriers, stands, boards) farther than this is not drawn (m).
+  float scenery_distance_m = 600;
+  /// Trees and bushes farther than this are not drawn (m): on low a tree at 300 m is a few
+  /// pixels that llvmpipe would transform for nothing.
+  float scenery_props_distance_m = 300;
 };
 
 struct FrameStats {

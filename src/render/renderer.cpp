@@ -131,6 +131,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   setConstantUniforms(lit_, false);
   setConstantUniforms(lit_unshadowed_, false);
   glGenVertexArrays(1, &empty_vao_);
+  scenery_ = std::make_unique<SceneryPass>(track);
   setCar(car, body);
   for (const Occluder& o : track.occluders) {
     Solid solid;
@@ -638,6 +639,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
                                       s.naive ? SceneLevel::Full : SceneLevel::ShadowCasters, model);
       stats.triangles_drawn += sh.triangles_drawn;
       stats.draw_calls += sh.draw_calls;
+      scenery_->drawCasters(shadow_, sun_box, s, hdr, stats);
       drawCar(car, mode == CameraMode::Bumper ? CameraMode::Chase : mode, model, stats);
       for (std::size_t i = 0; i < others.size(); ++i) {
         if (sun_box.intersects(other_boxes_[i])) drawCar(others[i].state, CameraMode::Chase, model, stats);
@@ -770,6 +772,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   stats.triangles_drawn += sc.triangles_drawn;
   stats.draw_calls += sc.draw_calls;
   stats.chunks_hidden = sc.chunks_hidden;
+  scenery_->drawOpaque(*active_, hdr ? pbr_ : lit_unshadowed_, hdr, frustum, cam.eye, s, sky_clear ? &skyline_ : nullptr, stats);
   // The effects on the road (passes/effects_pass.h): the skid marks, and the contact shadow on high.
   if (s.effects || s.contact_shadow) {
     if (!effects_pass_) effects_pass_ = std::make_unique<EffectsPass>();
@@ -805,6 +808,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
+  scenery_->drawTransparent(*active_, frustum, cam.eye, s, stats);
   drawGhosts(ghosts, car, model, stats);
   timer_->end();
   // Effects pass: the tyre smoke over everything drawn so far, facing the camera.

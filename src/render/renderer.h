@@ -40,6 +40,7 @@
 #include "render/passes/effects_emit.h"
 #include "render/passes/effects_pass.h"
 #include "render/passes/hdr_targets.h"
+#include "render/passes/scenery_pass.h"
 #include "render/passes/shadow_map.h"
 #include "render/quality_preset.h"
 #include "render/render_settings.h"
@@ -92,6 +93,8 @@ class Renderer {
   /// Forgets the smoke and the marks (a new session, a replay restarted).
   void clearEffects() { effects_.clear(); }
   [[nodiscard]] const EffectsState& effects() const { return effects_; }
+  /// The start lights on the gantry over the grid: red lights lit, 0..5 (passes/scenery_pass.h).
+  void setStartLights(int lit) { scenery_->setStartLights(lit); }
 
  private:
   struct Mesh {
@@ -185,6 +188,7 @@ class Renderer {
   std::vector<ContactShadow> contact_shadows_;
   Vec3f sun_dir_{0, 0, 1};  ///< This frame's, towards the sun (time_of_day.h).
   Vec3f low_sky_{0.62f, 0.75f, 0.90f};  ///< This frame's low-preset sky clear (time_of_day.h).
+  std::unique_ptr<SceneryPass> scenery_;  ///< The circuit's dressing (passes/scenery_pass.h).
 };
 
 }  // namespace redline

@@ -313,6 +313,8 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     const double shown_s = session.timeS() + accumulator;
     stage->renderer->advanceEffects(std::max(0.0, shown_s - effects_shown_s));
     effects_shown_s = shown_s;
+    // The gantry's start lights as race control has them (0 off the grid and after lights out).
+    stage->renderer->setStartLights(session.race() != nullptr ? session.race()->lightsLit() : 0);
     competition.countFrame(stage->renderer->draw(shown, camera, settings, width, height, competition.ghosts(session), others));
     imgui.beginFrame();
     if (in_menu) {

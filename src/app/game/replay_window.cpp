@@ -124,6 +124,7 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
     fieldCars(s, viewer.alpha(), others);
     renderer.advanceEffects(std::max(0.0, viewer.timeS() - effects_shown_s));  // 0 paused or seeking back.
     effects_shown_s = viewer.timeS();
+    renderer.setStartLights(s.race() != nullptr ? s.race()->lightsLit() : 0);  // As the game drew them.
     renderer.draw(shown, camera, settings, width, height, {}, others);
     imgui.beginFrame();
     HudData hud = s.hud(fps);

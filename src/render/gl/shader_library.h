@@ -34,6 +34,9 @@ enum class ProgramId {
   FxaaBands,               ///< The edge blend (low and medium).
   Copy,                    ///< The CPU smoothing pass's result copied back (software rasterisers).
   Effects,                 ///< Skid marks, the contact shadow, tyre smoke (passes/effects_pass.h).
+  LitPerVertexInstanced,   ///< Low: the scenery's instanced props, unshadowed.
+  PbrInstanced,            ///< Medium and up: the same, lit per fragment.
+  ShadowInstanced,         ///< The props' depth from the sun.
   Count
 };
 
