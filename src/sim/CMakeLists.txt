@@ -31,6 +31,7 @@ add_library(redline_sim STATIC
   vehicle/sim_vehicle.cpp
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp
+  world/wall_only_contacts.cpp
   world/internal_edges.cpp
   world/proving_ground.cpp
   world/triangle_mesh.cpp

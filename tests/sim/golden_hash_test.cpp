@@ -108,10 +108,13 @@ TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   options.max_ticks = 30 * options.tick_hz;
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x9ff868854fa39c78");
 }
+// The classic's two 24-car hashes moved with its wall-only tire colliders (issue 16, design.md
+// "The classic's bowl rollovers"): in a pack some car's tire meets a wall. Every classic run
+// without a wall contact (accel, brake, skidpad, in-gear, the one-lap race) kept its hash.
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x4208a3b72fa9615e");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0xd1e562818011bff4");
 }
 
 // The whole race, `redline drive --laps 1 --cars 24 [--model classic] --json`'s state_hash:
@@ -132,7 +135,7 @@ TEST(GoldenHash, TwentyFourCarRaceSim) {
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0x5569fb828f720871");
+            "0x230f307197bafcea");
 }
 
 }  // namespace redline

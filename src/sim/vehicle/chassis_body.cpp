@@ -4,6 +4,7 @@
 
 #include "sim/vehicle/bullet_convert.h"
 #include "sim/world/physics_world.h"
+#include "sim/world/wall_only_contacts.h"
 
 namespace redline {
 
@@ -44,7 +45,7 @@ btTransform poseTransform(const Pose& pose, double com_height_m) {
 }
 
 ChassisBody::ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, double com_height_m,
-                         double spawn_height_m, const Pose& pose)
+                         double spawn_height_m, const Pose& pose, const std::vector<TireCollider>& tires)
     : world_(world), geometry_(computeBodyGeometry(chassis, com_height_m)),
       spawn_height_m_(spawn_height_m) {
   box_ = std::make_unique<btBoxShape>(toBt(geometry_.half_extents));
@@ -53,6 +54,17 @@ ChassisBody::ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, do
   local.setIdentity();
   local.setOrigin(toBt(geometry_.centre));  // The body sits above the CoM: the CoM is low in it.
   shape_->addChildShape(local, box_.get());
+  // The tires after the box, so the box stays child 0 and its contacts come first, as before.
+  // They add no mass: the inertia below is the whole car's, given, not summed from the shapes.
+  for (const TireCollider& tire : tires) {
+    auto cylinder = std::make_unique<btCylinderShapeX>(btVector3(
+        static_cast<btScalar>(tire.half_width_m), static_cast<btScalar>(tire.radius_m),
+        static_cast<btScalar>(tire.radius_m)));
+    markWallOnly(*cylinder);
+    local.setOrigin(toBt(tire.centre));
+    shape_->addChildShape(local, cylinder.get());
+    tires_.push_back(std::move(cylinder));
+  }
 
   btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(chassis.totalMassKg()), nullptr,
                                                 shape_.get(), toBt(geometry_.inertia_kg_m2));

@@ -5,6 +5,7 @@
 // cannot pass through a thin wall between two ticks.
 
 #include <memory>
+#include <vector>
 
 #include "core/vec3.h"
 #include "sim/vehicle/car_settings.h"
@@ -28,13 +29,22 @@ struct BodyGeometry {
   Vec3 inertia_kg_m2;    ///< Principal moments about x, y, z (kg·m²).
 };
 
+/// A tire's collision volume on the body: a cylinder about the body's x axis (the axle) that meets
+/// walls only (sim/world/wall_only_contacts.h); the rays carry the car on the road.
+struct TireCollider {
+  Vec3 centre;              ///< Hub relative to the centre of mass (m).
+  double radius_m = 0;      ///< The tire's radius (m).
+  double half_width_m = 0;  ///< Half the tire's section width (m).
+};
+
 /// `com_height_m`: height of the centre of mass above the ground in the car's design geometry.
 BodyGeometry computeBodyGeometry(const ChassisSettings& chassis, double com_height_m);
 
 class ChassisBody {
  public:
+  /// `tires`: wall-only tire colliders added to the box as children 1.. of its compound shape.
   ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, double com_height_m,
-              double spawn_height_m, const Pose& pose);
+              double spawn_height_m, const Pose& pose, const std::vector<TireCollider>& tires = {});
   ~ChassisBody();
   ChassisBody(const ChassisBody&) = delete;
   ChassisBody& operator=(const ChassisBody&) = delete;
@@ -52,6 +62,7 @@ class ChassisBody {
   BodyGeometry geometry_;
   double spawn_height_m_;
   std::unique_ptr<btCollisionShape> box_;
+  std::vector<std::unique_ptr<btCollisionShape>> tires_;
   std::unique_ptr<btCompoundShape> shape_;
   std::unique_ptr<btRigidBody> body_;
 };

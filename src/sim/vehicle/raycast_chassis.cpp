@@ -36,7 +36,8 @@ RaycastChassis::RaycastChassis(PhysicsWorld& world, const CarSettings& car, cons
     : world_(world),
       geometry_(computeRaycastGeometry(car)),
       body_(world, car.chassis, car.chassis.cg_height_m - car.classic.anti_rollover.cg_lowering_m,
-            geometry_.spawn_height_m, pose) {
+            geometry_.spawn_height_m, pose,
+            {geometry_.tire_colliders.begin(), geometry_.tire_colliders.end()}) {
 
   raycaster_ = std::make_unique<btDefaultVehicleRaycaster>(&world_.dynamics());
   btRaycastVehicle::btVehicleTuning tuning;

@@ -39,6 +39,22 @@ RaycastGeometry computeRaycastGeometry(const CarSettings& car) {
   const double radius_drop = 0.5 * ((car.front_wheel.rolling_radius_m - ar.physics_radius_front_m) +
                                     (car.rear_wheel.rolling_radius_m - ar.physics_radius_rear_m));
   g.spawn_height_m = com_height - radius_drop;
+
+  // The tires as a wall meets them. A car tilted φ away from a wall (a bank, its roll) reaches
+  // towards it x cos φ − z sin φ from the centre of mass: the tire's foot, low and nearly as wide
+  // as the body, leads the body's lower edge and takes the wall's level push below the centre of
+  // mass, where it rolls the car towards the wall, not over (design.md, "The classic's bowl
+  // rollovers"). The hub stands a rolling radius above the road at the resting height, where
+  // the car really sits; the collider stays on the body (it does not follow the suspension),
+  // which is close enough for a wall's side push.
+  for (int i = 0; i < 4; ++i) {
+    const RaycastWheelPlacement& w = g.wheels[static_cast<std::size_t>(i)];
+    const WheelSettings& wheel = w.front ? car.front_wheel : car.rear_wheel;
+    TireCollider& t = g.tire_colliders[static_cast<std::size_t>(i)];
+    t.radius_m = wheel.rolling_radius_m;
+    t.half_width_m = 0.5 * wheel.tire_width_m;
+    t.centre = {w.mount.x, w.mount.y, wheel.rolling_radius_m - g.spawn_height_m};
+  }
   return g;
 }
 

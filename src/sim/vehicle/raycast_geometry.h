@@ -14,6 +14,7 @@
 
 #include "core/vec3.h"
 #include "sim/vehicle/car_settings.h"
+#include "sim/vehicle/chassis_body.h"
 
 namespace redline {
 
@@ -28,6 +29,9 @@ struct RaycastWheelPlacement {
 struct RaycastGeometry {
   std::array<RaycastWheelPlacement, 4> wheels;  ///< FL, FR, RL, RR.
   double spawn_height_m = 0;  ///< CoM height above flat ground when resting (m).
+  /// The tires as the body's wall-only colliders, FL, FR, RL, RR: each the real tire (rolling
+  /// radius, section width) on its hub at rest, its foot on the road.
+  std::array<TireCollider, 4> tire_colliders;
 };
 
 RaycastGeometry computeRaycastGeometry(const CarSettings& car);

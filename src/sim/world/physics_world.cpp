@@ -15,6 +15,7 @@
 #include "sim/world/internal_edges.h"
 #include "sim/world/region_cached_mesh_shape.h"
 #include "sim/world/triangle_mesh.h"
+#include "sim/world/wall_only_contacts.h"
 
 namespace redline {
 namespace {
@@ -45,6 +46,21 @@ struct TriangleHits final : btTriangleRaycastCallback {
   const btCollisionObject* object_;
 };
 
+// Bullet's world with one step more between the narrowphase and the solver: the contacts of
+// wall-only child shapes (the classic car's tires) with anything but a wall are removed
+// (wall_only_contacts.h). A world without such shapes loses nothing.
+class WallFilteredWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  void performDiscreteCollisionDetection() override {
+    btDiscreteDynamicsWorld::performDiscreteCollisionDetection();
+    btDispatcher* dispatcher = getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      dropWallOnlyContacts(*dispatcher->getManifoldByIndexInternal(m));
+    }
+  }
+};
+
 }  // namespace
 
 PhysicsWorld::PhysicsWorld()
@@ -52,8 +68,8 @@ PhysicsWorld::PhysicsWorld()
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
-      world_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                       solver_.get(), config_.get())) {
+      world_(std::make_unique<WallFilteredWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                 config_.get())) {
   // Z up, as in every Redline frame: x right, y forward, z up.
   world_->setGravity(btVector3(0, 0, static_cast<btScalar>(-units::kGravity)));
   // Static bodies never move here (addStatic places them once), so their boxes in the
