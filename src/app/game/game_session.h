@@ -72,6 +72,8 @@ class GameSession {
   [[nodiscard]] const RaceControl* race() const { return field_->control(); }
   /// Takes the player's car out of the race (quit before the flag).
   void retirePlayer() { field_->retire(player_); }
+  /// The field's retirements due before the coming tick (a replay's: RaceField::retireDue).
+  void retireDue() { field_->retireDue(); }
   /// The player's car's settings from the next tick on (the tuning panel's path).
   void applySettings(const CarSettings& settings);
   /// The player's car on a manual box from the next tick (an SCR client names its gear,

@@ -49,6 +49,7 @@ RaceOptions replayRaceOptions(const Replay& replay, VehicleModel model) {
   race.driven_by_person = replay.driven_by_person;
   race.race_control = replay.race_control;  // Its laps and start are the header's (race_field.h).
   race.names = replay.names;
+  race.retire_at_tick = replay.retire_tick;  // The player who quit is out where they quit.
   race.ai = replayAiSettings(replay.field_ai);
   for (const ReplayAi& ai : replay.car_ai) race.ai_per_car.push_back(replayAiSettings(ai));
   return race;

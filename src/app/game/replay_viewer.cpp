@@ -31,6 +31,8 @@ void ReplayViewer::stepTo(std::int64_t tick) {
     tick_inputs_.assign(first, first + static_cast<std::ptrdiff_t>(cars));
     session_->tick(tick_inputs_);
   }
+  // At the end of a replay whose player quit on its last tick, the player is out as in the game.
+  if (tick == scene_->replay.ticks()) session_->retireDue();
 }
 
 double ReplayViewer::durationS() const {

@@ -66,6 +66,9 @@ Replay sessionReplay(const GameSession& session, const SessionSource& source) {
     r.laps = race->settings().laps;
     r.race_control = race->settings();
     for (std::size_t i = 0; i < session.cars(); ++i) r.names.push_back(session.carName(i));
+    // The player who quit is a DNF in the game; the replay says where, so it is one there too.
+    const std::vector<std::int64_t>& retired = session.field().retireTicks();
+    if (std::any_of(retired.begin(), retired.end(), [](std::int64_t t) { return t >= 0; })) r.retire_tick = retired;
   } else {
     // One lap more than any car completed, so that the re-simulation runs every recorded tick
     // rather than stopping at the last completed lap (runRace ends a race once its laps are done).

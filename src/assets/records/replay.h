@@ -65,6 +65,12 @@ struct Replay {
   std::vector<ReplayAi> car_ai;
   /// The car the game followed, the player's (format 4; 0 before): the viewer's camera.
   int player = 0;
+  /// Per car, the tick before whose step the game took it out of the race (the player quit
+  /// mid-race: race control's retire), −1 for a car nobody took out; race control retires it
+  /// there again when the replay is re-simulated, so it is classified as it was (a DNF).
+  /// Format 5; empty (none) before it. Race control's own retirements (no progress) are not
+  /// here: the re-simulation makes them itself.
+  std::vector<std::int64_t> retire_tick;
 
   /// Every car's input for every tick, tick after tick: inputs[tick * cars + car].
   std::vector<DriverInput> inputs;

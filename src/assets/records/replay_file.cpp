@@ -180,6 +180,9 @@ void writeField(Writer& w, const Replay& r) {
   for (const std::string& name : r.names) w.str(name);
   w.u32(static_cast<std::uint32_t>(r.car_ai.size()));
   for (const ReplayAi& ai : r.car_ai) writeAi(w, ai);
+  // Format 5: none, or one per car, each as tick + 1 (0: not retired by the game).
+  w.u32(static_cast<std::uint32_t>(r.retire_tick.size()));
+  for (std::int64_t tick : r.retire_tick) w.u64(tick < 0 ? 0 : static_cast<std::uint64_t>(tick) + 1);
 }
 
 // A list of one per car: none (the field's own: names from field_names.h, the field's AI), or
@@ -192,13 +195,21 @@ std::uint32_t readPerCarCount(Reader& rd, const char* key, int cars) {
   return rd.ok() ? n : 0;
 }
 
-void readField(Reader& rd, Replay& r) {
+void readField(Reader& rd, Replay& r, std::uint32_t version) {
   r.player = rd.i32("player", 0, r.cars - 1);
   r.field_ai = readAi(rd);
   const std::uint32_t names = readPerCarCount(rd, "names", r.cars);
   for (std::uint32_t k = 0; k < names && rd.ok(); ++k) r.names.push_back(rd.str("names"));
   const std::uint32_t ais = readPerCarCount(rd, "car_ai", r.cars);
   for (std::uint32_t k = 0; k < ais && rd.ok(); ++k) r.car_ai.push_back(readAi(rd));
+  if (version < 5) return;
+  const std::uint32_t retired = readPerCarCount(rd, "retire_tick", r.cars);
+  for (std::uint32_t k = 0; k < retired && rd.ok(); ++k) {
+    const std::uint64_t v = rd.u64("retire_tick");
+    // Checked against the inputs' ticks once they are read (decodeReplay).
+    r.retire_tick.push_back(v == 0 || v > (std::uint64_t{1} << 62) ? std::int64_t{-1} : static_cast<std::int64_t>(v - 1));
+    if (rd.ok() && v > (std::uint64_t{1} << 62)) rd.fail("retire_tick", "a tick of the replay, or 0 (not retired)", std::to_string(v));
+  }
 }
 
 }  // namespace
@@ -280,7 +291,7 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
   // Version 4: the race's rules and its field.
   if (version >= 4) {
     r.race_control = readRaceControl(rd);
-    if (rd.ok()) readField(rd, r);
+    if (rd.ok()) readField(rd, r, version);
   }
   r.seed = rd.u64("seed");
   std::uint64_t ticks = rd.u64(version >= 4 ? "inputs" : "ticks");
@@ -292,6 +303,13 @@ Result<Replay> decodeReplay(std::string_view bytes, const std::string& path) {
     ticks /= static_cast<std::uint64_t>(r.cars);
   }
   if (rd.ok()) readInputs(rd, r, ticks);
+  for (std::size_t car = 0; car < r.retire_tick.size() && rd.ok(); ++car) {
+    // A car is taken out between two ticks, at most after the last recorded one.
+    if (r.retire_tick[car] > r.ticks()) {
+      rd.fail("retire_tick", "a tick up to the replay's " + std::to_string(r.ticks()),
+              std::to_string(r.retire_tick[car]) + " for car " + std::to_string(car));
+    }
+  }
   r.state_hash = rd.u64("state_hash");
   for (int car = 0; car < r.cars && rd.ok(); ++car) {
     const std::uint32_t n = rd.u32("lap_times_s");

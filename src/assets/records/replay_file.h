@@ -14,8 +14,9 @@ namespace redline {
 
 inline constexpr char kReplayMagic[8] = {'R', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
 // 2 added `ending`, 3 `driven_by_person`, 4 race control's rules, the names, the AI and the
-// player's car, and counts the inputs rather than the ticks.
-inline constexpr std::uint32_t kReplayFormatVersion = 4;
+// player's car, and counts the inputs rather than the ticks; 5 the tick each car was retired by
+// the game (a player who quit).
+inline constexpr std::uint32_t kReplayFormatVersion = 5;
 
 std::string encodeReplay(const Replay& replay);
 /// `path` is only used in messages.

@@ -22,6 +22,7 @@ FieldOptions fieldOptionsFor(const RaceOptions& options) {
   field_options.race_control = options.race_control;
   field_options.names = options.names;
   field_options.driven_by_person = options.driven_by_person;
+  field_options.retire_at_tick = options.retire_at_tick;
   return field_options;
 }
 
@@ -47,6 +48,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     // A replay's inputs stand in for the AI drivers' (whose own state never reaches the physics).
     const bool replaying = static_cast<bool>(options.input_source);
     if (replaying && !options.input_source(tick, inputs)) {
+      field.retireDue();  // A player who quit on the last recorded tick is out all the same.
       inputs_ran_out = true;
       break;
     }

@@ -71,6 +71,9 @@ struct RaceOptions {
   std::vector<std::string> names;
   /// Where true, car i was driven by a person (a game session replayed): FieldOptions.
   std::vector<bool> driven_by_person;
+  /// Where car i's entry is ≥ 0, race control retires it before that tick (FieldOptions): the
+  /// player who quit a game's race, replayed.
+  std::vector<std::int64_t> retire_at_tick;
 
   // Hooks for replays and records. The sim stays free of files: the app decides what to do with
   // what these see. All are optional; without them the race is the AI's, as before.

@@ -91,6 +91,7 @@ RaceField::RaceField(const Track& track, const CarSettings& car, const FieldOpti
   }
   const double timing_from_s = rules ? RaceControl::lightsOutAtS(*rules, 0.0) : 0.0;
   entrants_.resize(static_cast<std::size_t>(options_.cars));
+  retire_ticks_.assign(entrants_.size(), -1);
   // The sim model's cars drive the shift map (Gearbox::shiftMapRules), as the game's player's
   // car does: at full pedal it holds the gear with the most force at the wheels, the one the
   // speed profile plans with (speed_profile.h). The report's rules never come down a gear for a
@@ -174,8 +175,22 @@ void RaceField::resetCar(std::size_t i) {
   ++entrants_[i].result.resets;
 }
 
+void RaceField::retireDue() {
+  // A replay's retirements, where the game made them: between the previous tick and this one.
+  for (std::size_t i = 0; i < options_.retire_at_tick.size() && i < entrants_.size(); ++i) {
+    if (options_.retire_at_tick[i] == sim_.clock().count()) retire(i);
+  }
+}
+
+void RaceField::retire(std::size_t car) {
+  if (!control_ || control_->standing(static_cast<int>(car)).status != CarRaceStatus::Running) return;
+  control_->retire(static_cast<int>(car));
+  retire_ticks_[car] = sim_.clock().count();
+}
+
 const std::vector<std::optional<LapRecord>>& RaceField::step(const std::vector<DriverInput>& inputs,
                                                              TickPhaseTimer* timer) {
+  retireDue();
   sim_.step(inputs, timer);
   if (timer) timer->enter(TickPhase::Track);
   const double now = sim_.clock().seconds();

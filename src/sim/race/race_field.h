@@ -51,6 +51,10 @@ struct FieldOptions {
   /// Where true, car i is driven by a person (the game's player, or a replay of one): it is
   /// put back on the road only when on its side, never for standing still (stuck_watch.h).
   std::vector<bool> driven_by_person;
+  /// Where car i's entry is ≥ 0, race control retires it before that tick's step: the tick a
+  /// game took the car out (retire(), a player who quit), fed back by a replay so that its
+  /// re-simulation classifies the car as the game did.
+  std::vector<std::int64_t> retire_at_tick;
 };
 
 class RaceField {
@@ -84,10 +88,15 @@ class RaceField {
   [[nodiscard]] bool allFinished() const;
   /// Race control, where the field is run to its rules.
   [[nodiscard]] const RaceControl* control() const { return control_ ? &*control_ : nullptr; }
-  /// Takes car i out of the race (the player quit); race control only.
-  void retire(std::size_t car) {
-    if (control_) control_->retire(static_cast<int>(car));
-  }
+  /// Takes car i out of the race now, between two ticks (the player quit); race control only.
+  /// A running car's retirement is noted with the tick it came before (retireTicks()).
+  void retire(std::size_t car);
+  /// Retires the cars FieldOptions::retire_at_tick names for the coming tick. step() does it
+  /// first; a replay whose inputs end on that tick (the player quit, and the game stopped
+  /// there) calls it itself, since no step follows.
+  void retireDue();
+  /// Per car, the tick before which retire() took it out; −1 for one it never took out.
+  [[nodiscard]] const std::vector<std::int64_t>& retireTicks() const { return retire_ticks_; }
   /// The race is over: race control says Done, or without it every car has its laps.
   [[nodiscard]] bool over() const { return control_ ? control_->phase() == RacePhase::Done : allFinished(); }
   [[nodiscard]] const Simulation& sim() const { return sim_; }
@@ -125,6 +134,7 @@ class RaceField {
   std::vector<Entrant> entrants_;
   std::vector<TrafficCar> field_, traffic_;
   std::vector<bool> touching_cars_;
+  std::vector<std::int64_t> retire_ticks_;  ///< retireTicks().
   std::vector<std::optional<LapRecord>> laps_;
   std::optional<RaceControl> control_;
   std::vector<RaceCarSample> samples_;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/game/main_menu.h"
@@ -344,6 +345,75 @@ TEST(SessionReplay, AHeadlessRaceUnderRaceControlRoundTripsThroughTheFile) {
     EXPECT_EQ(again.race->cars[p].car, recorded.race->cars[p].car);
     EXPECT_EQ(again.race->cars[p].time_s, recorded.race->cars[p].time_s);
   }
+}
+
+}  // namespace
+}  // namespace redline
+
+namespace redline {
+namespace {
+
+// A player who quits mid-race is a DNF in the game (GameSession::retirePlayer); the replay must
+// say so as data, or `redline replay` re-simulates the player "running" to the end of the
+// inputs. `run_on_s`: how long the game goes on after the player quit (0: it stopped at once).
+void expectAQuitterIsRetiredInTheReplay(double run_on_s) {
+  SessionField field;
+  field.opponents = 2;
+  field.difficulty = Difficulty::Amateur;
+  field.ai = opponentAis(field.difficulty, field.opponents);
+  field.names = opponentNames(field.opponents);
+  RaceControlSettings rules;
+  rules.laps = 3;
+  rules.seed = 11;
+  field.race = rules;
+  GameSession session(shortLoop(), test::shippedR8(), VehicleModel::Sim, field, "Me");
+  while (!session.race()->mayDrive()) session.tick(nullptr);
+  for (int t = 0; t < 240 * 8; ++t) session.tick(nullptr);
+  const std::size_t me = session.playerIndex();
+  const std::int64_t quit_at = session.ticks();
+  session.retirePlayer();
+  ASSERT_EQ(session.race()->standing(static_cast<int>(me)).status, CarRaceStatus::Retired);
+  for (int t = 0; t < static_cast<int>(run_on_s * 240); ++t) session.tick(nullptr);
+  const Replay recorded = sessionReplay(session, SessionSource{"short", 0, "audi_r8", "", "sim", 0});
+  EXPECT_EQ(recorded.ending, ReplayEnding::Stopped);
+  ASSERT_EQ(recorded.retire_tick.size(), 3u);
+  EXPECT_EQ(recorded.retire_tick[me], quit_at);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (i != me) {
+      EXPECT_EQ(recorded.retire_tick[i], -1) << i;
+    }
+  }
+
+  const Result<Replay> back = decodeReplay(encodeReplay(recorded), "quit.rlr");
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  EXPECT_EQ(back.value().retire_tick, recorded.retire_tick);
+  const RaceResult r = runRace(shortLoop(), test::shippedR8(), replayedRaceOptions(back.value(), VehicleModel::Sim));
+  EXPECT_FALSE(headerMismatch(back.value(), r, "quit.rlr"));
+  EXPECT_EQ(r.state_hash, recorded.state_hash);
+  ASSERT_TRUE(r.race);
+  const RaceClassification game = session.race()->classification();
+  ASSERT_EQ(r.race->cars.size(), game.cars.size());
+  for (std::size_t p = 0; p < game.cars.size(); ++p) {
+    EXPECT_EQ(r.race->cars[p].name, game.cars[p].name) << "P" << p + 1;
+    EXPECT_EQ(r.race->cars[p].status, game.cars[p].status) << "P" << p + 1;
+  }
+  const auto mine = std::find_if(r.race->cars.begin(), r.race->cars.end(), [](const ClassifiedCar& c) { return c.name == "Me"; });
+  ASSERT_NE(mine, r.race->cars.end());
+  EXPECT_EQ(mine->status, CarRaceStatus::Retired);
+
+  // The viewer's field, played to the end, has the player out too.
+  const ReplayScene scene = sceneOf(back.value());
+  ReplayViewer viewer(scene);
+  viewer.seekS(viewer.durationS());
+  EXPECT_EQ(viewer.session().race()->standing(static_cast<int>(me)).status, CarRaceStatus::Retired);
+}
+
+TEST(SessionReplay, APlayerWhoQuitsMidRaceIsRetiredInTheReplayAsInTheGame) {
+  expectAQuitterIsRetiredInTheReplay(0);
+}
+
+TEST(SessionReplay, APlayerWhoQuitsIsRetiredWhereTheyQuitWhileTheRaceRunsOn) {
+  expectAQuitterIsRetiredInTheReplay(2);
 }
 
 }  // namespace
