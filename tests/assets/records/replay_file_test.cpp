@@ -83,9 +83,10 @@ void expectSameBits(const DriverInput& a, const DriverInput& b) {
 }
 
 // The size of format 4's race and field: race control's rules (a byte, then 14 f64, an i32 and
-// a u64), the player's car, the field's AI, and the per-car names and AI with their counts.
+// a u64), the player's car, the field's AI, and the per-car names and AI with their counts; and
+// format 5's retire ticks with their count.
 std::size_t raceBlockSize(const Replay& r) {
-  std::size_t n = 1 + (r.race_control ? 14 * 8 + 4 + 8 : 0) + 4 + 9 + 4 + 4 + 9 * r.car_ai.size();
+  std::size_t n = 1 + (r.race_control ? 14 * 8 + 4 + 8 : 0) + 4 + 9 + 4 + 4 + 9 * r.car_ai.size() + 4 + 8 * r.retire_tick.size();
   for (const std::string& name : r.names) n += 4 + name.size();
   return n;
 }
@@ -149,6 +150,26 @@ TEST(ReplayFile, EveryFieldAndEveryInputBitRoundTrips) {
   }
   ASSERT_EQ(b.inputs.size(), r.inputs.size());
   for (std::size_t k = 0; k < r.inputs.size(); ++k) expectSameBits(b.inputs[k], r.inputs[k]);
+}
+
+// Format 5: the tick the game retired each car (a player who quit), none for a car it did not.
+TEST(ReplayFile, TheGamesRetirementsRoundTripAndOneAfterTheInputsIsRefused) {
+  Replay r = sampleReplay();
+  r.retire_tick = {-1, 17};
+  const Result<Replay> back = decodeReplay(encodeReplay(r), "retired.rlr");
+  ASSERT_TRUE(back.ok()) << back.error().message();
+  EXPECT_EQ(back.value().retire_tick, (std::vector<std::int64_t>{-1, 17}));
+  r.retire_tick = {r.ticks(), -1};  // After the last tick: the game stopped as the player quit.
+  ASSERT_TRUE(decodeReplay(encodeReplay(r), "retired.rlr").ok());
+  r.retire_tick = {r.ticks() + 1, -1};
+  const Result<Replay> late = decodeReplay(encodeReplay(r), "late.rlr");
+  ASSERT_FALSE(late.ok());
+  EXPECT_EQ(late.error().key, "retire_tick");
+  EXPECT_NE(late.error().message().find("late.rlr"), std::string::npos);
+  r.retire_tick = {3};  // Not one per car.
+  const Result<Replay> short_list = decodeReplay(encodeReplay(r), "short.rlr");
+  ASSERT_FALSE(short_list.ok());
+  EXPECT_EQ(short_list.error().key, "retire_tick");
 }
 
 TEST(ReplayFile, HeldPedalsCostOneByteATick) {
