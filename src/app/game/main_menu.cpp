@@ -11,6 +11,7 @@
 #include "ui/menu_button.h"
 #include "assets/records/lap_store.h"
 #include "assets/records/replay_file.h"
+#include "assets/track_spec.h"
 
 namespace redline {
 
@@ -49,8 +50,15 @@ std::string replaySummary(const Replay& replay) {
   return text;
 }
 
+std::string trackMenuLabel(const std::string& track_id) {
+  const Result<TrackSpec> spec = loadTrackSpec(selectedTrackPath(track_id));
+  return spec && !spec.value().name.empty() ? spec.value().name : track_id;
+}
+
 MainMenu::MainMenu(std::vector<std::string> tracks, std::vector<std::string> cars, int track, int car, RaceSetup setup)
-    : tracks_(std::move(tracks)), cars_(std::move(cars)), track_(track), car_(car), setup_(setup) {}
+    : tracks_(std::move(tracks)), cars_(std::move(cars)), track_(track), car_(car), setup_(setup) {
+  for (const std::string& id : tracks_) track_labels_.push_back(trackMenuLabel(id));
+}
 
 MainMenuAction MainMenu::draw() {
   if (replays_open_) return drawReplays();
@@ -98,7 +106,7 @@ MainMenuAction MainMenu::draw() {
       ImGui::EndCombo();
     }
   };
-  combo("Track", track_, tracks_);
+  combo("Track", track_, track_labels_);
   combo("Car", car_, cars_);
   ImGui::Separator();
   ImGui::TextUnformatted("Race");

@@ -17,7 +17,8 @@ enum class MainMenuAction { None, Start, WatchReplay, Settings, Quit };
 
 class MainMenu {
  public:
-  /// `tracks`, `cars`: the names offered; `track`, `car`: those picked at first.
+  /// `tracks`, `cars`: the names offered (track ids as the CLI's --track takes them); `track`,
+  /// `car`: those picked at first. Each track is shown by its spec's name (trackMenuLabel).
   MainMenu(std::vector<std::string> tracks, std::vector<std::string> cars, int track, int car, RaceSetup setup);
 
   /// Draws the menu; what the player chose this frame.
@@ -35,6 +36,7 @@ class MainMenu {
   MainMenuAction drawReplays();
 
   std::vector<std::string> tracks_, cars_;
+  std::vector<std::string> track_labels_;  ///< tracks_ as the list shows them.
   int track_ = 0, car_ = 0;
   RaceSetup setup_;
   bool focus_ = true;
@@ -50,5 +52,8 @@ std::vector<std::filesystem::path> savedReplays();
 /// driven and for how long ("greeble_city: race, 6 cars, 2 laps, 30.2 s, stopped"); played
 /// under Xvfb, the list showed only session-<date>.rlr names.
 std::string replaySummary(const Replay& replay);
+/// A track as the menu's list shows it: its spec's name ("Greeble City"), or its id where the
+/// spec cannot be read or names none. The id stays what the session and the CLI are given.
+std::string trackMenuLabel(const std::string& track_id);
 
 }  // namespace redline
