@@ -48,6 +48,7 @@ int runScrBench(const BenchOptions& bench, const CommonOptions& options) {
   std::int64_t steps = 0;
   double sim_s = 0;
   std::uint64_t hash = 0;
+  int step_ms = 0;
   for (int round = 0; round < bench.rounds; ++round) {
     ScrBuiltinClientOptions client;
     client.server_port = server.port;
@@ -68,6 +69,7 @@ int runScrBench(const BenchOptions& bench, const CommonOptions& options) {
     answers_us.push_back(res.answers_wall_s * per_step_us);
     sim_us.push_back(res.sim_wall_s * per_step_us);
     steps = res.control_steps;
+    step_ms = res.step_ms;
     sim_s = res.race.sim_seconds;
     hash = res.race.state_hash;
   }
@@ -86,7 +88,7 @@ int runScrBench(const BenchOptions& bench, const CommonOptions& options) {
   j["rounds_realtime_factor"] = rounds;
   j["control_steps_per_round"] = steps;
   j["sim_seconds_per_round"] = roundedTo(sim_s, 1e3);
-  j["step_ms"] = 20;
+  j["step_ms"] = step_ms;  // What the race ran: ControlStep's step (sim/sensors/control_step.h).
   j["clients"] = 1;
   j["cars"] = bench.cars;
   j["laps"] = bench.laps;

@@ -59,7 +59,9 @@ class ScrRace {
     identifyAll(true);
     Clock::time_point race_start = Clock::now();
     const double give_up_s = kMaxSecondsPerLap * race_.laps;
-    const ControlStep step{20, race_.tick_hz};
+    ControlStep step;  // The protocol's step (its default), on this race's tick.
+    step.tick_hz = race_.tick_hz;
+    result.step_ms = step.step_ms;
     std::vector<DriverInput> inputs(field_->cars());
     std::int64_t k = 0;
     while (!field_->over() && field_->sim().clock().seconds() < give_up_s) {

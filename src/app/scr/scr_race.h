@@ -55,6 +55,7 @@ struct ScrRaceResult {
   RaceResult race;                     ///< The last race (after any restarts).
   std::vector<ScrClientReport> clients;
   std::int64_t control_steps = 0;      ///< Of the last race.
+  int step_ms = 0;                     ///< The control step the race ran (ControlStep, ms of sim time).
   int restarts = 0;
   int restarts_refused = 0;
   std::optional<int> shutdown_by;      ///< The client that sent ***shutdown***.
