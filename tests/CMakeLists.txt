@@ -127,6 +127,9 @@ redline_cli_test(client_tests)
 # client_tests so that `ctest -R PlayRace` runs it alone.
 redline_test(play_race_tests LINKS redline_app SOURCES app/cli/play_race_test.cpp)
 redline_cli_test(play_race_tests)
+# SIGTERM to an offscreen `play` mid-race: it stops at once, cleanly, the laps stored (stop_signal.h).
+redline_test(play_stop_signal_tests LINKS redline_app SOURCES app/game/stop_signal_test.cpp)
+redline_cli_test(play_stop_signal_tests)
 # The race HUD's pure parts: sector times marked against the session's bests, distances in the
 # player's units; the race session's start (the AI held, a player's jump start) and finish.
 redline_test(game_race_tests LINKS redline_app SOURCES app/game/sector_clock_test.cpp ui/hud_distance_test.cpp

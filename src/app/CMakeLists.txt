@@ -8,7 +8,7 @@ add_library(redline_app STATIC cli/car_selection.cpp cli/result_json.cpp cli/tes
   io/game_feedback.cpp io/car_sound.cpp io/game_audio.cpp io/settings_menu.cpp io/controls_overlay.cpp io/game_io.cpp
   records/game_records.cpp game/session_replay.cpp game/replay_scene.cpp game/replay_viewer.cpp game/replay_window.cpp game/game_competition.cpp
   game/process_clock.cpp cli/cpu_phase_timer.cpp
-  game/opponents.cpp game/sector_clock.cpp game/field_view.cpp game/main_menu.cpp
+  game/opponents.cpp game/sector_clock.cpp game/field_view.cpp game/main_menu.cpp game/stop_signal.cpp
   game/race_view.cpp
   scr/scr_udp.cpp scr/scr_race.cpp scr/scr_builtin_client.cpp
   scr/scr_drive_command.cpp scr/scr_bench.cpp scr/scr_realtime.cpp

@@ -21,6 +21,7 @@
 #include "app/io/controls_overlay.h"
 #include "ui/menu_button.h"
 #include "app/game/main_menu.h"
+#include "app/game/stop_signal.h"
 #include "app/game/opponents.h"
 #include "app/game/race_view.h"
 #include "app/io/game_io.h"
@@ -179,6 +180,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     return kExitBadInput;
   }
   std::unique_ptr<Stage> stage = std::move(loaded.value());
+  installStopSignals();  // Before GameIo and the window start SDL's subsystems.
   stage->race = game.race;
   stage->autopilot = game.autopilot;
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});  // settings.toml, then the devices.
@@ -232,6 +234,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
   while (!quit) {
     GameCompetition& competition = *stage->competition;
     GameSession& session = *stage->session;
+    if (stopSignal() != 0) {
+      // kill / Ctrl+C: out of the race as by Quit, but no results screen to wait on.
+      if (session.race()) session.retirePlayer();
+      std::cerr << "redline: " << stopSignalName(stopSignal()) << ": stopping\n";
+      break;
+    }
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       if (io.handleEvent(e) || imgui.handle(e)) continue;
@@ -454,6 +462,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       std::this_thread::sleep_until(next);
     }
   }
+  io.saveIfChanged();
   const int code = stage->competition->finish(*stage->session);
   std::string scr_json;
   if (scr) {
@@ -468,7 +477,9 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
               << "," << io.jsonFields() << stage->competition->jsonFields(*stage->session)
               << ",\"controls_overlay\":" << (help.showing() ? "true" : "false")
               << ",\"mode\":\"" << gameModeName(stage->race.mode) << "\",\"autopilot\":" << (game.autopilot ? "true" : "false")
-              << raceJsonField(*stage->session) << scr_json << "}\n";
+              << raceJsonField(*stage->session) << scr_json
+              << (stopSignal() != 0 ? std::string(",\"stopped_by\":\"") + stopSignalName(stopSignal()) + "\"" : std::string())
+              << "}\n";
   }
   stage->renderer.reset();  // Its GL objects go while the window's context still exists.
   return code;

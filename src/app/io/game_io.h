@@ -71,6 +71,10 @@ class GameIo {
   /// `"units":..,"speed_unit":..,"vsync":..,"frame_cap_hz":..,"width":..,"height":..,
   /// "feedback_device":..,"audio":..,"devices":..` for play's --json (no braces).
   [[nodiscard]] std::string jsonFields() const;
+  /// Saves the settings if a change is not yet saved (a slider still held when the game stops).
+  void saveIfChanged() {
+    if (dirty_) save();
+  }
 
  private:
   void applyDisplay();
