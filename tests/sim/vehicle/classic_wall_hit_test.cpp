@@ -3,7 +3,8 @@
 // over (issue 16's rollover soak rolled the classic 12 times in 1000 sequences, each in such a
 // hit). The second test runs the same hit on Bullet's bare wheels (no bump stop, μ · load at any
 // load: the classic before raycast_tire_vehicle.h), which rolls the car, so the scenario is known
-// to be one that can roll it.
+// to be one that can roll it. The third runs the bare wheels with the tires meeting the wall
+// (issue 16's tire colliders): the same hit no longer rolls them.
 
 #include <gtest/gtest.h>
 
@@ -38,14 +39,22 @@ struct WallHit {
 
 /// `angle_deg` toward the outer wall from the road's heading, at `centerline_index` on the bowl,
 /// `offset_m` left of the centre line, held at `speed_kmh` by the pedals, wheel straight, 5 s.
+/// `tires`: false takes the wall-only tire colliders (children 1.. of the chassis compound,
+/// chassis_body.h) off the body, leaving the box alone, as the classic was before issue 16's fix.
 WallHit driveIntoTheWall(const CarSettings& car, int centerline_index, double offset_m,
-                         double speed_kmh, double angle_deg) {
+                         double speed_kmh, double angle_deg, bool tires = true) {
   const Track& track = provingGround();
   Simulation sim;
   addTrackToWorld(sim.world(), track);
   Pose pose = track.roadPose(centerline_index, offset_m);
   pose.heading_rad += angle_deg * units::kPi / 180.0;  // Clockwise: towards the right, outer, wall.
   sim.addVehicle(VehicleModel::Classic, car, pose);
+  if (!tires) {
+    // The test's own surgery on the body it made (the vehicle gives it out const).
+    auto& body = const_cast<btRigidBody&>(sim.vehicle(0).chassisBody());
+    auto* compound = static_cast<btCompoundShape*>(body.getCollisionShape());
+    while (compound->getNumChildShapes() > 1) compound->removeChildShapeByIndex(compound->getNumChildShapes() - 1);
+  }
   DriverInput hold_brake;
   hold_brake.brake = 1;
   for (int i = 0; i < 120; ++i) sim.step(hold_brake);
@@ -95,9 +104,20 @@ TEST(ClassicWallHit, WithBulletsBareWheelsTheSameHitRollsTheCar) {
   CarSettings car = test::shippedR8();
   car.classic.suspension.bump_stop_N_per_m = 0;
   car.classic.load_sensitive_tires = false;
-  const WallHit hit = driveIntoTheWall(car, kBowlIndex, kOffsetM, kSpeedKmh, kAngleDeg);
+  // The box alone meets the wall, as before the tire colliders: with them even the bare wheels
+  // stay upright here (the test below), the wall's push taken at the tires' feet.
+  const WallHit hit = driveIntoTheWall(car, kBowlIndex, kOffsetM, kSpeedKmh, kAngleDeg, false);
   EXPECT_GT(hit.wall_impulse_N_s, 5000.0);
   EXPECT_TRUE(hit.rolled) << "lowest up·z " << hit.min_up_z;
+}
+
+TEST(ClassicWallHit, WithTheTiresMeetingTheWallEvenBareWheelsStayUpright) {
+  CarSettings car = test::shippedR8();
+  car.classic.suspension.bump_stop_N_per_m = 0;
+  car.classic.load_sensitive_tires = false;
+  const WallHit hit = driveIntoTheWall(car, kBowlIndex, kOffsetM, kSpeedKmh, kAngleDeg);
+  EXPECT_GT(hit.wall_impulse_N_s, 5000.0);
+  EXPECT_FALSE(hit.rolled) << "lowest up·z " << hit.min_up_z;
 }
 
 }  // namespace
