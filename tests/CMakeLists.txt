@@ -191,7 +191,8 @@ redline_test(audio_tests LINKS redline_audio_sdl SOURCES audio/sound_synth_test.
 # menu drawn headless.
 redline_test(app_io_tests LINKS redline_app SOURCES app/io/io_choices_test.cpp
   app/io/car_sound_test.cpp app/io/controller_db_test.cpp app/io/settings_menu_test.cpp
-  app/io/game_controls_test.cpp app/io/controls_overlay_test.cpp app/io/game_feedback_test.cpp)
+  app/io/game_controls_test.cpp app/io/controls_overlay_test.cpp app/io/game_feedback_test.cpp
+  app/io/game_pad_test.cpp)
 redline_cli_test(app_io_tests)
 
 # The SCR protocol (issue 19): its messages read and written, a client's actuators as the sim's
