@@ -73,6 +73,9 @@ void decodeAndCheck(std::string_view bytes) {
               "the names, the AI and the player's car round-trip");
   fuzz::check(r.player >= 0 && r.player < r.cars, "the player's car is one of the field");
   fuzz::check(r.names.empty() || r.names.size() == static_cast<std::size_t>(r.cars), "no names or one per car");
+  fuzz::check(a.retire_tick == r.retire_tick, "the game's retirements round-trip");
+  fuzz::check(r.retire_tick.empty() || r.retire_tick.size() == static_cast<std::size_t>(r.cars), "no retirements or one per car");
+  for (const std::int64_t t : r.retire_tick) fuzz::check(t >= -1 && t <= r.ticks(), "a retirement within the replay's ticks");
   fuzz::check(a.race_control.has_value() == r.race_control.has_value(), "race control round-trips");
   if (a.race_control && r.race_control) {
     const RaceControlSettings& x = *a.race_control;
