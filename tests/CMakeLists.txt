@@ -136,10 +136,13 @@ redline_cli_test(play_race_tests)
 redline_test(play_split_tests LINKS redline_app SOURCES app/cli/play_split_test.cpp)
 redline_cli_test(play_split_tests)
 redline_test(split_layout_tests LINKS redline_app SOURCES app/game/split_layout_test.cpp)
+# SIGTERM to an offscreen `play` mid-race: it stops at once, cleanly, the laps stored (stop_signal.h).
+redline_test(play_stop_signal_tests LINKS redline_app SOURCES app/game/stop_signal_test.cpp)
+redline_cli_test(play_stop_signal_tests)
 # The race HUD's pure parts: sector times marked against the session's bests, distances in the
 # player's units; the race session's start (the AI held, a player's jump start) and finish.
 redline_test(game_race_tests LINKS redline_app SOURCES app/game/sector_clock_test.cpp ui/hud_distance_test.cpp
-  app/game/race_session_test.cpp)
+  app/game/race_session_test.cpp app/game/main_menu_test.cpp)
 # The player's records: lap store, replay files, ghosts and driver names. SQLite directly too, to
 # make the files the store must refuse.
 redline_test(records_tests LINKS redline_assets SQLite::SQLite3 SOURCES assets/records/lap_store_test.cpp
@@ -197,7 +200,8 @@ redline_test(audio_tests LINKS redline_audio_sdl SOURCES audio/sound_synth_test.
 # menu drawn headless.
 redline_test(app_io_tests LINKS redline_app SOURCES app/io/io_choices_test.cpp
   app/io/car_sound_test.cpp app/io/controller_db_test.cpp app/io/settings_menu_test.cpp
-  app/io/game_controls_test.cpp app/io/controls_overlay_test.cpp app/io/game_feedback_test.cpp)
+  app/io/game_controls_test.cpp app/io/controls_overlay_test.cpp app/io/game_feedback_test.cpp
+  app/io/game_pad_test.cpp)
 redline_cli_test(app_io_tests)
 
 # The SCR protocol (issue 19): its messages read and written, a client's actuators as the sim's

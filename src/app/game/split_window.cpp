@@ -20,6 +20,7 @@
 #include "app/game/process_clock.h"
 #include "app/game/race_view.h"
 #include "app/game/split_layout.h"
+#include "app/game/stop_signal.h"
 #include "app/io/game_io.h"
 #include "input/sdl/sdl_controllers.h"
 #include "input/sdl/sdl_joysticks.h"
@@ -142,6 +143,7 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
     competitions.back().showGhost(false);
   }
 
+  installStopSignals();  // Before GameIo and the window start SDL's subsystems.
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});
   const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
@@ -206,6 +208,16 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
 
   while (!quit) {
     GameCompetition& first = competitions.front();
+    if (stopSignal() != 0) {
+      // kill / Ctrl+C (stop_signal.h): every player out of the race as by Quit, no results to wait on.
+      for (std::size_t k = 0; k < session.seats(); ++k) {
+        session.seat(k);
+        session.retirePlayer();
+      }
+      session.seat(0);
+      std::cerr << "redline: " << stopSignalName(stopSignal()) << ": stopping\n";
+      break;
+    }
     bool escape = false;
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
