@@ -42,6 +42,7 @@ ClassicVehicle::ClassicVehicle(PhysicsWorld& world, const CarSettings& settings,
 
 void ClassicVehicle::beforeStep(const DriverInput& raw_input, double dt_s) {
   const DriverInput in = sanitized(raw_input);
+  state_.brake_input = in.brake;  // For the stop lights only: the physics reads `in`.
   btRigidBody& body = chassis_.body();
   const btMatrix3x3& basis = body.getWorldTransform().getBasis();
   const double forward_speed = body.getLinearVelocity().dot(basis.getColumn(1));

@@ -303,6 +303,7 @@ void SimVehicle::applyAero() {
 
 void SimVehicle::beforeStep(const DriverInput& raw, double dt_s) {
   const DriverInput in = sanitized(raw);
+  state_.brake_input = in.brake;  // For the stop lights only: the physics reads `in`.
   const double steer = in.steer * settings_.steering.max_angle_rad;
   steer_ = {steer, steer, 0.0, 0.0};
 

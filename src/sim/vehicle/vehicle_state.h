@@ -46,6 +46,9 @@ struct VehicleState {
   bool tc_active = false;                 ///< Traction control cut torque this tick (sim model).
   bool esc_active = false;                ///< Stability control braked a wheel this tick (sim model).
   bool clutch_locked = true;              ///< Sim model; the classic model has no clutch.
+  /// The brake pedal the last tick was driven with, 0..1 (the stop lights; read by nothing in
+  /// the physics).
+  double brake_input = 0;
 };
 
 /// The car's forward axis in the world (unit vector).
