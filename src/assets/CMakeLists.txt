@@ -4,7 +4,7 @@
 add_library(redline_assets STATIC io/regular_file.cpp toml_table_reader.cpp car_loader.cpp data_paths.cpp
   track_spec.cpp track_builder.cpp road_crossings.cpp crossing_raise.cpp road_controls.cpp tumftm_csv.cpp tumftm_road.cpp mesh_export.cpp mesh_import.cpp centerline_csv.cpp
   xdg_paths.cpp mesh_structure_check.cpp mesh_import_child.cpp road_surface_check.cpp city_generator.cpp city_detail.cpp
-  ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp cockpit_mesh.cpp car_model.cpp
+  ground_plane.cpp polygon_triangulation.cpp mesh_builder.cpp heightmap.cpp car_mesh.cpp car_body_mesh.cpp car_wheel_mesh.cpp cockpit_mesh.cpp car_model.cpp
   records/content_hash.cpp records/atomic_write.cpp records/replay_file.cpp records/driver_name.cpp
   records/lap_store.cpp records/ghost_file.cpp track_import/tumftm_import.cpp
   track_import/xml_text.cpp track_import/torcs_units.cpp track_import/torcs_track_xml.cpp
