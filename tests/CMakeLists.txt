@@ -83,7 +83,8 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
   assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/cockpit_mesh_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
-  assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)
+  assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp
+  assets/car_body_mesh_test.cpp)
 # Tracks from other formats (assets/track_import): TORCS track XML to a TUMFTM CSV and a spec,
 # on small XML files of tests/data/torcs; and the TORCS tracks installed on the machine, if any.
 redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track_import/xml_text_test.cpp
@@ -102,7 +103,7 @@ redline_cli_test(track_import_cli_tests)
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/software/smoothing_filter_test.cpp render/smooth_normals_test.cpp render/quality_preset_test.cpp
-  render/surface_detail_test.cpp)
+  render/surface_detail_test.cpp render/car_lights_test.cpp)
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
 redline_cli_test(app_tests)

@@ -19,6 +19,9 @@ vec3 paintOf(vec3 colour) {
 }
 uniform float u_fog_density;
 uniform float u_alpha;
+// The car's lamps (render/car_lights.h): head, tail, reverse, added to the lamp's vertices
+// (tagged 10, 11, 12 in the colour's alpha: assets/car_body_mesh.h) as a share of their colour.
+uniform vec3 u_lights;
 out vec3 v_base;
 out vec3 v_sun;
 out vec3 v_light;
@@ -37,6 +40,8 @@ void main() {
   }
   // Exponential fog: the share of the colour left after d metres is exp(−density·d).
   float keep = exp(-u_fog_density * length(to_eye));
+  int tag = int(a_colour.a * 255.0 + 0.5);
+  if (tag >= 10 && tag <= 12) ambient += 1.5 * albedo * u_lights[tag - 10];
   v_base = mix(u_sky, ambient, keep);
   v_sun = sun * keep;
   v_light = (u_light * w).xyz;

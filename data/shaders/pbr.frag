@@ -23,6 +23,11 @@ uniform float u_fog_density;   // σ, 1/m.
 uniform float u_roughness;     // Perceptual roughness r; α = r².
 uniform float u_f0;            // Reflectance at normal incidence (0.04 for dielectrics).
 uniform float u_alpha;
+// The car's lamps (render/car_lights.h): head, tail, reverse, each a multiple of its colour's
+// radiance added to the lamp's vertices (v_material 10, 11, 12: assets/car_body_mesh.h).
+uniform vec3 u_lights;
+// 1 on the car's paint on high and ultra: a clear coat over it, a second, smoother interface.
+uniform float u_clearcoat;
 out vec4 o_colour;
 
 const float kPi = 3.14159265;
@@ -113,7 +118,24 @@ void main() {
     colour = albedo * sky * 0.25 + reflected / max(alpha, 0.05);
   } else {
     colour += albedo * sky * 0.55 + reflected;
+    if (u_clearcoat > 0.0) {
+      // The clear coat: a smooth dielectric layer (r 0.08, F0 0.04) over the paint, whose
+      // Fresnel share takes its light away from the paint under it and gives back the sun's
+      // sharp highlight and the sky's mirror image: GGX with Smith–Schlick G, as above.
+      const float rc = 0.08;
+      float ac = rc * rc, ac2 = ac * ac;
+      float ddc = nh * nh * (ac2 - 1.0) + 1.0;
+      float Dc = ac2 / (kPi * ddc * ddc);
+      float kc = (rc + 1.0) * (rc + 1.0) / 8.0;
+      float Gc = (nl / (nl * (1.0 - kc) + kc)) * (nv / (nv * (1.0 - kc) + kc));
+      float Fc = 0.04 + 0.96 * pow(1.0 - vh, 5.0);
+      float fcv = 0.04 + 0.96 * pow(1.0 - nv, 5.0);
+      vec3 coat = Dc * Gc * Fc / max(4.0 * nl * nv, 1e-4) * sun +
+                  fcv * sees_sky * skyRadiance(normalize(vec3(r.xy, max(r.z, 0.0))));
+      colour = colour * (1.0 - fcv) + coat * u_clearcoat;
+    }
   }
+  if (v_material >= 10 && v_material <= 12) colour += albedo * u_lights[v_material - 10] * 6.0;
   float keep = exp(-u_fog_density * dist);
   vec3 air = skyRadiance(normalize(vec3(-v.xy, max(-v.z, 0.0) + 0.02)));
   o_colour = vec4(mix(air, colour, keep), alpha);

@@ -152,6 +152,12 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--smooth-sky", render.smooth_sky, "Run the smoothing pass over the open sky too");
   bool no_occlusion = false;
   render_cmd->add_flag("--no-occlusion", no_occlusion, "Draw the chunks hidden behind buildings too");
+  render_cmd->add_option("--view-distance-m", render.view_distance_m,
+                         "Look at the car from this far (m) instead of the chase camera's place (0: off)")
+      ->check(CLI::Range(0.0, 100.0));
+  render_cmd->add_option("--view-bearing-deg", render.view_bearing_deg,
+                         "With --view-distance-m: the bearing from the car's heading (0 behind, 90 its right)")
+      ->check(CLI::Range(-360.0, 360.0));
   render_cmd->add_option("--submit-parts", render.submit_parts, "Runs the scene is flushed to the rasteriser in (default 8)")
       ->check(CLI::Range(1, 64));
   render_cmd->add_flag("--shader-smoothing", render.shader_smoothing,

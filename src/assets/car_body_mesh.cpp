@@ -30,7 +30,7 @@ constexpr std::array<PartLook, static_cast<std::size_t>(Part::Count)> kLook{{
     {{0.05f, 0.05f, 0.055f}, CarLamp::None},   // Trim: the window frames.
     {{0.92f, 0.93f, 0.95f}, CarLamp::Head},    // Headlight: its clear cover over the LED strip.
     {{0.42f, 0.01f, 0.02f}, CarLamp::Tail},    // Tail light: a deeper red than the paint, lit.
-    {{0.93f, 0.93f, 0.93f}, CarLamp::Reverse}, // Reverse light, in the tail light's inboard end.
+    {{0.55f, 0.55f, 0.57f}, CarLamp::Reverse}, // Reverse light, in the tail light's inboard end.
     {{0.10f, 0.14f, 0.18f}, CarLamp::None},    // Glass (its own mesh, blended).
 }};
 
@@ -350,8 +350,8 @@ CarBodyLevel buildCarBody(const CarSettings& car, int level) {
       if (k < 0.56) return Part::Chrome;  // Its surround.
       if (k < 0.9 && th < -25) return Part::Grille;  // The intakes below the lamps.
     } else {
-      if (k >= 0.64 && k < 0.84 && th > 5 && th < 48) return th > 40 ? Part::Reverse : Part::Tail;
-      if (k < 0.55 && th > -20) return Part::Grille;  // The rear grille.
+      if (k >= 0.56 && k < 0.86 && th > 4 && th < 50) return th > 44 ? Part::Reverse : Part::Tail;
+      if (k < 0.46 && th > -20) return Part::Grille;  // The rear grille.
       if (k < 0.9 && th <= -20) return Part::Under;   // The diffuser.
     }
     if (t > 0.93 && z < 0.40) return Part::Under;  // The diffuser.
@@ -417,8 +417,11 @@ CarBodyLevel buildCarBody(const CarSettings& car, int level) {
   for (const double side : {1.0, -1.0}) {
     const double t = 0.335, y = nose - t * length;
     const double w = half_w * wp(t), z = ground + sh * 0.97;
-    ellipsoid(e, {side * (w + 0.09), y, z}, {0.085, 0.065, 0.05}, dn.ellipsoid, Part::Paint);
-    ellipsoid(e, {side * (w - 0.01), y + 0.01, z - 0.03}, {0.07, 0.03, 0.018}, dn.ellipsoid / 2 + 2, Part::Trim);
+    // The heads reach the width with mirrors where the car file gives it (the spec's), else 6 cm
+    // past the body.
+    const double tip = car.spec.width_m > c.body_width_m ? 0.5 * car.spec.width_m : w + 0.06;
+    ellipsoid(e, {side * (tip - 0.075), y, z}, {0.075, 0.06, 0.05}, dn.ellipsoid, Part::Paint);
+    ellipsoid(e, {side * (tip - 0.16), y + 0.01, z - 0.03}, {0.07, 0.03, 0.018}, dn.ellipsoid / 2 + 2, Part::Trim);
     const double tail = nose - length;
     for (const double dx : {0.0, 0.09}) {
       tailpipe(e, side * (0.58 * half_w + dx), tail + 0.12, tail - 0.03, ground + sh * 0.36, 0.04,

@@ -29,16 +29,16 @@ void Renderer::drawGhosts(std::span<const GhostPose> ghosts, const VehicleState&
     const Mat4 body = rigid(g.orientation, toFloat(g.position));
     auto drawAll = [&] {
       glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
-      glBindVertexArray(body_.vao);
-      glDrawElements(GL_TRIANGLES, body_.count, GL_UNSIGNED_INT, nullptr);
-      glBindVertexArray(wheel_.vao);
+      glBindVertexArray(body_.back().vao);
+      glDrawElements(GL_TRIANGLES, body_.back().count, GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(wheel_.back().vao);
       for (std::size_t w = 0; w < 4; ++w) {
         const bool left = w % 2 == 0;
         const auto width = static_cast<float>(w < 2 ? car_.front_wheel.tire_width_m : car_.rear_wheel.tire_width_m);
         const auto r = static_cast<float>(player.wheels[w].visual_radius_m);
         const Mat4 model = body * translation(wheel_local[w]) * scaling({left ? -width : width, r, r});
         glUniformMatrix4fv(model_location, 1, GL_FALSE, model.m.data());
-        glDrawElements(GL_TRIANGLES, wheel_.count, GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, wheel_.back().count, GL_UNSIGNED_INT, nullptr);
       }
     };
     // Depth first, colour second: only the ghost's nearest surface blends over the scene, so the
@@ -50,7 +50,7 @@ void Renderer::drawGhosts(std::span<const GhostPose> ghosts, const VehicleState&
     glUniform1f(alpha_location, g.alpha);
     drawAll();
     glDepthMask(GL_TRUE);
-    const std::size_t triangles = static_cast<std::size_t>(body_.count / 3) + 4 * static_cast<std::size_t>(wheel_.count / 3);
+    const std::size_t triangles = static_cast<std::size_t>(body_.back().count / 3) + 4 * static_cast<std::size_t>(wheel_.back().count / 3);
     stats.triangles_drawn += 2 * triangles;
     stats.draw_calls += 2 * 5;
     ++stats.ghosts_drawn;

@@ -62,6 +62,7 @@ RenderSettings renderSettingsFor(QualityPreset resolved) {
   s.msaa_samples = 4;
   s.shadow_taps = 9;
   s.shadow_cascades = 2;
+  s.car_clear_coat = true;
   if (resolved == QualityPreset::High) return s;
   s.shadow_taps = 16;
   s.shadow_map_px = 4096;

@@ -60,6 +60,13 @@ struct RenderSettings {
   /// that shadows reach past the near square, coarser (high, ultra); 1: the near map only.
   int shadow_cascades = 1;
   float shadow_half_size_m = 45;  ///< Half the side of the square the shadow map covers (m).
+  /// The car's paint with a clear coat reflecting the sky (pbr.frag's u_clearcoat; high, ultra).
+  bool car_clear_coat = false;
+  /// A camera round the car to look at it (`redline render --view-distance-m`), in place of the
+  /// mode's: this far from its centre (m; 0: off), at this bearing from its heading (0 behind,
+  /// 90 on its right), 0.25 of the distance up, looking at it.
+  float view_distance_m = 0;
+  float view_bearing_deg = 90;
 };
 
 struct FrameStats {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "render/car_lights.h"
 #include "render/gl/debug_output.h"
 #include "render/passes/shadow_map.h"
 #include "render/passes/sky_pass.h"
@@ -37,6 +38,9 @@ struct Material {
 };
 constexpr Material kSceneMaterial{0.85f, 0.04f};
 constexpr Material kPaint{0.32f, 0.05f};  // A clear coat over the colour.
+// High and ultra: the paint under its clear coat (pbr.frag's u_clearcoat) is rougher, a
+// metallic base's sheen; the coat gives the sharp reflection.
+constexpr Material kPaintUnderCoat{0.45f, 0.04f};
 constexpr Material kTyre{0.75f, 0.04f};
 constexpr Material kGlass{0.05f, 0.04f};
 
@@ -136,6 +140,8 @@ void Renderer::setConstantUniforms(Program& p, bool per_fragment) {
   // draw() sets u_paint for each such car and puts it back to none after.
   glUniform3f(p.uniform("u_paint_from"), kCarPaint[0], kCarPaint[1], kCarPaint[2]);
   glUniform4f(p.uniform("u_paint"), 0, 0, 0, 0);
+  glUniform3f(p.uniform("u_lights"), 0, 0, 0);  // Only the car's lamps: drawCar sets them.
+  if (per_fragment) glUniform1f(p.uniform("u_clearcoat"), 0);
   // Texture units: the near shadow map on 0, the surface detail on 1 (the far cascade's, 2 or
   // 0, is set each frame).
   if (&p != &lit_unshadowed_) glUniform1i(p.uniform("u_shadow"), 0);
@@ -157,12 +163,15 @@ void Renderer::ensurePerFragment() {
 }
 
 Renderer::~Renderer() {
-  release(body_);
+  for (std::size_t l = 0; l < kCarLevels; ++l) {
+    release(body_[l]);
+    release(glass_[l]);
+    release(wheel_[l]);
+    release(caliper_[l]);
+  }
   release(dash_);
   release(steering_wheel_);
   release(needle_);
-  release(wheel_);
-  release(glass_);
   if (detail_tex_ != 0) glDeleteTextures(1, &detail_tex_);
   glDeleteVertexArrays(1, &scene_vao_);
   glDeleteBuffers(1, &scene_vbo_);
@@ -173,40 +182,54 @@ void Renderer::setCar(const CarSettings& car, const TriangleMesh* body) {
   car_ = car;
   car_meshes_ = buildCarMeshes(car);
   if (body != nullptr) {
-    // A body made in another tool replaces the lofted one and its glass.
-    car_meshes_.body = *body;
-    car_meshes_.glass = {};
+    // A body made in another tool replaces the lofted one and its glass at every level.
+    for (CarLevel& l : car_meshes_.levels) {
+      l.body = *body;
+      l.lamps.assign(body->vertices.size(), CarLamp::None);
+      l.glass = {};
+    }
   }
-  release(body_);
+  for (std::size_t l = 0; l < kCarLevels; ++l) {
+    release(body_[l]);
+    release(glass_[l]);
+    release(wheel_[l]);
+    release(caliper_[l]);
+  }
   release(dash_);
   release(steering_wheel_);
   release(needle_);
-  release(wheel_);
-  release(glass_);
   // What the car can cover on the screen, in its own frame: its meshes' bounds, grown to take in
   // the wheels (placed and spun from the snapshot, not in the meshes).
   car_box_ = Aabb{};
-  for (const TriangleMesh* m : {&car_meshes_.body, &car_meshes_.dash, &car_meshes_.glass}) {
+  for (const TriangleMesh* m : {&car_meshes_.levels[0].body, &car_meshes_.dash, &car_meshes_.levels[0].glass}) {
     for (const Vec3& v : m->vertices) car_box_.add(toF(v));
   }
   car_box_.low = car_box_.low - Vec3f{0.6f, 0.6f, 0.6f};
   car_box_.high = car_box_.high + Vec3f{0.6f, 0.6f, 0.6f};
-  body_ = upload(car_meshes_.body);
+  for (std::size_t l = 0; l < kCarLevels; ++l) {
+    const CarLevel& level = car_meshes_.levels[l];
+    body_[l] = upload(level.body, &level.lamps);
+    glass_[l] = upload(level.glass);
+    wheel_[l] = upload(level.wheel);
+    caliper_[l] = upload(level.caliper);
+  }
   dash_ = upload(car_meshes_.dash);
   steering_wheel_ = upload(car_meshes_.steering_wheel);
   needle_ = upload(car_meshes_.needle);
   cockpit_ = cockpitLayout(car);
-  wheel_ = upload(car_meshes_.wheel);
-  glass_ = upload(car_meshes_.glass);
 }
 
-Renderer::Mesh Renderer::upload(const TriangleMesh& mesh) {
+Renderer::Mesh Renderer::upload(const TriangleMesh& mesh, const std::vector<CarLamp>* lamps) {
   std::vector<SceneVertex> indexed;
   indexed.reserve(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& c = mesh.colours[i];
     const Vec3f p = toF(mesh.vertices[i]);
-    indexed.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), 255, 0, 0, 0, 0});
+    // A lamp's vertices carry it in the alpha byte (pbr.vert's v_material); 255 is none.
+    const CarLamp lamp = lamps != nullptr && i < lamps->size() ? (*lamps)[i] : CarLamp::None;
+    const std::uint8_t tag =
+        lamp == CarLamp::None ? std::uint8_t{255} : static_cast<std::uint8_t>(kLightTagBase + static_cast<std::uint8_t>(lamp));
+    indexed.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), tag, 0, 0, 0, 0});
   }
   std::vector<std::uint32_t> flat_indices;
   for (const auto& t : mesh.triangles) flat_indices.insert(flat_indices.end(), t.begin(), t.end());
@@ -248,8 +271,9 @@ void Renderer::release(Mesh& m) {
 }
 
 std::size_t Renderer::sceneTriangles() const {
-  return scene_.triangles + car_meshes_.body.triangleCount() + car_meshes_.glass.triangleCount() +
-         4 * car_meshes_.wheel.triangleCount();
+  const CarLevel& l = car_meshes_.levels[0];
+  return scene_.triangles + l.body.triangleCount() + l.glass.triangleCount() +
+         4 * (l.wheel.triangleCount() + l.caliper.triangleCount());
 }
 
 void Renderer::ensureTargets(int width, int height, const RenderSettings& s) {
@@ -388,15 +412,32 @@ void Renderer::setMaterial(float roughness, float f0) {
   glUniform1f(active_->uniform("u_f0"), f0);
 }
 
+int Renderer::carLevel(const VehicleState& car) const {
+  const Vec3f d = toF(car.position) - car_eye_;
+  return carDetailLevel(car_quality_, std::sqrt(dot(d, d)));
+}
+
 void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats) {
   if (mode == CameraMode::Bumper) return;  // The bumper camera sits in front of the car.
+  const auto level = static_cast<std::size_t>(carLevel(car));
   const Mat4 body = rigid(car.orientation, toF(car.position));
-  setMaterial(kPaint.roughness, kPaint.f0);
+  const bool coat = clear_coat_ && active_ != nullptr;
+  const Material paint = coat ? kPaintUnderCoat : kPaint;
+  setMaterial(paint.roughness, paint.f0);
+  if (active_ != nullptr) {
+    const CarLightLevels lights = carLightLevels(car);
+    glUniform3f(active_->uniform("u_lights"), lights.head, lights.tail, lights.reverse);
+    if (coat) glUniform1f(active_->uniform("u_clearcoat"), 1.0f);
+  }
   glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
-  glBindVertexArray(body_.vao);
-  glDrawElements(GL_TRIANGLES, body_.count, GL_UNSIGNED_INT, nullptr);
-  stats.triangles_drawn += static_cast<std::size_t>(body_.count / 3);
+  glBindVertexArray(body_[level].vao);
+  glDrawElements(GL_TRIANGLES, body_[level].count, GL_UNSIGNED_INT, nullptr);
+  stats.triangles_drawn += static_cast<std::size_t>(body_[level].count / 3);
   ++stats.draw_calls;
+  if (active_ != nullptr) {
+    glUniform3f(active_->uniform("u_lights"), 0, 0, 0);
+    if (coat) glUniform1f(active_->uniform("u_clearcoat"), 0.0f);
+  }
   if (mode == CameraMode::Inside) {
     glBindVertexArray(dash_.vao);
     glDrawElements(GL_TRIANGLES, dash_.count, GL_UNSIGNED_INT, nullptr);
@@ -407,23 +448,27 @@ void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_loc
     return;  // From the driver's seat the wheels are out of sight.
   }
   setMaterial(kTyre.roughness, kTyre.f0);
-  glBindVertexArray(wheel_.vao);
-  for (std::size_t w = 0; w < 4; ++w) {
-    const WheelState& ws = car.wheels[w];
-    const bool left = w % 2 == 0;  // FL, FR, RL, RR: the rim face looks outwards.
-    const double front_width = car_.front_wheel.tire_width_m, rear_width = car_.rear_wheel.tire_width_m;
-    const auto width = static_cast<float>(w < 2 ? front_width : rear_width);
-    const auto r = static_cast<float>(ws.visual_radius_m);
-    // Steer positive to the right is a turn clockwise seen from above (−z); the wheel rolls
-    // forward (+y) with its top moving forward: a negative turn about the car's x axis.
-    const Mat4 model = rigid(car.orientation, toF(ws.visual_centre)) *
-                       rotationZ(static_cast<float>(-ws.steer_rad)) *
-                       rotationX(static_cast<float>(-ws.spin_rad)) *
-                       scaling({left ? -width : width, r, r});
-    glUniformMatrix4fv(model_location, 1, GL_FALSE, model.m.data());
-    glDrawElements(GL_TRIANGLES, wheel_.count, GL_UNSIGNED_INT, nullptr);
-    stats.triangles_drawn += static_cast<std::size_t>(wheel_.count / 3);
-    ++stats.draw_calls;
+  for (const bool calipers : {false, true}) {
+    const Mesh& mesh = calipers ? caliper_[level] : wheel_[level];
+    glBindVertexArray(mesh.vao);
+    for (std::size_t w = 0; w < 4; ++w) {
+      const WheelState& ws = car.wheels[w];
+      const bool left = w % 2 == 0;  // FL, FR, RL, RR: the rim face looks outwards.
+      const double front_width = car_.front_wheel.tire_width_m, rear_width = car_.rear_wheel.tire_width_m;
+      const auto width = static_cast<float>(w < 2 ? front_width : rear_width);
+      const auto r = static_cast<float>(ws.visual_radius_m);
+      // Steer positive to the right is a turn clockwise seen from above (−z); the wheel rolls
+      // forward (+y) with its top moving forward: a negative turn about the car's x axis. The
+      // caliper steers with the wheel but does not turn with it.
+      const Mat4 model = rigid(car.orientation, toF(ws.visual_centre)) *
+                         rotationZ(static_cast<float>(-ws.steer_rad)) *
+                         rotationX(calipers ? 0.0f : static_cast<float>(-ws.spin_rad)) *
+                         scaling({left ? -width : width, r, r});
+      glUniformMatrix4fv(model_location, 1, GL_FALSE, model.m.data());
+      glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+      stats.triangles_drawn += static_cast<std::size_t>(mesh.count / 3);
+      ++stats.draw_calls;
+    }
   }
   setMaterial(kSceneMaterial.roughness, kSceneMaterial.f0);
 }
@@ -455,7 +500,9 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
   // Back to front by each triangle's centroid distance from the eye, so that overlapping panes
   // (windshield over the far side window) blend in the right order.
   const Mat4 body = rigid(car.orientation, toF(car.position));
-  const TriangleMesh& g = car_meshes_.glass;
+  const auto level = static_cast<std::size_t>(carLevel(car));
+  const TriangleMesh& g = car_meshes_.levels[level].glass;
+  const Mesh& glass = glass_[level];
   std::vector<std::pair<float, std::size_t>>& order = glass_sort_;
   order.clear();
   for (std::size_t t = 0; t < g.triangles.size(); ++t) {
@@ -469,14 +516,14 @@ void Renderer::drawGlass(const VehicleState& car, Vec3f eye, GLint model_locatio
   for (const auto& [d, t] : order) {
     for (std::uint32_t k = 0; k < 3; ++k) glass_order_.push_back(static_cast<std::uint32_t>(3 * t) + k);
   }
-  glBindVertexArray(glass_.vao);
+  glBindVertexArray(glass.vao);
   glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(glass_order_.size() * sizeof(std::uint32_t)),
                   glass_order_.data());
   glUniformMatrix4fv(model_location, 1, GL_FALSE, body.m.data());
   setMaterial(kGlass.roughness, kGlass.f0);
-  glDrawElements(GL_TRIANGLES, glass_.count, GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, glass.count, GL_UNSIGNED_INT, nullptr);
   setMaterial(kSceneMaterial.roughness, kSceneMaterial.f0);
-  stats.triangles_drawn += static_cast<std::size_t>(glass_.count / 3);
+  stats.triangles_drawn += static_cast<std::size_t>(glass.count / 3);
   ++stats.draw_calls;
 }
 
@@ -527,7 +574,18 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   const bool hdr_blend = hdr && s.antialias && !msaa;
   if (hdr) hdr_.ensure(width, height, msaa ? s.msaa_samples : 0, hdr_blend);
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
-  const CameraView cam = cameraView(mode, car, car_, aspect);
+  CameraView cam = cameraView(mode, car, car_, aspect);
+  if (s.view_distance_m > 0) {
+    const double b = headingRad(car) + std::numbers::pi + s.view_bearing_deg * std::numbers::pi / 180;
+    const Vec3f target = toF(car.position);
+    cam.eye = target + Vec3f{static_cast<float>(std::sin(b)), static_cast<float>(std::cos(b)), 0.25f} * s.view_distance_m;
+    cam.forward = normalize(target - cam.eye);
+    cam.view = lookAt(cam.eye, target, {0, 0, 1});
+    cam.projection = perspective(0.6f, aspect, 0.1f, 2500.0f);
+  }
+  car_eye_ = cam.eye;
+  car_quality_ = s.quality;
+  clear_coat_ = hdr && s.car_clear_coat;
   const Mat4 view_projection = cam.projection * cam.view;
   const Frustum frustum(view_projection);
   FrameStats stats;

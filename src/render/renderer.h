@@ -86,7 +86,8 @@ class Renderer {
     GLuint vao = 0, vbo = 0, ibo = 0;
     GLsizei count = 0;
   };
-  Mesh upload(const TriangleMesh& mesh);
+  /// `lamps`, if any: per vertex, the lamp it belongs to (the colour's alpha byte; car_body_mesh.h).
+  Mesh upload(const TriangleMesh& mesh, const std::vector<CarLamp>* lamps = nullptr);
   void release(Mesh& mesh);
   void ensureTargets(int width, int height, const RenderSettings& settings);
   /// The uniforms of a scene program that no frame changes (the sun, the sky, the paint's
@@ -113,6 +114,8 @@ class Renderer {
                         Vec3f eye) const;
   /// Another car of the field takes its own paint from u_paint, set by the caller.
   void drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats);
+  /// The level of detail `car` is drawn at this frame (car_lights.h's carDetailLevel).
+  [[nodiscard]] int carLevel(const VehicleState& car) const;
   /// Per-fragment lighting's material uniforms on the bound scene program (no-ops on low's).
   void setMaterial(float roughness, float f0);
   /// The inside view's steering wheel (turned by the steering) and the binnacle's two needles.
@@ -131,7 +134,11 @@ class Renderer {
   CarMeshes car_meshes_;
   ChunkedMesh scene_;
   GLuint scene_vao_ = 0, scene_vbo_ = 0;
-  Mesh body_, dash_, steering_wheel_, needle_, wheel_, glass_;
+  std::array<Mesh, kCarLevels> body_, glass_, wheel_, caliper_;  ///< Per level of detail.
+  Mesh dash_, steering_wheel_, needle_;
+  QualityPreset car_quality_ = QualityPreset::Low;  ///< This frame's preset (the car's level).
+  Vec3f car_eye_{};                 ///< This frame's eye (the car's level by distance).
+  bool clear_coat_ = false;         ///< This frame's RenderSettings::car_clear_coat.
   CockpitLayout cockpit_;  ///< Where the wheel and the dials sit (assets/cockpit_mesh.h).
   std::vector<std::uint32_t> glass_order_;
   std::vector<std::pair<float, std::size_t>> glass_sort_;  ///< drawGlass's (distance², triangle), reused.

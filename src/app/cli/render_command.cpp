@@ -87,6 +87,8 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.submit_parts = r.submit_parts;
   settings.sky_clear = !r.smooth_sky;
   settings.cpu_smoothing = !r.shader_smoothing;
+  settings.view_distance_m = static_cast<float>(r.view_distance_m);
+  settings.view_bearing_deg = static_cast<float>(r.view_bearing_deg);
   bool smoothed_on_cpu = false;
   std::vector<double> frame_ms;
   std::vector<double> triangles, hidden, draw_calls, gpu_ms;

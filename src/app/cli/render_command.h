@@ -25,6 +25,8 @@ struct RenderOptions {
   int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
   bool shader_smoothing = false;  ///< --shader-smoothing: RenderSettings::cpu_smoothing off.
   std::string quality = "auto";   ///< --quality auto|low|medium|high|ultra (render/quality_preset.h).
+  double view_distance_m = 0;     ///< --view-distance-m: RenderSettings::view_distance_m.
+  double view_bearing_deg = 90;   ///< --view-bearing-deg: RenderSettings::view_bearing_deg.
 };
 
 int runRenderCommand(const RenderOptions& render, const CommonOptions& options);
