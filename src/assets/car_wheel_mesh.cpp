@@ -24,7 +24,7 @@ constexpr Colour kCaliper{0.62f, 0.06f, 0.05f};   // Red: it shows between the s
 struct Counts {
   int tire, rim;
 };
-constexpr std::array<Counts, 3> kCounts{{{48, 180}, {28, 90}, {16, 45}}};
+constexpr std::array<Counts, 3> kCounts{{{48, 180}, {28, 90}, {12, 30}}};
 
 Vec3 at(double x, double r, double a) { return {x, r * std::cos(a), r * std::sin(a)}; }
 
