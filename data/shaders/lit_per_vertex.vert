@@ -41,7 +41,8 @@ void main() {
   // Exponential fog: the share of the colour left after d metres is exp(−density·d).
   float keep = exp(-u_fog_density * length(to_eye));
   int tag = int(a_colour.a * 255.0 + 0.5);
-  if (tag >= 10 && tag <= 12) ambient += 1.5 * albedo * u_lights[tag - 10];
+  // A lit lamp is brighter than any paint: its colour and some white (the hot centre).
+  if (tag >= 10 && tag <= 12) ambient += u_lights[tag - 10] * (1.5 * albedo + 0.2);
   v_base = mix(u_sky, ambient, keep);
   v_sun = sun * keep;
   v_light = (u_light * w).xyz;

@@ -135,7 +135,7 @@ void main() {
       colour = colour * (1.0 - fcv) + coat * u_clearcoat;
     }
   }
-  if (v_material >= 10 && v_material <= 12) colour += albedo * u_lights[v_material - 10] * 6.0;
+  if (v_material >= 10 && v_material <= 12) colour += u_lights[v_material - 10] * (6.0 * albedo + 0.5);
   float keep = exp(-u_fog_density * dist);
   vec3 air = skyRadiance(normalize(vec3(-v.xy, max(-v.z, 0.0) + 0.02)));
   o_colour = vec4(mix(air, colour, keep), alpha);
