@@ -449,6 +449,9 @@ void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_loc
   }
   setMaterial(kTyre.roughness, kTyre.f0);
   for (const bool calipers : {false, true}) {
+    // The calipers: not in the shadow pass (inside the wheels, they cast nothing that shows) nor
+    // at the coarsest level (low, and far cars), where the spokes' few gaps hide them.
+    if (calipers && (active_ == nullptr || level + 1 == kCarLevels)) continue;
     const Mesh& mesh = calipers ? caliper_[level] : wheel_[level];
     glBindVertexArray(mesh.vao);
     for (std::size_t w = 0; w < 4; ++w) {
