@@ -171,8 +171,12 @@ TEST(CarBodyMesh, TheLampsAreAtTheirEnds) {
     const CarLamp lamp = l.lamps[i];
     const double y = l.body.vertices[i].y;
     ++seen[static_cast<std::size_t>(lamp)];
-    if (lamp == CarLamp::Head) EXPECT_GT(y, front) << "a headlight behind the front axle";
-    if (lamp == CarLamp::Tail || lamp == CarLamp::Reverse) EXPECT_LT(y, rear) << "a rear lamp ahead of the rear axle";
+    if (lamp == CarLamp::Head) {
+      EXPECT_GT(y, front) << "a headlight behind the front axle";
+    }
+    if (lamp == CarLamp::Tail || lamp == CarLamp::Reverse) {
+      EXPECT_LT(y, rear) << "a rear lamp ahead of the rear axle";
+    }
   }
   EXPECT_GT(seen[static_cast<std::size_t>(CarLamp::Head)], 0);
   EXPECT_GT(seen[static_cast<std::size_t>(CarLamp::Tail)], 0);
