@@ -66,6 +66,7 @@ RenderSettings renderSettingsFor(QualityPreset resolved) {
   s.shadow_taps = 9;
   s.contact_shadow = true;
   s.shadow_cascades = 2;
+  s.car_clear_coat = true;
   if (resolved == QualityPreset::High) return s;
   s.shadow_taps = 16;
   s.shadow_map_px = 4096;

@@ -94,6 +94,13 @@ struct RenderSettings {
   /// Trees and bushes farther than this are not drawn (m): on low a tree at 300 m is a few
   /// pixels that llvmpipe would transform for nothing.
   float scenery_props_distance_m = 300;
+  /// The car's paint with a clear coat reflecting the sky (pbr.frag's u_clearcoat; high, ultra).
+  bool car_clear_coat = false;
+  /// A camera round the car to look at it (`redline render --view-distance-m`), in place of the
+  /// mode's: this far from its centre (m; 0: off), at this bearing from its heading (0 behind,
+  /// 90 on its right), 0.25 of the distance up, looking at it.
+  float view_distance_m = 0;
+  float view_bearing_deg = 90;
 };
 
 struct FrameStats {
