@@ -48,6 +48,7 @@ add_library(redline_sim STATIC
   ai/line_offset.cpp
   ai/traffic_rules.cpp
   ai/path_steering.cpp
+  ai/wide_lift.cpp
   ai/target_speed.cpp
   ai/pedal_control.cpp
   ai/gear_choice.cpp

@@ -7,6 +7,7 @@
 #include "sim/ai/line_position.h"
 #include "sim/ai/pedal_control.h"
 #include "sim/ai/target_speed.h"
+#include "sim/ai/wide_lift.h"
 
 namespace redline {
 
@@ -43,22 +44,8 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   pedals.full_brake_mps2 = r.limits.full_brake_mps2;
   pedals.grip_decel_mps2 = r.limits.lateralAccel(speed);
   setPedals(pedals, settings_, in);
-  // Running wide of the line on the outside of a bend, the tires are past what they give (the
-  // front ones, lightened by the throttle's load transfer, push): lift, as a driver does when the
-  // road runs out, so that the grip the throttle took goes back to turning the car.
-  const double kappa_here = r.curvature[at.here];
-  // Not slow: under the speed where the road's grip could be spent by a bend (v² = a·R at 1 g
-  // round its 10 m hairpins, 10 m/s) it is not sliding but off its line (after a spin or reset),
-  // and joins it under power.
-  // And only cornering near the grip the plan corners with: a car off its line on purpose
-  // (yielding, passing, joining) and not sliding is not running wide.
-  const bool at_grip = std::abs(s.lateral_accel_g * units::kGravity) >=
-                       settings_.wide_lift_grip_share * r.limits.lateralAccel(speed);
-  if (speed > 10 && at_grip && std::abs(kappa_here) > settings_.wide_lift_min_curvature_per_m) {
-    const double wide_m = (kappa_here > 0 ? -1.0 : 1.0) * (at.lateral_m - me.line_now_m - offset_.shiftM());
-    const double lift = std::clamp((wide_m - settings_.wide_lift_from_m) / settings_.wide_lift_span_m, 0.0, 1.0);
-    in.throttle = static_cast<float>(in.throttle * (1.0 - lift));
-  }
+  const double lift = wideLiftShare(r, settings_, s, at, speed, me.line_now_m, offset_.shiftM());
+  in.throttle = static_cast<float>(in.throttle * (1.0 - lift));
   if (settings_.chooses_gear) in.gear = chooseGear(r.limits, s, settings_.downshift_margin_rpm);
   return in;
 }
