@@ -186,6 +186,8 @@ int main(int argc, char** argv) {
   drive_cmd->add_option("--laps", drive.laps, "Laps to race")->check(CLI::Range(1, 1000));
   drive_cmd->add_option("--cars", drive.cars, "Cars in the race")->check(CLI::Range(1, 64));
   drive_cmd->add_option("--telemetry", drive.telemetry, "Write the first car's telemetry CSV here");
+  drive_cmd->add_option("--telemetry-car", drive.telemetry_car, "--telemetry: whose, car N (1-based; default 1)")
+      ->check(CLI::Range(1, 64));
   drive_cmd->add_option("--ffb-log", drive.ffb_log, "Write the first car's force-feedback signal CSV here");
   drive_cmd->add_option("--feedback", drive.feedback,
                         "The --ffb-log's device: none, or falcon-sim (adds the simulated Falcon's force columns)")

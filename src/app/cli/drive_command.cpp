@@ -131,6 +131,10 @@ int runDriveCommand(const DriveOptions& drive, const CommonOptions& options) {
     if (drive.name != kDefaultDriverName) race.names = {name.value()};
   }
   if (!drive.telemetry.empty()) race.telemetry_every_ticks = 4;  // 60 Hz at 240 Hz.
+  if (drive.telemetry_car > drive.cars) {
+    return badInput(Error{"", 0, "--telemetry-car", "a car of the race, 1 to --cars", std::to_string(drive.telemetry_car)});
+  }
+  race.telemetry_car = drive.telemetry_car - 1;
   race.on_lap = [&recorder](int i, const LapRecord& lap, const CarRaceResult& so_far) {
     recorder.onLap(i, lap, so_far);
   };

@@ -20,6 +20,7 @@ struct DriveOptions {
   int laps = 1;              ///< --laps
   int cars = 1;              ///< --cars
   std::string telemetry;     ///< --telemetry F.csv (empty: none)
+  int telemetry_car = 1;     ///< --telemetry-car N: whose telemetry, 1-based (the first car by default)
   std::string ffb_log;       ///< --ffb-log F.csv (empty: none)
   std::string feedback = "none";  ///< --feedback none|falcon-sim: the log's device (ffb_log.h)
   std::string record;        ///< --record F (empty: no replay)

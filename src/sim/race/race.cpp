@@ -56,9 +56,10 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
     const double now = field.sim().clock().seconds();
     if (options.on_first_car) options.on_first_car(now, field.state(0), field.touchingWall(0) || field.touchingCar(0));
     if (options.telemetry_every_ticks > 0 && field.sim().clock().count() % options.telemetry_every_ticks == 0) {
-      const VehicleState& s = field.state(0);
-      const TrackProgress& p = field.progress(0);
-      const DriverInput& in = inputs.front();
+      const std::size_t who = static_cast<std::size_t>(options.telemetry_car);
+      const VehicleState& s = field.state(who);
+      const TrackProgress& p = field.progress(who);
+      const DriverInput& in = inputs[who];
       telemetry.push_back({now, p.lapsCompleted() + 1, p.distanceTravelledM(), p.lapDistanceM(),
                            units::mpsToKmh(groundSpeedMps(s)), s.engine_rpm, s.gear, in.throttle,
                            in.brake, in.steer, s.lateral_accel_g, s.longitudinal_accel_g,
@@ -68,7 +69,7 @@ RaceResult runRace(const Track& track, const CarSettings& car, const RaceOptions
       telemetry.back().line_offset_m = field.line().offset_m[here];
       telemetry.back().plan_kmh = units::mpsToKmh(field.line().speed_mps[here]);
       telemetry.back().half_width_m = track.centerline[p.index()].half_width_m;
-      telemetry.back().touching_wall = field.touchingWall(0);
+      telemetry.back().touching_wall = field.touchingWall(who);
     }
     if (field.over()) break;
   }

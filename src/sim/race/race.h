@@ -52,6 +52,8 @@ struct RaceOptions {
   bool rolling_start = true;
   /// Record the first car's telemetry every this many ticks (0: none). 4 at 240 Hz is 60 Hz.
   int telemetry_every_ticks = 0;
+  /// Whose telemetry (0-based; the first car by default): a car in a pack, to see it in traffic.
+  int telemetry_car = 0;
   /// Where > 0, the race stops after this many ticks, finished or not: the first seconds of a
   /// long race, deterministically (the golden hashes pin a 24-car race's first 30 s, which
   /// ASan can run in seconds rather than minutes).

@@ -118,3 +118,32 @@ TEST(RaceHooks, EachLapIsReportedTheTickItIsCompleted) {
 }
 
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+// --telemetry-car: the telemetry is the chosen car's, tick for tick where it is, and the race
+// itself is the same whoever's is recorded.
+TEST(RaceTelemetry, RecordsTheCarItIsAskedFor) {
+  RaceOptions options;
+  options.cars = 3;
+  options.max_ticks = 240;
+  options.telemetry_every_ticks = 4;
+  const RaceResult first = runRace(test::shortLoop(), test::shippedR8(), options);
+  options.telemetry_car = 2;
+  const RaceResult chosen = runRace(test::shortLoop(), test::shippedR8(), options);
+  EXPECT_EQ(first.state_hash, chosen.state_hash);
+  ASSERT_EQ(first.telemetry.size(), chosen.telemetry.size());
+  ASSERT_FALSE(chosen.telemetry.empty());
+  // The grid puts the cars in different places: car 3's samples are not car 1's.
+  const TelemetrySample& a = first.telemetry.back();
+  const TelemetrySample& b = chosen.telemetry.back();
+  EXPECT_NE(a.lap_distance_m, b.lap_distance_m);
+  EXPECT_NE(a.x_m, b.x_m);
+  // Each is where its car ended up: the last sample is the last tick's.
+  EXPECT_NEAR(a.distance_m, first.cars[0].distance_m, 0.5);
+  EXPECT_NEAR(b.distance_m, chosen.cars[2].distance_m, 0.5);
+}
+
+}  // namespace
+}  // namespace redline
