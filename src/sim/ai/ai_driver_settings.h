@@ -20,7 +20,10 @@ struct AiDriverSettings {
   /// --telemetry, the offset_m and line_offset_m columns), the AI's centre is up to 1.6-3.1 m
   /// off its line and came within 1.0 m of the road's edge on Hill Circuit, Brands Hatch and
   /// Zandvoort, its side 5 cm from the wall: the room is the steering's error, and it can come
-  /// down only as that does.
+  /// down only as that does. Derived: the side clears the wall while this ≥ half the body
+  /// (0.952 m) + how far outside its line the car runs where the line is at this margin; measured
+  /// 1.35-1.51 m on Hill Circuit, Brands Hatch, Zandvoort, aalborg and corkscrew (the least
+  /// centre-to-edge distance, laps 2-3, 0.89-1.05 m), so at least 2.30-2.46 m (docs/design.md).
   double edge_margin_m = 2.4;
   /// Whether the AI drives the minimum-curvature line (racing_line.h) or the shortest path (the
   /// old relaxation's). On: measured with scripts/real-circuits (README), 0 wall hits on every
