@@ -1,15 +1,36 @@
 #pragma once
 // What the tires allow at one point of the path at one speed: the cornering speed, the friction
-// ellipse's share left for the long way, and the driven axle's and the brakes' force limits with
-// the load that shifts between the axles under acceleration.
+// ellipse's share left for the long way, and the driven axle's and the brakes' force limits, with
+// the load that shifts between the axles and between the wheels of each axle.
 //
 // On a road banked φ (left edge up) with horizontal curvature κ and vertical curvature κ_v, per
 // unit mass the tires must give, in the road's plane and along its normal,
 //   lateral  f_y = v²·κ·cos φ + g_v·sin φ          g_v = g + v²·κ_v (a dip presses down)
 //   normal   n   = g_v·cos φ − v²·κ·sin φ,  plus downforce ½ρ·ClA·v²/m
-// and grip is |f_y| ≤ μ·(n + ½ρ·ClA·v²/m). Both sides are linear in u = v², so the cornering
-// speed is closed form: (a₁ ∓ μ·b₁)·u ≤ μ·b₀ ∓ a₀ with f_y = a₁·u + a₀, n + aero = b₁·u + b₀.
-// Flat, with no downforce: v = √(μ·g/|κ|). The grade's cos (≥ 0.995 on a 10 % slope) is left out.
+// Both are linear in u = v². The grade's cos (≥ 0.995 on a 10 % slope) is left out.
+//
+// The tires are the car's (sim/tire): a wheel at load Fz gives at most peakMu(tire, Fz)·Fz, and
+// the sim model's brush tire gives less per newton the more it carries (μ falls 15 % of itself
+// when the R8's load doubles). So where the load goes matters:
+//   - between the axles: the static weight split w_f : 1 − w_f, the downforce split, and a
+//     longitudinal force F moving F·h/L from the front to the rear (or back, braking);
+//   - across each axle in a corner: the roll moment m·|f_y|·h about the road is carried by the
+//     two axles in proportion to their roll stiffness, k_f : 1 − k_f (laptime_car.h), so each
+//     outer wheel gains and each inner wheel loses ΔF_f = k_f·m·|f_y|·h / t_f at the front and
+//     ΔF_r = (1 − k_f)·m·|f_y|·h / t_r at the rear; an inner wheel never carries less than 0
+//     (it lifts and the outer takes the axle's whole load).
+// In a steady corner each axle must give the share of the cornering force its distance from the
+// centre of mass sets (the yaw balance, F_y,f·a = F_y,r·b): the front w_f·m·f_y, the rear
+// (1 − w_f)·m·f_y. An axle's most is the sum of its two tires' peaks at their own loads, so the
+// car corners at the lateral acceleration the weaker axle holds:
+//   a_y,max(v) = the largest a with  P_f(a, v) ≥ w_f·m·a  and  P_r(a, v) ≥ (1 − w_f)·m·a
+// with P the axle's peak force at the loads that a and v give it. The loads depend on a itself,
+// so a_y,max is solved by bisection on a (each side's P − share·m·a falls as a grows), and the
+// cornering speed by bisection on v of |f_y(v)| ≤ a_y,max(v).
+// With a tire of constant μ, no downforce and no banking this is the point mass's
+// v = √(μ·g/|κ|) (the transfers cost a constant-μ tire nothing, even once a wheel lifts). The
+// R8 on `test skidpad`'s 45.72 m circle: 1.018 g, 0.93 of its static μ (1.092); the sim's car
+// holds 0.941 g there, losing besides what this leaves out (laptime_car_test.cpp says what).
 
 #include "sim/laptime/laptime_car.h"
 
@@ -22,23 +43,40 @@ struct PathPoint {
   double vertical_curvature = 0;  ///< d²z/ds² (1/m), positive in a dip.
 };
 
+/// Each wheel's load in a corner (N): the outer and inner wheel of each axle.
+struct WheelLoads {
+  double front_outer_N = 0, front_inner_N = 0, rear_outer_N = 0, rear_inner_N = 0;
+};
+
+/// The loads at speed `v` with lateral acceleration `lateral_mps2` (magnitude, in the road's
+/// plane) and longitudinal force `longitudinal_N` at the tires (positive driving forward).
+WheelLoads wheelLoads(const LapTimeCar& car, const PathPoint& p, double speed_mps, double lateral_mps2,
+                      double longitudinal_N = 0);
+
+/// The most lateral acceleration both axles hold at speed `v` with no longitudinal force
+/// (m/s², per unit mass in the road's plane): a_y,max above.
+double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double speed_mps);
+
 /// The fastest speed the tires hold through `p` with no longitudinal force (m/s); +∞ where grip
 /// never runs out (a straight, or downforce that outgrows the cornering force).
 double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p);
 
 /// The friction ellipse at speed `v`: the share of the tires' longitudinal limit left by the
-/// cornering, √(1 − (f_y / f_y,max)²), in [0, 1].
+/// cornering, √(1 − (f_y / a_y,max)²), in [0, 1].
 double ellipseShare(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
-/// The most the driven axles push before either slips, with μ and the loads at `v` (N). The
-/// drive splits front_drive_share : rest; pushing moves F·h/L of load from front to rear:
-///   front  d·F ≤ μ·(A_f − F·h/L)      rear  (1 − d)·F ≤ μ·(A_r + F·h/L)
-/// with A_f, A_r the axle loads at constant speed (weight share and downforce share).
+/// The most the driven axles push before either slips, with the loads at `v` (N). The drive
+/// splits front_drive_share : rest; pushing moves F·h/L of load from front to rear:
+///   front  d·F ≤ P_f(A_f − F·h/L)      rear  (1 − d)·F ≤ P_r(A_r + F·h/L)
+/// with A_f, A_r the axle loads at constant speed (weight share and downforce share) and P an
+/// axle's two tires' peak force at that load, shared evenly. With a constant μ, P(A) = μ·A and
+/// the bounds are F ≤ μ·A_f / (d + μ·h/L) and μ·A_r / ((1 − d) − μ·h/L); with the tires' load
+/// sensitivity they are solved by bisection on F.
 double tractionLimitN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
 /// The most the tires slow the car by before an axle locks (N), braking moving F·h/L forward
 /// and the brakes' torque split front_brake_bias : rest:
-///   front  b·F ≤ μ·(A_f + F·h/L)      rear  (1 − b)·F ≤ μ·(A_r − F·h/L)
+///   front  b·F ≤ P_f(A_f + F·h/L)      rear  (1 − b)·F ≤ P_r(A_r − F·h/L)
 double brakeGripLimitN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
 /// The same, never more than the brakes' torque at the road, F ≤ T_max / r (N).

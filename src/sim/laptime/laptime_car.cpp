@@ -36,12 +36,21 @@ bool positive(double x) { return x > 0 && std::isfinite(x); }
 
 }  // namespace
 
+TireSettings constantMuTire(double mu) {
+  TireSettings t;
+  t.peak_mu = t.slide_mu = mu;
+  t.load_sensitivity = 0;
+  return t;
+}
+
 LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
   LapTimeCar c;
   c.mass_kg = car.chassis.totalMassKg();
   c.front_weight_fraction = car.chassis.front_weight_fraction;
   c.cg_height_m = car.chassis.cg_height_m;
   c.wheelbase_m = car.chassis.wheelbase_m;
+  c.track_front_m = car.chassis.track_front_m;
+  c.track_rear_m = car.chassis.track_rear_m;
 
   c.torque_curve = fullLoadCurve(car.engine, model);
   c.idle_rpm = car.engine.idle_rpm;
@@ -69,10 +78,33 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
     const double mu_front = peakMu(car.front_tire, 0.5 * front_share * weight_N);
     const double mu_rear = peakMu(car.rear_tire, 0.5 * (1 - front_share) * weight_N);
     c.mu = front_share * mu_front + (1 - front_share) * mu_rear;
+    c.front_tire = car.front_tire;
+    c.rear_tire = car.rear_tire;
+    const auto roll = [](const SuspensionSettings& s, double track_m) {
+      return (0.5 * s.spring_N_per_m + s.anti_roll_N_per_m) * track_m * track_m;
+    };
+    const double front = roll(car.sim.front_suspension, c.track_front_m);
+    const double rear = roll(car.sim.rear_suspension, c.track_rear_m);
+    c.roll_stiffness_front_share = front + rear > 0 ? front / (front + rear) : front_share;
   } else {
     const ClassicSettings& k = car.classic;
     c.mu = std::min({k.friction_front.grip_mu, k.friction_rear.grip_mu, k.friction_front.drop_above_g,
                      k.friction_rear.drop_above_g});
+    // Bullet grips μ times the load; with load_sensitive_tires the raycast vehicle scales that μ
+    // by the car's tire law, μ·peakMu(tire, Fz)/peak_mu (raycast_tire_vehicle.h): the same law
+    // with its peak at the friction step's μ.
+    const auto scaled = [&](const TireSettings& tire) {
+      if (!k.load_sensitive_tires || !(tire.peak_mu > 0)) return constantMuTire(c.mu);
+      TireSettings t = tire;
+      t.slide_mu = tire.slide_mu * c.mu / tire.peak_mu;
+      t.peak_mu = c.mu;
+      return t;
+    };
+    c.front_tire = scaled(car.front_tire);
+    c.rear_tire = scaled(car.rear_tire);
+    const double front = k.suspension.front.stiffness_per_kg * c.track_front_m * c.track_front_m;
+    const double rear = k.suspension.rear.stiffness_per_kg * c.track_rear_m * c.track_rear_m;
+    c.roll_stiffness_front_share = front + rear > 0 ? front / (front + rear) : front_share;
   }
   c.rolling_resistance = front_share * car.front_tire.rolling_resistance_coefficient +
                          (1 - front_share) * car.rear_tire.rolling_resistance_coefficient;
@@ -93,7 +125,11 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
       {"final_drive", car.final_drive},  {"driveline_efficiency", car.driveline_efficiency},
       {"mu", car.mu},                    {"limiter_rpm", car.limiter_rpm},
       {"wheelbase_m", car.wheelbase_m},  {"air_density_kg_m3", car.air_density_kg_m3},
-      {"brake_radius_m", car.brake_radius_m}};
+      {"brake_radius_m", car.brake_radius_m}, {"track_front_m", car.track_front_m},
+      {"track_rear_m", car.track_rear_m},       {"front_tire.peak_mu", car.front_tire.peak_mu},
+      {"rear_tire.peak_mu", car.rear_tire.peak_mu},
+      {"front_tire.nominal_load_N", car.front_tire.nominal_load_N},
+      {"rear_tire.nominal_load_N", car.rear_tire.nominal_load_N}};
   for (const auto& [key, value] : positives) {
     if (!positive(value)) return carError(std::string("car.") + key, "a finite number > 0", value);
   }
@@ -119,7 +155,8 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
   const std::pair<const char*, double> shares[] = {{"front_weight_fraction", car.front_weight_fraction},
                                                    {"front_drive_share", car.front_drive_share},
                                                    {"brake_front_bias", car.brake_front_bias},
-                                                   {"downforce_front_share", car.downforce_front_share}};
+                                                   {"downforce_front_share", car.downforce_front_share},
+                                                   {"roll_stiffness_front_share", car.roll_stiffness_front_share}};
   for (const auto& [key, value] : shares) {
     if (!(value >= 0 && value <= 1)) return carError(std::string("car.") + key, "a share from 0 to 1", value);
   }
@@ -129,7 +166,9 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
                                                          {"drag_area_m2", car.drag_area_m2},
                                                          {"engine_inertia_kg_m2", car.engine_inertia_kg_m2},
                                                          {"wheels_equivalent_mass_kg", car.wheels_equivalent_mass_kg},
-                                                         {"lift_area_m2", car.lift_area_m2}};
+                                                         {"lift_area_m2", car.lift_area_m2},
+                                                         {"front_tire.load_sensitivity", car.front_tire.load_sensitivity},
+                                                         {"rear_tire.load_sensitivity", car.rear_tire.load_sensitivity}};
   for (const auto& [key, value] : non_negative) {
     if (!(value >= 0 && std::isfinite(value))) return carError(std::string("car.") + key, "a finite number >= 0", value);
   }

@@ -1,14 +1,16 @@
 #pragma once
 // The car as a quasi-steady-state lap-time simulation sees it: a point mass with the engine's
 // full-load curve through every gear, the spin inertia the engine must also accelerate, drag and
-// downforce, one tire grip μ, axle loads that shift with acceleration (for the driven axle's
-// traction and the brakes' balance) and a brake limit.
+// downforce, each axle's tires as the sim's tire model gives their peak force at a load, the load
+// that shifts between the axles under acceleration and between the wheels of an axle in a
+// corner (split by the roll stiffness of the springs and anti-roll bars), and a brake limit.
 // Built from a car file's own values (lapTimeCarFor); every field says where it comes from.
 
 #include <vector>
 
 #include "core/error.h"
 #include "sim/engine/engine_settings.h"
+#include "sim/tire/tire_settings.h"
 #include "sim/vehicle/car_settings.h"
 #include "sim/vehicle/vehicle_model.h"
 
@@ -20,6 +22,11 @@ struct LapTimeCar {
   double front_weight_fraction = 0.5;  ///< Static front axle load / total (-): chassis.
   double cg_height_m = 0;              ///< Centre of mass above the road (m): chassis.
   double wheelbase_m = 0;              ///< Front to rear axle (m): chassis.
+  double track_front_m = 1.6;          ///< Between the front tires' centres (m): chassis.
+  double track_rear_m = 1.6;           ///< Between the rear tires' centres (m): chassis.
+  /// The front axle's share of the car's roll stiffness (-), which sets its share of the
+  /// lateral load transfer: see lapTimeCarFor.
+  double roll_stiffness_front_share = 0.5;
 
   // Engine and driveline.
   std::vector<TorquePoint> torque_curve;  ///< Full-load crank torque (rpm, N·m): the engine's table
@@ -46,7 +53,13 @@ struct LapTimeCar {
   double wheels_equivalent_mass_kg = 0;
 
   // Tires and brakes.
-  double mu = 1;                       ///< Peak tire friction at the static load (-): see lapTimeCarFor.
+  /// Peak tire friction at the static load (-): see lapTimeCarFor. Reported; the limits use the
+  /// tires below at each wheel's own load.
+  double mu = 1;
+  /// Each axle's tire, whose peak force at a load Fz is peakMu(tire, Fz)·Fz (sim/tire): the sim
+  /// model's brush tires; the classic model's law scaled to its friction step's μ.
+  TireSettings front_tire;
+  TireSettings rear_tire;
   double rolling_resistance = 0;       ///< Rolling resistance / load (-): tires, load-weighted.
   double brake_torque_Nm = 0;          ///< All four brakes at full pedal (N·m): brakes.max_torque_Nm.
   double brake_front_bias = 0.5;       ///< Front share of the brake torque (-): brakes.front_bias.
@@ -68,11 +81,22 @@ struct LapTimeCar {
   }
 };
 
+/// A tire whose peak friction is `mu` at every load (-): load transfer costs it nothing.
+TireSettings constantMuTire(double mu);
+
 /// The car file's values as `model` drives them. μ: the sim model's brush tire reaches its peak,
 /// μ(Fz) = peak_mu·(1 − load_sensitivity·(Fz/Fz0 − 1)), where the whole patch slides; each
 /// axle's μ is taken at its static wheel load (car and driver) and the two are averaged weighted
 /// by those loads. The classic model's friction step grips up to grip_mu but drops the axle to
-/// its sliding value above drop_above_g of lateral acceleration: μ is the least of the four.
+/// its sliding value above drop_above_g of lateral acceleration: μ is the least of the four, and
+/// its tires are the car's tire law with its peak at that μ (raycast_tire_vehicle.h scales
+/// Bullet's μ·Fz so), or constantMuTire(μ) without classic.load_sensitive_tires.
+/// Roll stiffness per axle, with roll about the road (the sim model applies the tire forces at
+/// the contact points, so there is no roll centre above the ground): rolling by φ compresses the
+/// outer spring t·φ/2 and extends the inner, and the bar adds k_arb·t·φ to each, so each wheel's
+/// load changes by (k_s/2 + k_arb)·t·φ and the axle resists with K = (k_s/2 + k_arb)·t² (N·m/rad).
+/// The R8: 1.632² × 39500 = 105 kN·m/rad front, 1.593² × 38000 = 96 kN·m/rad rear, 52 % front.
+/// The classic model's Bullet springs (no bar): K = k·m/2·t².
 LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model);
 
 /// The car can be driven: mass, radii, ratios, μ and efficiency > 0, a torque curve. An Error

@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "laptime_test_car.h"
+#include "sim/tire/brush_tire.h"
 
 namespace redline {
 namespace {
@@ -74,6 +75,67 @@ TEST(GripLimits, RearDriveGainsLoadUnderPowerAndTheBrakesLoseItToTheBias) {
   EXPECT_LT(brakeLimitN(car, flat, 0), car.mu * w);
   car.brake_torque_Nm = 1000;  // Weak brakes: the torque limits, 1000 / 0.5 m.
   EXPECT_NEAR(brakeLimitN(car, flat, 0), 2000, 1e-9);
+}
+
+
+TEST(GripLimits, AConstantMuTireCornersAtRootMuGRWhateverTheLoadTransfer) {
+  LapTimeCar car = roundNumberCar();
+  PathPoint p;
+  const double r = 80;
+  p.curvature = 1 / r;
+  const double v = std::sqrt(car.mu * units::kGravity * r);
+  for (const double h : {0.0, 0.5, 2.0}) {  // 2 m: each inner wheel lifts, the outer takes all.
+    car.cg_height_m = h;
+    EXPECT_NEAR(corneringSpeedMps(car, p), v, 1e-9 * v) << "h " << h;
+  }
+  car.cg_height_m = 2.0;
+  const WheelLoads w = wheelLoads(car, p, v, car.mu * units::kGravity);
+  EXPECT_DOUBLE_EQ(w.front_inner_N, 0.0);
+  EXPECT_NEAR(w.front_outer_N, 0.5 * car.mass_kg * units::kGravity, 1e-9);
+}
+
+// A symmetric car (half the weight, half the roll stiffness on each axle, one track) on tires of
+// μ(F) = μ₀·(1 − s·(F/F₀ − 1)). Each axle carries W = m·g/2 and moves ΔF = c·a to its outer
+// wheel, c = ½·m·h/t, so its most is
+//   P(a) = Σ μ(F)·F over F = W/2 ± ΔF = μ₀·(1 + s)·W − μ₀·s/F₀·(W²/2 + 2·c²·a²)
+// and it holds its half of the cornering force, ½·m·a, up to the root of
+//   2·μ₀·s·c²/F₀ · a² + ½·m·a − μ₀·W·(1 + s − s·W/(2·F₀)) = 0.
+TEST(GripLimits, LoadSensitiveTiresLoseTheGripTheLateralTransferTakesAsTheTireLawSays) {
+  LapTimeCar car = roundNumberCar();
+  TireSettings tire;
+  tire.peak_mu = 1.5;
+  tire.slide_mu = 1.2;
+  tire.nominal_load_N = 2500;
+  tire.load_sensitivity = 0.2;
+  car.front_tire = car.rear_tire = tire;
+  PathPoint p;
+  p.curvature = 1 / 80.0;
+  const double m = car.mass_kg, W = 0.5 * m * units::kGravity, mu = tire.peak_mu, s = tire.load_sensitivity;
+  const double F0 = tire.nominal_load_N;
+
+  car.cg_height_m = 0;  // No transfer: each wheel at W/2, μ(W/2) of the weight.
+  const double static_mu = peakMu(tire, W / 2);
+  EXPECT_NEAR(lateralLimitMps2(car, p, 30), static_mu * units::kGravity, 1e-9);
+
+  car.cg_height_m = 0.5;
+  const double c = 0.5 * m * car.cg_height_m / car.track_front_m;
+  const double qa = 2 * mu * s * c * c / F0, qb = 0.5 * m, qc = -mu * W * (1 + s - s * W / (2 * F0));
+  const double a = (-qb + std::sqrt(qb * qb - 4 * qa * qc)) / (2 * qa);
+  EXPECT_NEAR(lateralLimitMps2(car, p, 30), a, 1e-9 * a);
+  EXPECT_LT(a, 0.97 * static_mu * units::kGravity);  // The transfer costs real grip here.
+  EXPECT_NEAR(corneringSpeedMps(car, p), std::sqrt(a * 80), 1e-9 * std::sqrt(a * 80));
+}
+
+TEST(GripLimits, TheAxleWithLessThanItsShareOfTheDownforceRunsOutFirst) {
+  LapTimeCar car = roundNumberCar();
+  car.lift_area_m2 = 2;
+  car.downforce_front_share = 0.3;  // Half the weight, 30 % of the downforce on the front.
+  const PathPoint p;
+  const double v = 60;
+  // The front holds μ·(½·m·g + 0.3·D) for its ½·m·a.
+  const double front = car.mu * (0.5 * car.mass_kg * units::kGravity + 0.3 * car.downforceN(v)) / (0.5 * car.mass_kg);
+  EXPECT_NEAR(lateralLimitMps2(car, p, v), front, 1e-9 * front);
+  EXPECT_LT(front, car.mu * (car.mass_kg * units::kGravity + car.downforceN(v)) / car.mass_kg);
 }
 
 }  // namespace

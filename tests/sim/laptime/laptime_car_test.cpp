@@ -7,7 +7,9 @@
 #include "sim/laptime/laptime_solver.h"
 #include "sim/laptime/wheel_drive.h"
 #include "sim/tire/brush_tire.h"
+#include "sim/scenarios/skidpad.h"
 #include "test_car.h"
+#include "laptime_test_car.h"
 
 namespace redline {
 namespace {
@@ -53,6 +55,7 @@ TEST(LapTimeCar, BadValuesNameTheirField) {
   EXPECT_NE(bad.error().message().find("brake_front_bias"), std::string::npos);
 }
 
+
 }  // namespace
 }  // namespace redline
 
@@ -82,6 +85,37 @@ TEST(LapTimeCar, TheR8LeavesAtItsTractionLimitAndEndsAtItsFlatTopSpeed) {
   EXPECT_EQ(bestGearDrive(car, top.speed_mps).gear, 6);
   EXPECT_NEAR(bestGearDrive(car, top.speed_mps).force_N,
               car.dragN(top.speed_mps) + rollingResistanceN(car, top.speed_mps), 1.0);
+}
+
+
+TEST(LapTimeCar, TheR8sRollStiffnessIsSplitAsItsCarFileSays) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
+  // The car file: "Anti-roll bars put 52% of the roll stiffness at the front".
+  EXPECT_NEAR(c.roll_stiffness_front_share, 0.52, 0.005);
+  EXPECT_DOUBLE_EQ(c.track_front_m, r8.chassis.track_front_m);
+  EXPECT_DOUBLE_EQ(c.front_tire.load_sensitivity, r8.front_tire.load_sensitivity);
+  EXPECT_DOUBLE_EQ(c.rear_tire.nominal_load_N, r8.rear_tire.nominal_load_N);
+}
+
+// The bound's steady cornering on `test skidpad`'s 45.72 m circle against the sim car's own run
+// of it. The bound is the car's tires at their loads (lateral transfer split by roll stiffness,
+// load sensitivity, the weaker axle); the sim's car also loses what the bound leaves out: the
+// front tires' force tilted by the steering angle (0.15 rad there), the locked rear
+// differential pushing the inner rear wheel harder (a yaw moment the front must answer) and the
+// two front tires peaking at different slip angles. Measured: bound 1.018 g, car 0.941 g (8 %);
+// the point mass at μ = 1.092 was 16 % above the car.
+TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
+  const Result<LapTimeResult> lap = simulateLap(test::circlePath(kSkidpadRadiusM), c);
+  ASSERT_TRUE(lap);
+  const double v = lap.value().min_speed_mps;
+  const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
+  const double car_g = runSkidpad(r8, ScenarioOptions{}).lateral_g;
+  EXPECT_GT(bound_g, car_g);  // A bound.
+  EXPECT_LT(bound_g, 1.09 * car_g);
+  EXPECT_LT(bound_g, 0.95 * c.mu);  // Well below the point mass at the static μ.
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 namespace redline::test {
 
 /// 1000 kg, one gear pulling 500 N·m × 4 / 0.5 m = 4000 N at any speed up to the 10000 rpm
-/// limit (130.9 m/s), μ 1.5, no drag, no downforce, no rolling resistance, no load transfer.
+/// limit (130.9 m/s), μ 1.5 at every load (a constant-μ tire, so load transfer costs nothing),
+/// no drag, no downforce, no rolling resistance, the centre of mass on the road.
 inline LapTimeCar roundNumberCar() {
   LapTimeCar c;
   c.mass_kg = 1000;
@@ -29,6 +30,9 @@ inline LapTimeCar roundNumberCar() {
   c.wheel_radius_m = 0.5;
   c.front_drive_share = 0.5;
   c.mu = 1.5;
+  c.front_tire = c.rear_tire = constantMuTire(1.5);
+  c.track_front_m = c.track_rear_m = 1.6;
+  c.roll_stiffness_front_share = 0.5;
   c.rolling_resistance = 0;
   c.brake_torque_Nm = 20000;
   c.brake_front_bias = 0.5;
