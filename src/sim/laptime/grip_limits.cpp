@@ -129,7 +129,7 @@ double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double v) {
   double hi = kInfinity;
   if (wf > 0) hi = std::min(hi, mu * axle.front_N / (wf * car.mass_kg));
   if (wf < 1) hi = std::min(hi, mu * axle.rear_N / ((1 - wf) * car.mass_kg));
-  return largestHolding(holds, hi);
+  return std::min(largestHolding(holds, hi), car.lateral_accel_cap_mps2);
 }
 
 double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p) {

@@ -54,7 +54,8 @@ WheelLoads wheelLoads(const LapTimeCar& car, const PathPoint& p, double speed_mp
                       double longitudinal_N = 0);
 
 /// The most lateral acceleration both axles hold at speed `v` with no longitudinal force
-/// (m/s², per unit mass in the road's plane): a_y,max above.
+/// (m/s², per unit mass in the road's plane): a_y,max above, and never more than the car's
+/// lateral_accel_cap_mps2 (the classic model's friction step).
 double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
 /// The fastest speed the tires hold through `p` with no longitudinal force (m/s); +∞ where grip

@@ -93,15 +93,17 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
     // Bullet grips μ times the load; with load_sensitive_tires the raycast vehicle scales that μ
     // by the car's tire law, μ·peakMu(tire, Fz)/peak_mu (raycast_tire_vehicle.h): the same law
     // with its peak at the friction step's μ.
+    const double grip = std::min(k.friction_front.grip_mu, k.friction_rear.grip_mu);
     const auto scaled = [&](const TireSettings& tire) {
-      if (!k.load_sensitive_tires || !(tire.peak_mu > 0)) return constantMuTire(c.mu);
+      if (!k.load_sensitive_tires || !(tire.peak_mu > 0)) return constantMuTire(grip);
       TireSettings t = tire;
-      t.slide_mu = tire.slide_mu * c.mu / tire.peak_mu;
-      t.peak_mu = c.mu;
+      t.slide_mu = tire.slide_mu * grip / tire.peak_mu;
+      t.peak_mu = grip;
       return t;
     };
     c.front_tire = scaled(car.front_tire);
     c.rear_tire = scaled(car.rear_tire);
+    c.lateral_accel_cap_mps2 = std::min(k.friction_front.drop_above_g, k.friction_rear.drop_above_g) * units::kGravity;
     const double front = k.suspension.front.stiffness_per_kg * c.track_front_m * c.track_front_m;
     const double rear = k.suspension.rear.stiffness_per_kg * c.track_rear_m * c.track_rear_m;
     c.roll_stiffness_front_share = front + rear > 0 ? front / (front + rear) : front_share;
@@ -132,6 +134,9 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
       {"rear_tire.nominal_load_N", car.rear_tire.nominal_load_N}};
   for (const auto& [key, value] : positives) {
     if (!positive(value)) return carError(std::string("car.") + key, "a finite number > 0", value);
+  }
+  if (!(car.lateral_accel_cap_mps2 > 0)) {
+    return carError("car.lateral_accel_cap_mps2", "a number > 0 (+inf: none)", car.lateral_accel_cap_mps2);
   }
   if (car.torque_curve.empty()) {
     Error e;

@@ -6,6 +6,7 @@
 // corner (split by the roll stiffness of the springs and anti-roll bars), and a brake limit.
 // Built from a car file's own values (lapTimeCarFor); every field says where it comes from.
 
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -60,6 +61,10 @@ struct LapTimeCar {
   /// model's brush tires; the classic model's law scaled to its friction step's μ.
   TireSettings front_tire;
   TireSettings rear_tire;
+  /// The most lateral acceleration the car holds whatever its tires (m/s²): the classic model's
+  /// friction step drops an axle to its sliding μ above drop_above_g, so it never corners
+  /// steadily beyond it (the lower axle's, × g); +∞ for the sim model.
+  double lateral_accel_cap_mps2 = std::numeric_limits<double>::infinity();
   double rolling_resistance = 0;       ///< Rolling resistance / load (-): tires, load-weighted.
   double brake_torque_Nm = 0;          ///< All four brakes at full pedal (N·m): brakes.max_torque_Nm.
   double brake_front_bias = 0.5;       ///< Front share of the brake torque (-): brakes.front_bias.
@@ -88,9 +93,10 @@ TireSettings constantMuTire(double mu);
 /// μ(Fz) = peak_mu·(1 − load_sensitivity·(Fz/Fz0 − 1)), where the whole patch slides; each
 /// axle's μ is taken at its static wheel load (car and driver) and the two are averaged weighted
 /// by those loads. The classic model's friction step grips up to grip_mu but drops the axle to
-/// its sliding value above drop_above_g of lateral acceleration: μ is the least of the four, and
-/// its tires are the car's tire law with its peak at that μ (raycast_tire_vehicle.h scales
-/// Bullet's μ·Fz so), or constantMuTire(μ) without classic.load_sensitive_tires.
+/// its sliding value above drop_above_g of lateral acceleration: μ is the least of the four. Its
+/// tires are the car's tire law with its peak at the lower grip_mu (raycast_tire_vehicle.h scales
+/// Bullet's μ·Fz so), or constantMuTire(grip_mu) without classic.load_sensitive_tires, and its
+/// lateral acceleration is capped at the lower drop_above_g.
 /// Roll stiffness per axle, with roll about the road (the sim model applies the tire forces at
 /// the contact points, so there is no roll centre above the ground): rolling by φ compresses the
 /// outer spring t·φ/2 and extends the inner, and the bar adds k_arb·t·φ to each, so each wheel's

@@ -118,5 +118,29 @@ TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
   EXPECT_LT(bound_g, 0.95 * c.mu);  // Well below the point mass at the static μ.
 }
 
+
+// The classic model corners up to its friction step's drop_above_g (0.9 g), where an axle falls
+// to its sliding μ: its tires (grip_mu 1.0, less with the load they carry) would hold more.
+TEST(LapTimeCar, TheClassicBoundOnTheSkidpadIsItsFrictionStepJustAboveWhatItsCarHolds) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Classic);
+  const Result<LapTimeResult> lap = simulateLap(test::circlePath(kSkidpadRadiusM), c);
+  ASSERT_TRUE(lap);
+  const double v = lap.value().min_speed_mps;
+  const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
+  ScenarioOptions classic;
+  classic.model = VehicleModel::Classic;
+  const double car_g = runSkidpad(r8, classic).lateral_g;
+  PathPoint p;
+  p.curvature = 1 / kSkidpadRadiusM;
+  const double corner = corneringSpeedMps(c, p);
+  EXPECT_NEAR(corner * corner / kSkidpadRadiusM / units::kGravity, r8.classic.friction_front.drop_above_g, 1e-9);
+  // On the circle the lap settles a little below, where the grip left holds the speed against
+  // drag and rolling resistance.
+  EXPECT_LT(bound_g, r8.classic.friction_front.drop_above_g);
+  EXPECT_GT(bound_g, car_g);
+  EXPECT_LT(bound_g, 1.03 * car_g);
+}
+
 }  // namespace
 }  // namespace redline
