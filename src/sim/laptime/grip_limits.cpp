@@ -132,6 +132,28 @@ double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double v) {
   return std::min(largestHolding(holds, hi), car.lateral_accel_cap_mps2);
 }
 
+double slipDragN(const LapTimeCar& car, const PathPoint& p, double v) {
+  if (!car.tires_slip) return 0;
+  const double a = std::min(lateralDemandMps2(forces(p), v), lateralLimitMps2(car, p, v));
+  if (!(a > 0)) return 0;
+  const WheelLoads w = wheelLoads(car, p, v, a);
+  // One wheel at `u` of its peak: its force times the sine of the slip angle that gives it.
+  const auto wheel = [](const TireSettings& tire, double fz_N, double u) {
+    if (fz_N <= 0) return 0.0;
+    const double r = 1 - std::cbrt(1 - u);
+    const double tan_alpha = r * slidingOnset(tire, fz_N) / corneringStiffness(tire, fz_N);
+    return u * tirePeakN(tire, fz_N) * tan_alpha / std::sqrt(1 + tan_alpha * tan_alpha);
+  };
+  const auto axle = [&](const TireSettings& tire, double outer_N, double inner_N, double share) {
+    const double peak = tirePeakN(tire, outer_N) + tirePeakN(tire, inner_N);
+    if (!(peak > 0)) return 0.0;
+    const double u = std::clamp(share * car.mass_kg * a / peak, 0.0, 1.0);
+    return wheel(tire, outer_N, u) + wheel(tire, inner_N, u);
+  };
+  return axle(car.front_tire, w.front_outer_N, w.front_inner_N, car.front_weight_fraction) +
+         axle(car.rear_tire, w.rear_outer_N, w.rear_inner_N, 1 - car.front_weight_fraction);
+}
+
 double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p) {
   const Linear f = forces(p);
   if (f.a1 == 0 && f.a0 == 0) return kInfinity;  // Nothing to hold: a level straight.

@@ -58,6 +58,17 @@ WheelLoads wheelLoads(const LapTimeCar& car, const PathPoint& p, double speed_mp
 /// lateral_accel_cap_mps2 (the classic model's friction step).
 double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 
+/// What the tires' cornering costs along the path at speed `v` (N): a brush tire gives its side
+/// force F by slipping at an angle α (brush_tire.h), so the force leans back against the motion
+/// by F·sin α and the drive must make that up as it does drag (at the R8's limit on the skidpad,
+/// about 1.7 kN of the 2 kN its wheels push with). Each axle gives its share of the cornering
+/// force (the yaw balance) at the same fraction u of its peak on both wheels; a wheel at u of
+/// its peak μ·Fz runs at
+///   r = 1 − ∛(1 − u),   tan α = r · 3μFz / Cα(Fz)
+/// (the brush force μFz·(1 − (1 − r)³) with r = φ/(3μFz), φ = Cα·tan α), so the drag is
+/// Σ u·μᵢFzᵢ·sin αᵢ. 0 where the car's tires do not slip (tires_slip false) or on a straight.
+double slipDragN(const LapTimeCar& car, const PathPoint& p, double speed_mps);
+
 /// The fastest speed the tires hold through `p` with no longitudinal force (m/s); +∞ where grip
 /// never runs out (a straight, or downforce that outgrows the cornering force).
 double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p);

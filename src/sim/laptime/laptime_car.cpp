@@ -80,6 +80,7 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
     c.mu = front_share * mu_front + (1 - front_share) * mu_rear;
     c.front_tire = car.front_tire;
     c.rear_tire = car.rear_tire;
+    c.tires_slip = true;
     const auto roll = [](const SuspensionSettings& s, double track_m) {
       return (0.5 * s.spring_N_per_m + s.anti_roll_N_per_m) * track_m * track_m;
     };

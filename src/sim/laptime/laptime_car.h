@@ -61,6 +61,10 @@ struct LapTimeCar {
   /// model's brush tires; the classic model's law scaled to its friction step's μ.
   TireSettings front_tire;
   TireSettings rear_tire;
+  /// The tires make their cornering force by slipping at an angle, as the sim model's brush tire
+  /// does, so the force also drags (slipDragN, grip_limits.h); false for the classic model,
+  /// whose Bullet wheels hold their side force as a constraint, with no slip angle.
+  bool tires_slip = false;
   /// The most lateral acceleration the car holds whatever its tires (m/s²): the classic model's
   /// friction step drops an axle to its sliding μ above drop_above_g, so it never corners
   /// steadily beyond it (the lower axle's, × g); +∞ for the sim model.

@@ -39,11 +39,11 @@ double slopeAccel(const LapPath& path, std::size_t i) {
 // held the car back. The engine's pull also spins up the wheels and itself (rotatingMassKg);
 // the tires' grip pushes the body alone, the engine supplying the spin on top:
 //   a = min((F_engine − R + m·g_s) / (m + m_rot),  (F_traction·e − R) / m + g_s)
-// with R drag and rolling, g_s gravity along the road.
+// with R drag, rolling and the tires' slip-angle drag in a corner, g_s gravity along the road.
 std::pair<double, SpeedLimit> accelerate(const LapTimeCar& car, const LapPath& path, std::size_t i, double v) {
   const PathPoint p = pointAt(path, i);
   const WheelDrive drive = bestGearDrive(car, v);
-  const double resist = car.dragN(v) + rollingResistanceN(car, v);
+  const double resist = car.dragN(v) + rollingResistanceN(car, v) + slipDragN(car, p, v);
   const double slope = slopeAccel(path, i);
   const double engine = (drive.force_N - resist + car.mass_kg * slope) / (car.mass_kg + rotatingMassKg(car, drive));
   const double tires = (tractionLimitN(car, p, v) * ellipseShare(car, p, v) - resist) / car.mass_kg + slope;
@@ -60,7 +60,7 @@ std::pair<double, SpeedLimit> accelerate(const LapTimeCar& car, const LapPath& p
 //   d = min((F_brake,tires·e + R) / m − g_s,  (T/r + R − m·g_s) / (m + m_wheels))
 double brakeBack(const LapTimeCar& car, const LapPath& path, std::size_t i, double v_next) {
   const PathPoint p = pointAt(path, i + 1 < path.curvature.size() ? i + 1 : 0);
-  const double resist = car.dragN(v_next) + rollingResistanceN(car, v_next);
+  const double resist = car.dragN(v_next) + rollingResistanceN(car, v_next) + slipDragN(car, p, v_next);
   const double slope = slopeAccel(path, i);
   const double tires = (brakeGripLimitN(car, p, v_next) * ellipseShare(car, p, v_next) + resist) / car.mass_kg - slope;
   const double torque = (car.brake_torque_Nm / car.brake_radius_m + resist - car.mass_kg * slope) /

@@ -2,9 +2,10 @@
 // A quasi-steady-state lap: the car at every point of the path as fast as the least of three
 // limits allows (OptimumLap, TUMFTM's laptime-simulation):
 //   cornering  v ≤ v_corner(κ, downforce)                                     (grip_limits.h)
-//   forwards   v²ᵢ₊₁ ≤ v²ᵢ + 2·sᵢ·a,  a = (min(F_engine, F_traction·e) − drag − rolling)/m − g·grade
-//   backwards  v²ᵢ ≤ v²ᵢ₊₁ + 2·sᵢ·d,  d = (min(F_brake,tires·e, T/r) + drag + rolling)/m + g·grade
-// with e the friction ellipse's share √(1 − (a_y/a_y,max)²) and F_engine the best gear's pull
+//   forwards   v²ᵢ₊₁ ≤ v²ᵢ + 2·sᵢ·a,  a = (min(F_engine, F_traction·e) − R)/m − g·grade
+//   backwards  v²ᵢ ≤ v²ᵢ₊₁ + 2·sᵢ·d,  d = (min(F_brake,tires·e, T/r) + R)/m + g·grade
+// with R drag, rolling resistance and the tires' slip-angle drag in a corner (slipDragN), e the
+// friction ellipse's share √(1 − (a_y/a_y,max)²) and F_engine the best gear's pull
 // (wheel_drive.h). A lap starts both passes at its slowest corner, where the speed is known, and
 // runs each twice round so the loop closes; an open road runs forwards from its start speed and
 // backwards from a free end. Time Σ sᵢ / v̄ᵢ with v̄ the mean of the step's ends (exact for

@@ -138,5 +138,27 @@ TEST(GripLimits, TheAxleWithLessThanItsShareOfTheDownforceRunsOutFirst) {
   EXPECT_LT(front, car.mu * (car.mass_kg * units::kGravity + car.downforceN(v)) / car.mass_kg);
 }
 
+
+// One tire law on all four wheels, carrying its nominal load (Cα = C·Fz there) with no transfer:
+// at u of the grip each wheel runs at tan α = (1 − ∛(1 − u))·3μ/C, and its force u·μ·Fz leans
+// back by sin α.
+TEST(GripLimits, SlippingTiresDragByTheirForceTimesTheSineOfTheirSlipAngle) {
+  LapTimeCar car = roundNumberCar();
+  PathPoint p;
+  p.curvature = 1 / 80.0;
+  EXPECT_DOUBLE_EQ(slipDragN(car, p, 20), 0.0);  // This car's tires do not slip.
+  car.tires_slip = true;
+  TireSettings tire = constantMuTire(car.mu);
+  tire.nominal_load_N = 0.25 * car.mass_kg * units::kGravity;
+  tire.cornering_stiffness_per_load = 16;
+  car.front_tire = car.rear_tire = tire;
+  EXPECT_DOUBLE_EQ(slipDragN(car, PathPoint{}, 20), 0.0);  // Nothing to corner.
+  const double u = 0.5, v = std::sqrt(u * car.mu * units::kGravity * 80);
+  const double tan_alpha = (1 - std::cbrt(1 - u)) * 3 * car.mu / 16;
+  const double drag = u * car.mu * car.mass_kg * units::kGravity * std::sin(std::atan(tan_alpha));
+  EXPECT_NEAR(slipDragN(car, p, v), drag, 1e-9 * drag);
+  EXPECT_GT(slipDragN(car, p, 1.2 * v), slipDragN(car, p, v));  // Nearer the limit, more.
+}
+
 }  // namespace
 }  // namespace redline
