@@ -53,6 +53,18 @@ AxleLoads axleLoads(const LapTimeCar& car, const PathPoint& p, double v) {
 // One tire's most at load Fz (N): the car's own tire law.
 double tirePeakN(const TireSettings& tire, double fz_N) { return fz_N > 0 ? peakMu(tire, fz_N) * fz_N : 0.0; }
 
+// What one tire at load Fz gives towards the corner's centre at its peak (N): a slipping tire's
+// force is square to the wheel, which runs at its peak slip angle α* to its path (tan α* =
+// 3μFz/Cα, where the whole patch slides), so cos α* of it pulls the car round and sin α* drags
+// (slipDragN). The geometric rest, each axle's path turned a/R or b/R from the centre of mass's,
+// cancels between the axles by the yaw balance.
+double cornerPeakN(const LapTimeCar& car, const TireSettings& tire, double fz_N) {
+  const double peak = tirePeakN(tire, fz_N);
+  if (!car.tires_slip || !(peak > 0)) return peak;
+  const double tan_alpha = slidingOnset(tire, fz_N) / corneringStiffness(tire, fz_N);
+  return peak / std::sqrt(1 + tan_alpha * tan_alpha);
+}
+
 // An axle's two tires at `axle_N` with ΔF moved from the inner to the outer wheel (N).
 double axlePeakN(const TireSettings& tire, double axle_N, double transfer_N) {
   if (axle_N <= 0) return 0;
@@ -119,8 +131,8 @@ double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double v) {
   const double wf = car.front_weight_fraction;
   const auto holds = [&](double a) {
     const WheelLoads w = wheelLoads(car, p, v, a);
-    const double front = tirePeakN(car.front_tire, w.front_outer_N) + tirePeakN(car.front_tire, w.front_inner_N);
-    const double rear = tirePeakN(car.rear_tire, w.rear_outer_N) + tirePeakN(car.rear_tire, w.rear_inner_N);
+    const double front = cornerPeakN(car, car.front_tire, w.front_outer_N) + cornerPeakN(car, car.front_tire, w.front_inner_N);
+    const double rear = cornerPeakN(car, car.rear_tire, w.rear_outer_N) + cornerPeakN(car, car.rear_tire, w.rear_inner_N);
     return wf * car.mass_kg * a <= front && (1 - wf) * car.mass_kg * a <= rear;
   };
   // Neither axle gives more than the ceiling μ times its load, so the weaker one's share bounds a.

@@ -21,15 +21,16 @@
 //     (it lifts and the outer takes the axle's whole load).
 // In a steady corner each axle must give the share of the cornering force its distance from the
 // centre of mass sets (the yaw balance, F_y,f·a = F_y,r·b): the front w_f·m·f_y, the rear
-// (1 − w_f)·m·f_y. An axle's most is the sum of its two tires' peaks at their own loads, so the
-// car corners at the lateral acceleration the weaker axle holds:
+// (1 − w_f)·m·f_y. An axle's most is the sum of its two tires' peaks at their own loads (for a
+// tire that slips, the cos α* of it at its peak slip angle that points at the corner's centre),
+// so the car corners at the lateral acceleration the weaker axle holds:
 //   a_y,max(v) = the largest a with  P_f(a, v) ≥ w_f·m·a  and  P_r(a, v) ≥ (1 − w_f)·m·a
 // with P the axle's peak force at the loads that a and v give it. The loads depend on a itself,
 // so a_y,max is solved by bisection on a (each side's P − share·m·a falls as a grows), and the
 // cornering speed by bisection on v of |f_y(v)| ≤ a_y,max(v).
 // With a tire of constant μ, no downforce and no banking this is the point mass's
 // v = √(μ·g/|κ|) (the transfers cost a constant-μ tire nothing, even once a wheel lifts). The
-// R8 on `test skidpad`'s 45.72 m circle: 1.018 g, 0.93 of its static μ (1.092); the sim's car
+// R8 on `test skidpad`'s 45.72 m circle: 1.004 g, 0.92 of its static μ (1.092); the sim's car
 // holds 0.941 g there, losing besides what this leaves out (laptime_car_test.cpp says what).
 
 #include "sim/laptime/laptime_car.h"

@@ -158,6 +158,9 @@ TEST(GripLimits, SlippingTiresDragByTheirForceTimesTheSineOfTheirSlipAngle) {
   const double drag = u * car.mu * car.mass_kg * units::kGravity * std::sin(std::atan(tan_alpha));
   EXPECT_NEAR(slipDragN(car, p, v), drag, 1e-9 * drag);
   EXPECT_GT(slipDragN(car, p, 1.2 * v), slipDragN(car, p, v));  // Nearer the limit, more.
+  // At the peak every wheel runs at tan α* = 3μ/C: cos α* of its force turns the car.
+  const double cos_peak = 1 / std::sqrt(1 + std::pow(3 * car.mu / 16, 2));
+  EXPECT_NEAR(lateralLimitMps2(car, p, v), car.mu * units::kGravity * cos_peak, 1e-9);
 }
 
 }  // namespace

@@ -100,11 +100,11 @@ TEST(LapTimeCar, TheR8sRollStiffnessIsSplitAsItsCarFileSays) {
 
 // The bound's steady cornering on `test skidpad`'s 45.72 m circle against the sim car's own run
 // of it. The bound is the car's tires at their loads (lateral transfer split by roll stiffness,
-// load sensitivity, the weaker axle, the slip-angle drag the drive makes up); the sim's car also loses what the bound leaves out: the
-// front tires' force tilted by the steering angle (0.15 rad there), the locked rear
-// differential pushing the inner rear wheel harder (a yaw moment the front must answer) and the
-// two front tires peaking at different slip angles. Measured: bound 1.005 g, car 0.941 g (7 %);
-// the point mass at μ = 1.092 was 16 % above the car.
+// load sensitivity, the weaker axle, the slip angle's share of the force); the sim's car also
+// loses what the bound leaves out: the locked rear differential pushing the inner rear wheel
+// harder (a yaw moment the front must answer), the drive taking load off the front and the two
+// front tires peaking at different slip angles (docs/design.md, "The lap-time bound").
+// Measured: bound 0.993 g, car 0.941 g (5.5 %); the point mass at μ = 1.092 was 16 % above.
 TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
   const CarSettings& r8 = test::shippedR8();
   const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
@@ -114,7 +114,7 @@ TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
   const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
   const double car_g = runSkidpad(r8, ScenarioOptions{}).lateral_g;
   EXPECT_GT(bound_g, car_g);  // A bound.
-  EXPECT_LT(bound_g, 1.08 * car_g);
+  EXPECT_LT(bound_g, 1.07 * car_g);
   EXPECT_LT(bound_g, 0.95 * c.mu);  // Well below the point mass at the static μ.
 }
 
