@@ -18,9 +18,6 @@ constexpr int kMaxBisections = 200;
 // The cornering speed is looked for up to here (720 km/h): a point whose grip holds at this speed
 // never limits any car, and is taken as unlimited.
 constexpr double kSpeedCeilingMps = 200;
-// The first speed where grip runs out is found by a scan in steps of this before bisecting, so
-// that with downforce (grip growing with v² too) the lowest crossing is the one taken.
-constexpr double kSpeedScanStepMps = 2;
 
 // The per-unit-mass forces as linear functions of u = v²: f_y = a1·u + a0, n_body = b1·u + b0
 // (the road's normal force on the body, without the downforce).
@@ -171,13 +168,14 @@ double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p) {
   if (f.a1 == 0 && f.a0 == 0) return kInfinity;  // Nothing to hold: a level straight.
   const auto holds = [&](double v) { return lateralDemandMps2(f, v) <= lateralLimitMps2(car, p, v); };
   if (!holds(0)) return 0;  // Banked so steeply that the car slides down it at rest.
-  // The first scan step where grip runs out, then bisection within it.
-  for (double v = kSpeedScanStepMps; v <= kSpeedCeilingMps; v += kSpeedScanStepMps) {
-    if (holds(v)) continue;
-    const double lo = v - kSpeedScanStepMps;
-    return lo + largestHolding([&](double dv) { return holds(lo + dv); }, kSpeedScanStepMps);
-  }
-  return kInfinity;
+  // The speeds that hold are one interval from 0, so a bisection finds its end: an axle's peak
+  // is a concave function of its wheels' loads (each μ(Fz)·Fz is, and an inner wheel lifting
+  // takes a min of two), the loads are linear in a and in u = v², so the (a, u) an axle holds
+  // form a convex set and a_y,max(u) is concave (cos α*, falling slowly with the load, keeps it
+  // so); the demand |a₁·u + a₀| is convex, and a concave less a convex function of u is ≥ 0 on
+  // one interval.
+  const double v = largestHolding(holds, kSpeedCeilingMps);
+  return v >= kSpeedCeilingMps ? kInfinity : v;
 }
 
 double ellipseShare(const LapTimeCar& car, const PathPoint& p, double v) {
