@@ -49,6 +49,7 @@ redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/vehicle/classic_vehicle_test.cpp
   sim/vehicle/classic_wall_hit_test.cpp
   sim/vehicle/sim_vehicle_test.cpp
+  sim/vehicle/sim_vehicle_surface_test.cpp
   sim/simulation_test.cpp)
 redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp
   sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)
@@ -60,7 +61,8 @@ redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai
 redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
   sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
-redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
+redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp
+  sim/world/surface_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES

@@ -36,6 +36,7 @@ add_library(redline_sim STATIC
   world/triangle_mesh.cpp
   world/region_cached_mesh_shape.cpp
   world/heightfield.cpp
+  world/surface.cpp
   track/spline.cpp
   track/centerline.cpp
   track/track_progress.cpp

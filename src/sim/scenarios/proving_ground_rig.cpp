@@ -7,7 +7,7 @@ namespace redline {
 ProvingGroundRig::ProvingGroundRig(const CarSettings& car, const ScenarioOptions& options,
                                    const Pose& pose)
     : sim_(options.tick_hz) {
-  addProvingGround(sim_.world());
+  addProvingGround(sim_.world(), options.surface);
   sim_.addVehicle(options.model, car, pose);
 }
 

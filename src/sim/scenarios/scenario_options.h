@@ -2,6 +2,7 @@
 
 #include "sim/simulation.h"
 #include "sim/vehicle/vehicle_model.h"
+#include "sim/world/surface.h"
 
 namespace redline {
 
@@ -9,6 +10,8 @@ namespace redline {
 struct ScenarioOptions {
   VehicleModel model = VehicleModel::Sim;
   int tick_hz = kDefaultTickHz;
+  /// What the proving ground is (run-off measured on its own); asphalt by default.
+  Surface surface = Surface::Asphalt;
 };
 
 }  // namespace redline

@@ -11,6 +11,7 @@
 #include "sim/aero/aero.h"
 #include "sim/suspension/suspension.h"
 #include "sim/tire/brush_tire.h"
+#include "sim/tire/tire_on_surface.h"
 #include "sim/vehicle/bullet_convert.h"
 #include "sim/world/physics_world.h"
 
@@ -104,6 +105,7 @@ void SimVehicle::castWheels() {
     const double reach = reaches[i];
     const RayHit ray = world.rayTest(mount, tos[i], &body, nearby_);
     c.hit = ray.hit;
+    c.surface = ray.surface;
     if (!c.hit) {
       c.compression_m = 0;
       c.compression_rate_mps = 0;
@@ -194,6 +196,8 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
   const double pedal = std::max(static_cast<double>(in.brake), hold_brake ? 1.0 : 0.0);
   std::array<double, 4> cx{}, cy{}, grip{}, stiff_x{}, stiff_y{}, onset{};
   std::array<TireAtLoad, 4> at_load{};  // The load holds for the tick's substeps.
+  std::array<TireSettings, 4> off_road{};  // The tires of the wheels off the asphalt.
+  std::array<const TireSettings*, 4> tires{};  // Each wheel's tire on the surface under it.
   for (std::size_t i = 0; i < 4; ++i) {
     const bool front = i < 2;
     const double bias = front ? car.brakes.front_bias : 1.0 - car.brakes.front_bias;
@@ -201,9 +205,21 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
     if (in.handbrake && !front) brake += 0.5 * car.brakes.handbrake_torque_Nm;
     brake += esc.brake_Nm[i];
     const Contact& c = contact_[i];
-    const TireSettings& tire = axleTire(car, front);
     const double radius = placement_[i].radius_m;
-    spin_[i].friction_torque_Nm = brake + tire.rolling_resistance_coefficient * c.load_N * radius;
+    // Off the road the tire's friction is the surface's share of its own (tire_on_surface.h), and
+    // the ground's deformation adds its rolling resistance to the tire's (surface.h). On asphalt
+    // the axle's own tire and +0: the same figures, bit for bit.
+    const SurfaceSettings& ground = surfaceSettings(c.surface);
+    const TireSettings& axle_tire = axleTire(car, front);
+    if (c.surface == Surface::Asphalt) {
+      tires[i] = &axle_tire;
+    } else {
+      off_road[i] = tireOnSurface(axle_tire, ground);
+      tires[i] = &off_road[i];
+    }
+    const TireSettings& tire = *tires[i];
+    spin_[i].friction_torque_Nm =
+        brake + (axle_tire.rolling_resistance_coefficient + ground.added_rolling_resistance) * c.load_N * radius;
     if (c.load_N > 0) {
       // Critical-ish damping of the tire's low-speed spring k = C/σ on the wheel's share of mass.
       const double mass = c.load_N / units::kGravity;
@@ -244,7 +260,7 @@ void SimVehicle::integrateWheels(const DriverInput& in, bool hold_brake, double 
         spin_[i].road_torque_Nm = 0;
         continue;
       }
-      const TireSettings& tire = axleTire(car, i < 2);
+      const TireSettings& tire = *tires[i];
       const double surface = spin_[i].omega_radps * radius;
       slip_[i].update(surface, c.vx, c.vy, tire.longitudinal_relaxation_m,
                       tire.lateral_relaxation_m, h);

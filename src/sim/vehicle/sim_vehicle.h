@@ -28,6 +28,7 @@
 #include "sim/tire/tire_slip.h"
 #include "sim/vehicle/body_motion.h"
 #include "sim/vehicle/chassis_body.h"
+#include "sim/world/surface.h"
 #include "sim/vehicle/vehicle.h"
 #include "sim/world/nearby_triangles.h"
 
@@ -75,6 +76,7 @@ class SimVehicle final : public Vehicle {
     Vec3 right;
     double vx = 0;  // Contact-point velocity along forward / right (m/s).
     double vy = 0;
+    Surface surface = Surface::Asphalt;  // Under the wheel (surface.h).
   };
 
   void castWheels();

@@ -67,6 +67,7 @@ struct PhysicsWorld::MeshData {
   std::vector<float> heights;
   std::vector<btScalar> vertices;
   std::vector<int> indices;
+  std::vector<Surface> surfaces;  // Per triangle; empty if all asphalt.
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btTriangleInfoMap> edges;  // internal_edges.h
 };
@@ -97,6 +98,10 @@ btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& mesh, double fricti
   }
   for (const auto& t : mesh.triangles) {
     for (std::uint32_t i : t) data->indices.push_back(static_cast<int>(i));
+  }
+  if (!mesh.surfaces.empty()) {
+    data->surfaces = mesh.surfaces;
+    data->surfaces.resize(mesh.triangles.size(), Surface::Asphalt);
   }
   data->array = std::make_unique<btTriangleIndexVertexArray>(
       static_cast<int>(mesh.triangles.size()), data->indices.data(), 3 * static_cast<int>(sizeof(int)),
@@ -226,6 +231,13 @@ RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const b
       }
       return ClosestRayResultCallback::needsCollision(proxy);
     }
+    // The triangle of the closest hit so far: Bullet's mesh shapes tell it in the hit's
+    // LocalShapeInfo (m_triangleIndex), which the closest-hit callback itself drops.
+    btScalar addSingleResult(btCollisionWorld::LocalRayResult& hit, bool normal_in_world) override {
+      triangle = hit.m_localShapeInfo != nullptr ? hit.m_localShapeInfo->m_triangleIndex : -1;
+      return ClosestRayResultCallback::addSingleResult(hit, normal_in_world);
+    }
+    int triangle = -1;
     const btCollisionObject* skip_;
     const std::vector<RayMesh>& meshes_;
   };
@@ -279,6 +291,13 @@ RayHit PhysicsWorld::rayTest(const btVector3& from, const btVector3& to, const b
   hit.fraction = result.m_closestHitFraction;
   hit.point = result.m_hitPointWorld;
   hit.normal = result.m_hitNormalWorld;
+  for (const RayMesh& mesh : ray_meshes_) {
+    const std::vector<Surface>& tags = mesh.data->surfaces;
+    if (hit.hit && mesh.body == result.m_collisionObject && result.triangle >= 0 &&
+        static_cast<std::size_t>(result.triangle) < tags.size()) {
+      hit.surface = tags[static_cast<std::size_t>(result.triangle)];
+    }
+  }
   return hit;
 }
 

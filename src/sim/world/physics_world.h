@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/world/nearby_triangles.h"
+#include "sim/world/surface.h"
 
 class btBroadphaseInterface;
 class btBvhTriangleMeshShape;
@@ -33,6 +34,8 @@ struct RayHit {
   btScalar fraction = 1;  ///< Along the ray, 0 at its start (-).
   btVector3 point{0, 0, 0};
   btVector3 normal{0, 0, 0};  ///< As Bullet reports it: not normalised.
+  /// The tag of the static mesh triangle hit (TriangleMesh::surfaces); asphalt for anything else.
+  Surface surface = Surface::Asphalt;
 };
 
 class PhysicsWorld {

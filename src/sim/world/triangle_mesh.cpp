@@ -13,6 +13,14 @@ void TriangleMesh::append(const TriangleMesh& other) {
       colours.insert(colours.end(), other.colours.begin(), other.colours.end());
     }
   }
+  if (!other.surfaces.empty() || !surfaces.empty()) {
+    surfaces.resize(triangles.size(), Surface::Asphalt);
+    if (other.surfaces.empty()) {
+      surfaces.resize(triangles.size() + other.triangles.size(), Surface::Asphalt);
+    } else {
+      surfaces.insert(surfaces.end(), other.surfaces.begin(), other.surfaces.end());
+    }
+  }
   for (const auto& t : other.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
