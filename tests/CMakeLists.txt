@@ -82,7 +82,7 @@ redline_test(env_tests LINKS redline_env redline_test_fixtures SOURCES env/car_o
 # The physics pinned: the canonical scenarios' and races' state hashes, as numbers in the test.
 redline_test(sim_golden_tests LINKS redline_sim redline_test_fixtures SOURCES sim/golden_hash_test.cpp)
 redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp
-  assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
+  assets/track_spec_test.cpp assets/track_runoff_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/cockpit_mesh_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp)

@@ -33,6 +33,9 @@ constexpr Colour kKerbWhite{0.92f, 0.92f, 0.92f};
 constexpr Colour kConcrete{0.62f, 0.62f, 0.6f};
 constexpr Colour kGrass{0.28f, 0.42f, 0.22f};
 constexpr Colour kLineWhite{0.95f, 0.95f, 0.95f};
+// Run-off: mown grass a shade lighter than the ground's, and a gravel trap's pale stone.
+constexpr Colour kRunoffGrass{0.33f, 0.5f, 0.24f};
+constexpr Colour kRunoffGravel{0.66f, 0.6f, 0.5f};
 constexpr double kLineWidthM = 0.2;
 constexpr double kMarkingLiftM = 0.01;
 
@@ -142,21 +145,40 @@ void addBlockStrip(TriangleMesh& mesh, const Centerline& line, const Across& fro
 // never shows through it (m).
 double groundZ(const Centerline& line) { return line.extent().low.z - 0.05; }
 
-// The road and the walls at each point's edges.
-TriangleMesh collisionMesh(const Centerline& line, double wall_height) {
+// The road and the walls, at each point's edges or `runoff_m` beyond them with a run-off strip
+// of `runoff` between, its triangles tagged so that a wheel's ray finds the surface (surface.h).
+TriangleMesh collisionMesh(const Centerline& line, double wall_height, double runoff_m, Surface runoff) {
   TriangleMesh mesh;
   const std::function<Colour(int)> none;
   addStrip(mesh, line, rightEdge(), leftEdge(), 0, 0, false, none);           // Road.
-  addStrip(mesh, line, leftEdge(), leftEdge(), 0, wall_height, true, none);   // Left wall.
-  addStrip(mesh, line, rightEdge(), rightEdge(), wall_height, 0, true, none); // Right wall.
+  if (runoff_m > 0) {
+    mesh.surfaces.resize(mesh.triangles.size(), Surface::Asphalt);
+    addStrip(mesh, line, leftEdge(), leftEdge(-runoff_m), 0, 0, false, none);    // Left run-off.
+    addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(), 0, 0, false, none);  // Right run-off.
+    mesh.surfaces.resize(mesh.triangles.size(), runoff);
+  }
+  addStrip(mesh, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, wall_height, true, none);    // Left wall.
+  addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(-runoff_m), wall_height, 0, true, none);  // Right wall.
+  if (runoff_m > 0) mesh.surfaces.resize(mesh.triangles.size(), Surface::Asphalt);
   return mesh;
 }
 
 // The visual walls, lower than the collision walls (report 5.1): what of the track casts shadows.
-TriangleMesh visualWalls(const Centerline& line) {
+TriangleMesh visualWalls(const Centerline& line, double runoff_m) {
   TriangleMesh mesh;
-  addStrip(mesh, line, leftEdge(), leftEdge(), 0, kVisualWallHeightM, true, [](int) { return kConcrete; });
-  addStrip(mesh, line, rightEdge(), rightEdge(), kVisualWallHeightM, 0, true, [](int) { return kConcrete; });
+  addStrip(mesh, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, kVisualWallHeightM, true,
+           [](int) { return kConcrete; });
+  addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(-runoff_m), kVisualWallHeightM, 0, true,
+           [](int) { return kConcrete; });
+  return mesh;
+}
+
+// The run-off strips in their own colour, between the road's edges and the walls.
+TriangleMesh visualRunoff(const Centerline& line, double runoff_m, Surface runoff) {
+  TriangleMesh mesh;
+  const Colour colour = runoff == Surface::Gravel ? kRunoffGravel : kRunoffGrass;
+  addStrip(mesh, line, leftEdge(), leftEdge(-runoff_m), 0, 0, false, [colour](int) { return colour; });
+  addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(), 0, 0, false, [colour](int) { return colour; });
   return mesh;
 }
 
@@ -232,7 +254,7 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
                  "no surface at centerline point " + std::to_string(missing) + " " + at(track.centerline[missing].position)};
   }
   if (spec.visual_mesh.empty()) {
-    track.visual = visualWalls(track.centerline);
+    track.visual = visualWalls(track.centerline, 0);  // An imported track has no run-off (track_spec.cpp).
     track.visual.append(visualSurfaces(track.centerline, true));
   } else {
     const Result<TriangleMesh> visual = importMesh(
@@ -322,9 +344,20 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
                            " m " + at(line[i].position));
     }
   }
-  // Two parts of the lap closer than a road width that are not neighbours along it: the road
-  // overlaps itself, unless one passes over the other on a bridge (road_crossings.h).
-  const RoadCrossings crossings = findCrossings(line, widest);
+  // Nor may a run-off's inner edge fold over itself: its walls would cross.
+  for (int i = 0; spec.runoff_m > 0 && i < line.size(); ++i) {
+    const double out = line[i].half_width_m + spec.runoff_m;
+    if (std::fabs(line[i].curvature) * out > 0.95) {
+      return Error{spec.file, spec.points_line, "track.runoff_m",
+                   "a run-off narrower than the bends' radius less half the road width", std::to_string(spec.runoff_m) +
+                       " m beside a bend of radius " + std::to_string(1 / std::fabs(line[i].curvature)) + " m " +
+                       at(line[i].position)};
+    }
+  }
+  // Two parts of the lap closer than a road width (and its run-offs) that are not neighbours
+  // along it: the road overlaps itself, unless one passes over the other on a bridge
+  // (road_crossings.h).
+  const RoadCrossings crossings = findCrossings(line, widest + 2 * spec.runoff_m);
   if (crossings.refused) {
     const RoadOverlap& o = *crossings.refused;
     const Vec3& a = line[o.i].position;
@@ -341,9 +374,10 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
                      got);
   }
 
-  track.collision = collisionMesh(line, spec.wall_height_m);
+  track.runoff_m = spec.runoff_m;
+  track.collision = collisionMesh(line, spec.wall_height_m, spec.runoff_m, spec.runoff_surface);
   // What casts shadows first (walls, buildings), then what only receives them (road, ground).
-  track.visual = visualWalls(line);
+  track.visual = visualWalls(line, spec.runoff_m);
   if (crossings.any()) track.visual.append(bridgeStructures(line, crossings, groundZ(line)));
   if (spec.city) {
     // The planner draws every block of the grid over the lap's extent; a city of a few million
@@ -369,6 +403,7 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   }
   track.visual_casters = track.visual.triangleCount();
   track.visual.append(visualSurfaces(line, terrain.empty()));
+  if (spec.runoff_m > 0) track.visual.append(visualRunoff(line, spec.runoff_m, spec.runoff_surface));
   if (!terrain.empty()) track.visual.append(terrain.mesh());
   track.visual_one_sided = true;  // tests/assets/visual_winding_test.cpp holds the builder to it.
   track.terrain = std::move(terrain);

@@ -30,6 +30,15 @@ Result<TrackSpec> parseTrackSpec(std::string_view text, const std::string& path)
   }
   spec.wall_height_m = t.number("wall_height_m", Bounds::open(0, 50), "m");
   spec.sectors = t.integer("sectors", 2, 20);
+  if (t.has("runoff_m")) {
+    if (t.has("collision_mesh")) t.fail("runoff_m", "no runoff_m with collision_mesh (the mesh gives the walls)");
+    spec.runoff_m = t.number("runoff_m", Bounds::closed(0, 50), "m");
+  }
+  if (t.has("runoff_surface")) {
+    if (!t.has("runoff_m")) t.fail("runoff_surface", "runoff_surface only beside runoff_m");
+    const std::string name = t.string("runoff_surface", {"grass", "gravel"});
+    if (const auto surface = surfaceNamed(name)) spec.runoff_surface = *surface;
+  }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (t.has("collision_mesh")) {
     spec.collision_mesh_line = t.lineOf("collision_mesh");

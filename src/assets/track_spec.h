@@ -12,6 +12,7 @@
 #include "core/vec3.h"
 #include "assets/city_generator.h"
 #include "assets/heightmap.h"
+#include "sim/world/surface.h"
 
 namespace redline {
 
@@ -27,6 +28,10 @@ struct TrackSpec {
   /// One width for the whole lap (m); beside a TUMFTM file only its nominal width; 0 for widths_m.
   double road_width_m = 12;
   double wall_height_m = 5;
+  /// Run-off between each road edge and its wall (m), of `runoff_surface`; 0: the walls at the
+  /// road's edges, as every shipped track has them. Built tracks only (not a collision_mesh).
+  double runoff_m = 0;
+  Surface runoff_surface = Surface::Grass;
   int sectors = 3;
   bool city = false;          ///< A procedural city fills the infield ([track.city]).
   CitySettings city_settings;

@@ -193,7 +193,8 @@ const std::vector<std::optional<LapRecord>>& RaceField::step(const std::vector<D
     const VehicleState& s = v.state();
     // Outside the walls: back on the road, before this tick's progress, so that a line crossed
     // out there does not count, and the lap in progress does not either.
-    if (TrackLimits::outside(track_->centerline, e.progress->index(), s.position, track_->wall_height_m)) {
+    if (TrackLimits::outside(track_->centerline, e.progress->index(), s.position, track_->wall_height_m,
+                             track_->runoff_m)) {
       putBack(i);
       e.progress->voidLap();
       ++e.result.resets;

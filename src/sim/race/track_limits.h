@@ -19,11 +19,13 @@ struct TrackLimits {
   static constexpr double kBeyondEdgeM = 2.0;
 
   /// True when a car whose centre of mass is at `position`, nearest centre-line point `index`,
-  /// is outside the walls of a road whose walls are `wall_height_m` high.
-  [[nodiscard]] static bool outside(const Centerline& line, int index, const Vec3& position, double wall_height_m) {
+  /// is outside the walls of a road whose walls are `wall_height_m` high and stand `runoff_m`
+  /// beyond its edges.
+  [[nodiscard]] static bool outside(const Centerline& line, int index, const Vec3& position, double wall_height_m,
+                                    double runoff_m = 0) {
     const CenterlinePoint& p = line[index];
     const double left_m = line.lateralOffset(index, position);
-    if (std::fabs(left_m) > p.half_width_m + kBeyondEdgeM) return true;
+    if (std::fabs(left_m) > p.half_width_m + runoff_m + kBeyondEdgeM) return true;
     return position.z - p.surfaceZ(left_m) > wall_height_m;
   }
 };

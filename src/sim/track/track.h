@@ -42,6 +42,8 @@ struct Track {
   Heightfield terrain;   ///< Ground under and around the road; empty for a flat track.
   int sectors = 3;
   double wall_height_m = 5;
+  /// Run-off between each road edge and its wall (m): the walls stand this far out; 0 for none.
+  double runoff_m = 0;
 
   /// Grid slot `slot` behind the start line: two columns, 12 m between rows.
   [[nodiscard]] Pose gridPose(int slot) const;
