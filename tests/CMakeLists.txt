@@ -50,6 +50,7 @@ redline_test(sim_vehicle_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/vehicle/classic_wall_hit_test.cpp
   sim/vehicle/sim_vehicle_test.cpp
   sim/vehicle/car_state_snapshot_test.cpp
+  sim/vehicle/sim_vehicle_surface_test.cpp
   sim/simulation_test.cpp)
 redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES sim/scenarios/scenarios_test.cpp
   sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)
@@ -61,7 +62,8 @@ redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai
 redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
   sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
-redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp)
+redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp
+  sim/world/surface_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
@@ -81,7 +83,7 @@ redline_test(env_tests LINKS redline_env redline_test_fixtures SOURCES env/car_o
 # The physics pinned: the canonical scenarios' and races' state hashes, as numbers in the test.
 redline_test(sim_golden_tests LINKS redline_sim redline_test_fixtures SOURCES sim/golden_hash_test.cpp)
 redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cpp assets/car_spec_test.cpp
-  assets/track_spec_test.cpp assets/mesh_roundtrip_test.cpp
+  assets/track_spec_test.cpp assets/track_runoff_test.cpp assets/mesh_roundtrip_test.cpp
   assets/terrain_city_test.cpp assets/city_detail_test.cpp assets/visual_winding_test.cpp
   assets/car_model_test.cpp assets/cockpit_mesh_test.cpp assets/ground_plane_test.cpp assets/polygon_triangulation_test.cpp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp

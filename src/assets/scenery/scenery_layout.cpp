@@ -135,8 +135,22 @@ double groundHeight(const Track& track, double x, double y) {
   return track.centerline.extent().low.z - 0.05;
 }
 
+Centerline wallLine(const Track& track) {
+  const Centerline& road = track.centerline;
+  if (track.runoff_m <= 0) return road;
+  std::vector<Vec3> points;
+  std::vector<double> half_widths, banking;
+  for (int i = 0; i < road.size(); ++i) {
+    points.push_back(road[i].position);
+    half_widths.push_back(road[i].half_width_m + track.runoff_m);
+    banking.push_back(road[i].banking_rad);
+  }
+  return Centerline(points, half_widths, banking);
+}
+
 SceneryLayout layScenery(const Track& track, const ScenerySettings& s) {
-  const Centerline& line = track.centerline;
+  const Centerline walls = wallLine(track);
+  const Centerline& line = walls;
   SceneryLayout out;
   const int n = line.size();
   if (n < 4) return out;

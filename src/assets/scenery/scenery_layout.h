@@ -130,6 +130,11 @@ double distanceBeyondRoadEdge(const Centerline& line, const Vec3& p);
 /// builder lays a few centimetres under the lowest point of the road.
 double groundHeight(const Track& track, double x, double y);
 
+/// The line the walls stand on: the centreline with each half width grown by the track's run-off
+/// (track_builder.h moves the walls out by `runoff_m`), the centreline itself without one. The
+/// barriers, fences, gantry, stands, boards and trees stand from the walls, not the road's edge.
+Centerline wallLine(const Track& track);
+
 SceneryLayout layScenery(const Track& track, const ScenerySettings& s = {});
 
 }  // namespace redline

@@ -442,7 +442,8 @@ TriangleMesh bushMesh() {
 
 SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout) {
   SceneryMeshes out;
-  const Centerline& line = track.centerline;
+  const Centerline walls = wallLine(track);  // The barriers and fences stand at the walls.
+  const Centerline& line = walls;
   for (const BarrierRun& run : layout.barriers) {
     for (int k = 0; k < run.count; ++k) {
       const int i = line.wrap(run.first + k);

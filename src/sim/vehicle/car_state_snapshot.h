@@ -22,6 +22,7 @@
 #include "sim/tire/tire_slip.h"
 #include "sim/vehicle/body_motion.h"
 #include "sim/vehicle/vehicle_state.h"
+#include "sim/world/surface.h"
 
 class btRigidBody;
 
@@ -66,6 +67,7 @@ struct SimWheelContact {
   Vec3 right;
   double vx = 0;  ///< Contact-point velocity along forward / right (m/s).
   double vy = 0;
+  Surface surface = Surface::Asphalt;  ///< Under the wheel (sim/world/surface.h).
 };
 
 /// The sim model's internals between ticks: wheels (spin, slip, suspension contact), driveline,

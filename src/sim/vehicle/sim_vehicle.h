@@ -29,6 +29,7 @@
 #include "sim/vehicle/body_motion.h"
 #include "sim/vehicle/car_state_snapshot.h"
 #include "sim/vehicle/chassis_body.h"
+#include "sim/world/surface.h"
 #include "sim/vehicle/vehicle.h"
 #include "sim/world/nearby_triangles.h"
 

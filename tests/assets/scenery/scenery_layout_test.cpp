@@ -189,6 +189,22 @@ TEST(SceneryLayout, GrandstandsFaceTheMainStraightFromOutsideTheLap) {
   }
 }
 
+TEST(SceneryLayout, WithRunOffTheDressingStandsAtTheMovedWalls) {
+  // tests/data/tracks/greeble_runoff.toml: Greeble City's road with 6 m of gravel each side.
+  const Track track = buildTrack(loadTrackSpec(std::string(REDLINE_TEST_DATA_DIR) + "/tracks/greeble_runoff.toml").value()).value();
+  ASSERT_GT(track.runoff_m, 0);
+  const Centerline walls = wallLine(track);
+  ASSERT_EQ(walls.size(), track.centerline.size());
+  for (int i = 0; i < walls.size(); i += 37) {
+    EXPECT_NEAR(walls[i].half_width_m, track.centerline[i].half_width_m + track.runoff_m, 1e-9);
+    EXPECT_NEAR(walls[i].position.x, track.centerline[i].position.x, 1e-9);
+  }
+  // The gantry's feet beyond the moved walls, not on the run-off.
+  const SceneryLayout layout = layScenery(track);
+  EXPECT_GT(distanceBeyondRoadEdge(track.centerline, layout.gantry.left_foot), track.runoff_m + 1.0);
+  EXPECT_GT(distanceBeyondRoadEdge(track.centerline, layout.gantry.right_foot), track.runoff_m + 1.0);
+}
+
 TEST(SceneryMeshes, LowsPropsHaveFewerTrianglesAndTheSameSize) {
   const TriangleMesh tree = coniferMesh(), low = coniferMeshLow();
   EXPECT_LT(2 * low.triangleCount(), tree.triangleCount());

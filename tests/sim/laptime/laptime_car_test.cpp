@@ -7,7 +7,9 @@
 #include "sim/laptime/laptime_solver.h"
 #include "sim/laptime/wheel_drive.h"
 #include "sim/tire/brush_tire.h"
+#include "sim/scenarios/skidpad.h"
 #include "test_car.h"
+#include "laptime_test_car.h"
 
 namespace redline {
 namespace {
@@ -53,6 +55,7 @@ TEST(LapTimeCar, BadValuesNameTheirField) {
   EXPECT_NE(bad.error().message().find("brake_front_bias"), std::string::npos);
 }
 
+
 }  // namespace
 }  // namespace redline
 
@@ -82,6 +85,61 @@ TEST(LapTimeCar, TheR8LeavesAtItsTractionLimitAndEndsAtItsFlatTopSpeed) {
   EXPECT_EQ(bestGearDrive(car, top.speed_mps).gear, 6);
   EXPECT_NEAR(bestGearDrive(car, top.speed_mps).force_N,
               car.dragN(top.speed_mps) + rollingResistanceN(car, top.speed_mps), 1.0);
+}
+
+
+TEST(LapTimeCar, TheR8sRollStiffnessIsSplitAsItsCarFileSays) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
+  // The car file: "Anti-roll bars put 52% of the roll stiffness at the front".
+  EXPECT_NEAR(c.roll_stiffness_front_share, 0.52, 0.005);
+  EXPECT_DOUBLE_EQ(c.track_front_m, r8.chassis.track_front_m);
+  EXPECT_DOUBLE_EQ(c.front_tire.load_sensitivity, r8.front_tire.load_sensitivity);
+  EXPECT_DOUBLE_EQ(c.rear_tire.nominal_load_N, r8.rear_tire.nominal_load_N);
+}
+
+// The bound's steady cornering on `test skidpad`'s 45.72 m circle against the sim car's own run
+// of it. The bound is the car's tires at their loads (lateral transfer split by roll stiffness,
+// load sensitivity, the weaker axle, the slip angle's share of the force); the sim's car also
+// loses what the bound leaves out: the locked rear differential pushing the inner rear wheel
+// harder (a yaw moment the front must answer), the drive taking load off the front and the two
+// front tires peaking at different slip angles (docs/design.md, "The lap-time bound").
+// Measured: bound 0.993 g, car 0.941 g (5.5 %); the point mass at μ = 1.092 was 16 % above.
+TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
+  const Result<LapTimeResult> lap = simulateLap(test::circlePath(kSkidpadRadiusM), c);
+  ASSERT_TRUE(lap);
+  const double v = lap.value().min_speed_mps;
+  const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
+  const double car_g = runSkidpad(r8, ScenarioOptions{}).lateral_g;
+  EXPECT_GT(bound_g, car_g);  // A bound.
+  EXPECT_LT(bound_g, 1.07 * car_g);
+  EXPECT_LT(bound_g, 0.95 * c.mu);  // Well below the point mass at the static μ.
+}
+
+
+// The classic model corners up to its friction step's drop_above_g (0.9 g), where an axle falls
+// to its sliding μ: its tires (grip_mu 1.0, less with the load they carry) would hold more.
+TEST(LapTimeCar, TheClassicBoundOnTheSkidpadIsItsFrictionStepJustAboveWhatItsCarHolds) {
+  const CarSettings& r8 = test::shippedR8();
+  const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Classic);
+  const Result<LapTimeResult> lap = simulateLap(test::circlePath(kSkidpadRadiusM), c);
+  ASSERT_TRUE(lap);
+  const double v = lap.value().min_speed_mps;
+  const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
+  ScenarioOptions classic;
+  classic.model = VehicleModel::Classic;
+  const double car_g = runSkidpad(r8, classic).lateral_g;
+  PathPoint p;
+  p.curvature = 1 / kSkidpadRadiusM;
+  const double corner = corneringSpeedMps(c, p);
+  EXPECT_NEAR(corner * corner / kSkidpadRadiusM / units::kGravity, r8.classic.friction_front.drop_above_g, 1e-9);
+  // On the circle the lap settles a little below, where the grip left holds the speed against
+  // drag and rolling resistance.
+  EXPECT_LT(bound_g, r8.classic.friction_front.drop_above_g);
+  EXPECT_GT(bound_g, car_g);
+  EXPECT_LT(bound_g, 1.03 * car_g);
 }
 
 }  // namespace
