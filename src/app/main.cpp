@@ -167,6 +167,11 @@ int main(int argc, char** argv) {
   int soak_sequences = 1000;
   test_cmd->add_option("--sequences", soak_sequences, "soak-rollover: random steering sequences to run (default 1000)")
       ->check(CLI::Range(1, 1000000));
+  int soak_only = -1;
+  test_cmd->add_option("--only", soak_only, "soak-rollover: run sequence K alone (0-based, as rolled_sequences names it)")
+      ->check(CLI::Range(0, 999999));
+  std::string soak_trace;
+  test_cmd->add_option("--trace", soak_trace, "soak-rollover: write each tick (roll, wheels, chassis contacts) as CSV here");
 
   BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Time the sim against stock btRaycastVehicle");
@@ -277,7 +282,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (test_cmd->parsed() && test_name == "soak-rollover") return runSoakRolloverCommand(soak_sequences, common);
+    if (test_cmd->parsed() && test_name == "soak-rollover") return runSoakRolloverCommand(soak_sequences, common, soak_only, soak_trace);
     if (test_cmd->parsed()) return runTestCommand(test_name, common);
     if (bench_cmd->parsed()) {
       // A race bench is a field of cars: ten (TORCS's comparison) unless --cars says otherwise.

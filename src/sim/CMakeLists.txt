@@ -80,6 +80,7 @@ add_library(redline_sim STATIC
   scenarios/step_steer.cpp
   scenarios/lane_change.cpp
   scenarios/steer_sequence_run.cpp
+  scenarios/steer_sequence_trace.cpp
   scenarios/bench_scene.cpp
 )
 target_link_libraries(redline_sim PUBLIC redline_core PkgConfig::BULLET)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -11,6 +12,7 @@
 #include "assets/data_paths.h"
 #include "input/keyboard_ramp.h"
 #include "sim/scenarios/steer_sequence_run.h"
+#include "sim/scenarios/steer_sequence_trace.h"
 #include "sim/simulation.h"
 
 namespace redline {
@@ -69,7 +71,8 @@ std::vector<float> keyboardSteerSequence(std::uint64_t seed, int tick_hz, double
 }
 
 Json runSoakRollover(int sequences, std::uint64_t seed, const std::vector<std::string>& tracks,
-                     const std::vector<Track>& built, const CarSettings& car, VehicleModel model) {
+                     const std::vector<Track>& built, const CarSettings& car, VehicleModel model,
+                     int only, std::ostream* trace) {
   const ScenarioOptions scenario{.model = model};
   std::mt19937_64 rng(seed);
   Json j;
@@ -78,6 +81,7 @@ Json runSoakRollover(int sequences, std::uint64_t seed, const std::vector<std::s
   j["model"] = modelName(model);
   j["sequences"] = sequences;
   j["seed"] = seed;
+  if (only >= 0) j["only"] = only;
   j["tracks"] = tracks;
   int rollovers = 0, nan_resets = 0;
   double max_lift = 0, min_up = 1;
@@ -93,7 +97,13 @@ Json runSoakRollover(int sequences, std::uint64_t seed, const std::vector<std::s
     const std::uint64_t keys_seed = rng();
     std::string events;
     const std::vector<float> steer = keyboardSteerSequence(keys_seed, scenario.tick_hz, kSteeringS, &events);
-    const SteerSequenceRun run = runSteerSequence(track, car, scenario, start, steer);
+    if (only >= 0 && i != only) continue;
+    SteerSequenceWatch watch;
+    if (trace) {
+      *trace << traceHeader() << '\n';
+      watch = [trace](Simulation& sim, std::size_t tick) { *trace << traceTick(sim, tick) << '\n'; };
+    }
+    const SteerSequenceRun run = runSteerSequence(track, car, scenario, start, steer, 2.0, watch);
     nan_resets += run.nan_resets;
     min_up = std::min(min_up, run.min_up_z);
     track_lift[which] = std::max(track_lift[which], run.max_wheel_lift_mm);
@@ -124,7 +134,12 @@ Json runSoakRollover(int sequences, std::uint64_t seed, const std::vector<std::s
   return j;
 }
 
-int runSoakRolloverCommand(int sequences, const CommonOptions& options) {
+int runSoakRolloverCommand(int sequences, const CommonOptions& options, int only,
+                           const std::string& trace_path) {
+  if (only >= sequences) {
+    std::cerr << "redline: --only " << only << ": expected a sequence below --sequences (" << sequences << ")\n";
+    return kExitBadInput;
+  }
   const std::optional<ModelAndCar> selected = loadModelAndCarOrReport(options);
   if (!selected) return kExitBadInput;
   std::vector<std::string> tracks;
@@ -142,7 +157,16 @@ int runSoakRolloverCommand(int sequences, const CommonOptions& options) {
     }
     built.push_back(std::move(track.value()));
   }
-  const Json result = runSoakRollover(sequences, options.seed, tracks, built, selected->car, selected->model);
+  std::ofstream trace;
+  if (!trace_path.empty()) {
+    trace.open(trace_path);
+    if (!trace) {
+      std::cerr << "redline: --trace " << trace_path << ": expected a file that can be written\n";
+      return kExitBadInput;
+    }
+  }
+  const Json result = runSoakRollover(sequences, options.seed, tracks, built, selected->car, selected->model,
+                                      only, trace_path.empty() ? nullptr : &trace);
   if (options.json) {
     std::cout << jsonLine(result) << '\n';
   } else {

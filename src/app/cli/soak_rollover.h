@@ -6,6 +6,7 @@
 // keyboard gives it.
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,15 @@ std::vector<float> keyboardSteerSequence(std::uint64_t seed, int tick_hz, double
 
 /// Runs `sequences` sequences (with `seed`) of `car` on `model` on `built`, the tracks that
 /// `tracks` (names or paths, as the JSON lists them) name, in the same order; returns the JSON.
+/// `only` >= 0 runs sequence `only` alone (the same start and keys as in the full soak: every
+/// sequence's random draws are still made), and `trace`, where given, gets its ticks
+/// (steer_sequence_trace.h), a header line first.
 Json runSoakRollover(int sequences, std::uint64_t seed, const std::vector<std::string>& tracks,
-                     const std::vector<Track>& built, const CarSettings& car, VehicleModel model);
+                     const std::vector<Track>& built, const CarSettings& car, VehicleModel model,
+                     int only = -1, std::ostream* trace = nullptr);
 
-int runSoakRolloverCommand(int sequences, const CommonOptions& options);
+/// `only` < 0: every sequence; `trace_path` empty: no trace.
+int runSoakRolloverCommand(int sequences, const CommonOptions& options, int only = -1,
+                           const std::string& trace_path = {});
 
 }  // namespace redline

@@ -10,7 +10,8 @@ namespace redline {
 
 SteerSequenceRun runSteerSequence(const Track& track, const CarSettings& car,
                                   const ScenarioOptions& options, const SteerSequenceStart& start,
-                                  const std::vector<float>& steer, double settle_s) {
+                                  const std::vector<float>& steer, double settle_s,
+                                  const SteerSequenceWatch& watch) {
   Simulation sim(options.tick_hz);
   addTrackToWorld(sim.world(), track);
   sim.addVehicle(options.model, car, track.roadPose(start.centerline_index, start.offset_m));
@@ -31,6 +32,7 @@ SteerSequenceRun runSteerSequence(const Track& track, const CarSettings& car,
     input.brake = static_cast<float>(pedals.brake);
     sim.step(input);
     meter.update(sim);
+    if (watch) watch(sim, i);
   }
   SteerSequenceRun run;
   run.max_wheel_lift_mm = meter.maxWheelLiftMm();

@@ -4,6 +4,8 @@
 // (rollover_meter.h). The rollover soak (`redline test soak-rollover`) runs a thousand of these
 // with keyboard-ramped steering made by the input layer.
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "sim/scenarios/scenario_options.h"
@@ -25,9 +27,11 @@ struct SteerSequenceRun {
 };
 
 /// Runs `steer` (one input a tick, -1..1) from `start`, then `settle_s` more with the wheel
-/// straight.
+/// straight. `watch`, where given, sees the simulation after each of those ticks (0 the first).
+using SteerSequenceWatch = std::function<void(Simulation&, std::size_t tick)>;
 SteerSequenceRun runSteerSequence(const Track& track, const CarSettings& car,
                                   const ScenarioOptions& options, const SteerSequenceStart& start,
-                                  const std::vector<float>& steer, double settle_s = 2.0);
+                                  const std::vector<float>& steer, double settle_s = 2.0,
+                                  const SteerSequenceWatch& watch = {});
 
 }  // namespace redline
