@@ -14,8 +14,6 @@ namespace redline {
 
 namespace {
 
-std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
-
 // Triangle a, b, c with its face's unit normal in signed bytes on all three corners.
 void appendFlatTriangle(const SceneVertex& a, const SceneVertex& b, const SceneVertex& c,
                         std::vector<SceneVertex>& out) {
@@ -30,6 +28,7 @@ void appendFlatTriangle(const SceneVertex& a, const SceneVertex& b, const SceneV
 }  // namespace
 
 std::int8_t toSnorm(float v) { return static_cast<std::int8_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 127.0f)); }
+std::uint8_t toUnorm8(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::uint32_t>& indices,
                 std::vector<SceneVertex>& out) {
@@ -88,7 +87,7 @@ LocalMesh localMesh(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
         const Vec3& p = mesh.vertices[v];
         const VertexColour c = mesh.colours.empty() ? VertexColour{0.6f, 0.6f, 0.6f} : mesh.colours[v];
         const Vec3f f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-        out.vertices.push_back({f.x, f.y, f.z, toByte(c[0]), toByte(c[1]), toByte(c[2]),
+        out.vertices.push_back({f.x, f.y, f.z, toUnorm8(c[0]), toUnorm8(c[1]), toUnorm8(c[2]),
                                  static_cast<std::uint8_t>(surfaceMaterial(c)), 0, 0, 0, 0});
         box.add(f);
       }
@@ -110,7 +109,7 @@ void appendFlatFrom(const TriangleMesh& mesh, const std::vector<std::uint32_t>& 
       const Vec3& p = mesh.vertices[v];
       const VertexColour c = mesh.colours.empty() ? VertexColour{0.6f, 0.6f, 0.6f} : mesh.colours[v];
       const Vec3f f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-      corners[k] = {f.x, f.y, f.z, toByte(c[0]), toByte(c[1]), toByte(c[2]),
+      corners[k] = {f.x, f.y, f.z, toUnorm8(c[0]), toUnorm8(c[1]), toUnorm8(c[2]),
                                  static_cast<std::uint8_t>(surfaceMaterial(c)), 0, 0, 0, 0};
       box.add(f);
     }

@@ -27,6 +27,9 @@ struct SceneVertex {
 
 /// A unit vector's component as a normalised signed byte (GL_BYTE, normalised: v·127, rounded).
 std::int8_t toSnorm(float v);
+/// A colour channel in [0, 1] as a normalised unsigned byte (GL_UNSIGNED_BYTE: c·255, rounded,
+/// clamped).
+std::uint8_t toUnorm8(float c);
 
 /// The triangles of `indices` (into `positions`) as flat-shaded vertices appended to `out`.
 void appendFlat(const std::vector<SceneVertex>& indexed, const std::vector<std::uint32_t>& indices,

@@ -9,6 +9,7 @@
 
 #include "render/car_lights.h"
 #include "render/gl/debug_output.h"
+#include "render/gl/scene_vertex_attributes.h"
 #include "render/passes/shadow_map.h"
 #include "render/passes/sky_pass.h"
 #include "render/smooth_normals.h"
@@ -44,19 +45,6 @@ constexpr Material kPaint{0.32f, 0.05f};  // A clear coat over the colour.
 constexpr Material kPaintUnderCoat{0.45f, 0.04f};
 constexpr Material kTyre{0.75f, 0.04f};
 constexpr Material kGlass{0.05f, 0.04f};
-
-std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
-
-void setAttributes() {
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(SceneVertex), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SceneVertex),
-                        reinterpret_cast<const void*>(offsetof(SceneVertex, r)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_BYTE, GL_TRUE, sizeof(SceneVertex),
-                        reinterpret_cast<const void*>(offsetof(SceneVertex, nx)));
-}
 
 Vec3f toF(const Vec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
 
@@ -121,7 +109,7 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   glBindBuffer(GL_ARRAY_BUFFER, scene_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(SceneVertex)),
                scene_.vertices.data(), GL_STATIC_DRAW);
-  setAttributes();
+  setSceneVertexAttributes();
   glBindVertexArray(0);
 
   if (glDebugOutputWanted() && !installGlDebugOutput()) {
@@ -253,7 +241,7 @@ Renderer::Mesh Renderer::upload(const TriangleMesh& mesh, const std::vector<CarL
     const CarLamp lamp = lamps != nullptr && i < lamps->size() ? (*lamps)[i] : CarLamp::None;
     const std::uint8_t tag =
         lamp == CarLamp::None ? std::uint8_t{255} : static_cast<std::uint8_t>(kLightTagBase + static_cast<std::uint8_t>(lamp));
-    indexed.push_back({p.x, p.y, p.z, toByte(c[0]), toByte(c[1]), toByte(c[2]), tag, 0, 0, 0, 0});
+    indexed.push_back({p.x, p.y, p.z, toUnorm8(c[0]), toUnorm8(c[1]), toUnorm8(c[2]), tag, 0, 0, 0, 0});
   }
   std::vector<std::uint32_t> flat_indices;
   for (const auto& t : mesh.triangles) flat_indices.insert(flat_indices.end(), t.begin(), t.end());
@@ -280,7 +268,7 @@ Renderer::Mesh Renderer::upload(const TriangleMesh& mesh, const std::vector<CarL
   // Dynamic: the glass's order is rewritten every frame, back to front.
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
                indices.data(), GL_DYNAMIC_DRAW);
-  setAttributes();
+  setSceneVertexAttributes();
   glBindVertexArray(0);
   m.count = static_cast<GLsizei>(indices.size());
   return m;
@@ -909,8 +897,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glBindFramebuffer(GL_FRAMEBUFFER, window);
     glDisable(GL_DEPTH_TEST);
     if (cpu_smooth) {
-      const std::uint32_t sky = 0xff000000u | toByte(low_sky_.x) | (std::uint32_t{toByte(low_sky_.y)} << 8) |
-                                (std::uint32_t{toByte(low_sky_.z)} << 16);
+      const std::uint32_t sky = 0xff000000u | toUnorm8(low_sky_.x) | (std::uint32_t{toUnorm8(low_sky_.y)} << 8) |
+                                (std::uint32_t{toUnorm8(low_sky_.z)} << 16);
       stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky, window);
       stats.smoothed_on_cpu = true;
     } else {

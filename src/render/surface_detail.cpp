@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/chunked_mesh.h"
+
 namespace redline {
 
 namespace {
@@ -49,8 +51,6 @@ float fbm(float u, float v, int period, int octaves, std::uint32_t seed) {
   return sum / norm;
 }
 
-std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
-
 }  // namespace
 
 SurfaceMaterial surfaceMaterial(const std::array<float, 3>& c) {
@@ -81,7 +81,7 @@ std::vector<std::uint8_t> surfaceDetailTexels(int size) {
       // Concrete: a fine grain over soft blotches.
       const float concrete = 0.5f + 0.12f * (noise(u, v, size / 4, 61U) - 0.5f) + 0.2f * (fbm(u, v, 4, 4, 67U) - 0.5f);
       std::uint8_t* t = &out[(static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)) * 4];
-      t[0] = toByte(asphalt), t[1] = toByte(grass), t[2] = toByte(concrete), t[3] = 255;
+      t[0] = toUnorm8(asphalt), t[1] = toUnorm8(grass), t[2] = toUnorm8(concrete), t[3] = 255;
     }
   }
   return out;

@@ -22,6 +22,7 @@
 #include "ui/menu_button.h"
 #include "app/game/main_menu.h"
 #include "app/game/stop_signal.h"
+#include "app/game/window_loop_timing.h"
 #include "app/game/opponents.h"
 #include "app/game/race_view.h"
 #include "app/io/game_io.h"
@@ -37,15 +38,6 @@ namespace redline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-// A stall (a window drag, a breakpoint) runs at most this much sim time at once, so the
-// catch-up cannot spiral (docs/design.md, "Layers and the loop").
-constexpr double kMaxFrameS = 0.25;
-// A race's results open this long after the player takes the flag (s), while the AI drives the
-// cool-down lap; race control's cool-down after the last car is in (s); under --autopilot the
-// results stay up this long once the race is over, then the game quits (s).
-constexpr double kResultsAfterFinishS = 3.0;
-constexpr double kCoolDownS = 5.0;
-constexpr double kAutopilotResultsS = 2.0;
 
 enum class MenuChoice { None, Resume, Restart, Settings, Controls, Quit };
 

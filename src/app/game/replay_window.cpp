@@ -13,6 +13,7 @@
 #include "app/game/gl_window.h"
 #include "app/game/race_view.h"
 #include "app/game/replay_viewer.h"
+#include "app/game/window_loop_timing.h"
 #include "assets/car_model.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
@@ -24,7 +25,6 @@ namespace redline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kMaxFrameS = 0.25;  // As the game window: a stall plays on at most this much.
 constexpr double kSeekStepS = 5.0;   // Left and right arrows.
 
 /// The viewer's panel; returns a time to seek to when the slider moved.

@@ -21,6 +21,7 @@
 #include "app/game/race_view.h"
 #include "app/game/split_layout.h"
 #include "app/game/stop_signal.h"
+#include "app/game/window_loop_timing.h"
 #include "app/io/game_io.h"
 #include "input/sdl/sdl_controllers.h"
 #include "input/sdl/sdl_joysticks.h"
@@ -38,13 +39,6 @@ namespace redline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-// As game_window.cpp's: a stall runs at most this much sim time at once (s); the results open
-// this long after the last person at the wheel takes the flag (s); race control's cool-down
-// (s); under --autopilot the results stay up this long, then the game quits (s).
-constexpr double kMaxFrameS = 0.25;
-constexpr double kResultsAfterFinishS = 3.0;
-constexpr double kCoolDownS = 5.0;
-constexpr double kAutopilotResultsS = 2.0;
 // Cars in a field at most (RaceField's, the LAN race's): the players and the AI together.
 constexpr int kMaxCars = kMaxOpponents + 1;
 

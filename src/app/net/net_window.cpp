@@ -16,6 +16,7 @@
 #include "app/cli/result_json.h"
 #include "app/game/gl_window.h"
 #include "app/game/opponents.h"
+#include "app/game/window_loop_timing.h"
 #include "app/io/game_io.h"
 #include "app/net/message_codec.h"
 #include "app/net/own_car_prediction.h"
@@ -45,8 +46,6 @@ constexpr double kInterpolationDelayS = 2.0 * 8 / 240;
 // A stall (a dragged window) catches up at most this much at once (s): the server's own rule
 // (race_server.cpp) is 0.25 s, past which it too starts again from now.
 constexpr double kMaxCatchUpS = 0.25;
-// Under --autopilot, the results stay up this long before the game quits by itself (s).
-constexpr double kAutopilotResultsS = 2;
 
 // The car's rotation applied to `v` (unit quaternion x, y, z, w).
 Vec3 rotate(const std::array<double, 4>& q, const Vec3& v) {

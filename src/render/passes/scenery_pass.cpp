@@ -8,6 +8,7 @@
 
 #include "assets/scenery/scenery_layout.h"
 #include "render/chunked_mesh.h"
+#include "render/gl/scene_vertex_attributes.h"
 #include "render/smooth_normals.h"
 #include "render/surface_detail.h"
 
@@ -19,19 +20,6 @@ namespace {
 constexpr std::uint8_t kEmissive = 4;
 // Static dressing in grid cells this wide (m): culled to the view and by distance.
 constexpr double kCellM = 100;
-
-std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
-
-void sceneAttributes() {
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(SceneVertex), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(SceneVertex),
-                        reinterpret_cast<const void*>(offsetof(SceneVertex, r)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_BYTE, GL_TRUE, sizeof(SceneVertex),
-                        reinterpret_cast<const void*>(offsetof(SceneVertex, nx)));
-}
 
 // Three vertices a triangle, each with its corner's crease normal (smooth_normals.h): the
 // barrier's stripe and face share a plane and a normal, the tyres' facets keep theirs.
@@ -46,8 +34,8 @@ std::vector<SceneVertex> cornerVertices(const TriangleMesh& mesh, bool emissive,
       const auto& c = mesh.colours[i];
       const Vec3f& n = normals[3 * t + k];
       const auto material = emissive ? kEmissive : static_cast<std::uint8_t>(surfaceMaterial(c));
-      out.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), toByte(c[0]),
-                     toByte(c[1]), toByte(c[2]), material, toSnorm(n.x), toSnorm(n.y), toSnorm(n.z), 0});
+      out.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), toUnorm8(c[0]),
+                     toUnorm8(c[1]), toUnorm8(c[2]), material, toSnorm(n.x), toSnorm(n.y), toSnorm(n.z), 0});
     }
   }
   return out;
@@ -167,7 +155,7 @@ SceneryPass::Static SceneryPass::uploadStatic(const TriangleMesh& mesh, bool emi
   glBindBuffer(GL_ARRAY_BUFFER, out.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sorted.size() * sizeof(SceneVertex)), sorted.data(),
                GL_STATIC_DRAW);
-  sceneAttributes();
+  setSceneVertexAttributes();
   glBindVertexArray(0);
   return out;
 }
@@ -194,7 +182,7 @@ SceneryPass::Prop SceneryPass::uploadProp(const TriangleMesh& mesh, const std::v
   glBindBuffer(GL_ARRAY_BUFFER, out.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(SceneVertex)), corners.data(),
                GL_STATIC_DRAW);
-  sceneAttributes();
+  setSceneVertexAttributes();
   glGenBuffers(1, &out.instances);
   glBindBuffer(GL_ARRAY_BUFFER, out.instances);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)), nullptr, GL_STREAM_DRAW);

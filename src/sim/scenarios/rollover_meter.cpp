@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "sim/scenarios/ignore_car_ray.h"
 #include "sim/vehicle/bullet_convert.h"
 
 namespace redline {
@@ -12,14 +13,6 @@ namespace {
 // nothing under it within this reads this.
 constexpr double kLiftRayM = 3.0;
 
-struct IgnoreCar final : btCollisionWorld::ClosestRayResultCallback {
-  IgnoreCar(const btVector3& from, const btVector3& to, const btCollisionObject* car)
-      : ClosestRayResultCallback(from, to), car_(car) {}
-  bool needsCollision(btBroadphaseProxy* proxy) const override {
-    return proxy->m_clientObject != car_ && ClosestRayResultCallback::needsCollision(proxy);
-  }
-  const btCollisionObject* car_;
-};
 }  // namespace
 
 void RolloverMeter::update(Simulation& sim, int car) {
@@ -30,7 +23,7 @@ void RolloverMeter::update(Simulation& sim, int car) {
     if (w.in_contact) continue;
     const btVector3 from = toBt(w.visual_centre);
     const btVector3 to = from - btVector3(0, 0, static_cast<btScalar>(kLiftRayM));
-    IgnoreCar ray(from, to, &vehicle.chassisBody());
+    IgnoreCarRay ray(from, to, &vehicle.chassisBody());
     sim.world().dynamics().rayTest(from, to, ray);
     const double below = ray.hasHit() ? ray.m_closestHitFraction * kLiftRayM : kLiftRayM;
     max_lift_m_ = std::max(max_lift_m_, below - w.visual_radius_m);

@@ -6,20 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/scenarios/ignore_car_ray.h"
 #include "sim/vehicle/bullet_convert.h"
 
 namespace redline {
 namespace {
 constexpr double kRayM = 3.0;  // As far below a hub as a ray looks for the ground (m).
-
-struct IgnoreCar final : btCollisionWorld::ClosestRayResultCallback {
-  IgnoreCar(const btVector3& from, const btVector3& to, const btCollisionObject* car)
-      : ClosestRayResultCallback(from, to), car_(car) {}
-  bool needsCollision(btBroadphaseProxy* proxy) const override {
-    return proxy->m_clientObject != car_ && ClosestRayResultCallback::needsCollision(proxy);
-  }
-  const btCollisionObject* car_;
-};
 
 std::string format(const char* fmt, auto... args) {
   char text[256];
@@ -54,7 +46,7 @@ std::string traceTick(Simulation& sim, std::size_t tick, int car) {
   for (const WheelState& w : s.wheels) {
     const btVector3 from = toBt(w.visual_centre);
     const btVector3 to = from - btVector3(0, 0, static_cast<btScalar>(kRayM));
-    IgnoreCar ray(from, to, &body);
+    IgnoreCarRay ray(from, to, &body);
     sim.world().dynamics().rayTest(from, to, ray);
     const double below = ray.hasHit() ? ray.m_closestHitFraction * kRayM : kRayM;
     const double lift = w.in_contact ? 0.0 : below - w.visual_radius_m;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 
+#include "app/net/car_snapshot_of.h"
 #include "app/net/message_codec.h"
 #include "app/net/race_car.h"
 #include "app/net/remote_cars.h"
@@ -38,23 +39,12 @@ std::unique_ptr<RaceField> serverField() {
   return std::make_unique<RaceField>(test::shortLoop(), test::shippedR8(), options);
 }
 
-// Car 0 of `field` as a snapshot brings it: through encodeMessage and decodeMessage.
+// Car 0 of `field` as a snapshot brings it: the server's own snapshot of it (car_snapshot_of.h),
+// through encodeMessage and decodeMessage.
 CarSnapshot sent(const RaceField& field) {
-  const VehicleState& s = field.state(0);
   Snapshot snap;
   snap.tick = 8;
-  CarSnapshot c;
-  c.x_m = static_cast<float>(s.position.x);
-  c.y_m = static_cast<float>(s.position.y);
-  c.z_m = static_cast<float>(s.position.z);
-  for (std::size_t k = 0; k < 4; ++k) c.orientation[k] = static_cast<float>(s.orientation[k]);
-  c.vx_mps = static_cast<float>(s.velocity.x);
-  c.vy_mps = static_cast<float>(s.velocity.y);
-  c.vz_mps = static_cast<float>(s.velocity.z);
-  c.yaw_rate_radps = static_cast<float>(s.yaw_rate_radps);
-  c.forward_speed_mps = static_cast<float>(s.forward_speed_mps);
-  c.gear = static_cast<std::int8_t>(s.gear);
-  snap.cars.push_back(c);
+  snap.cars.push_back(carSnapshotOf(field, 0, false));
   return std::get<Snapshot>(decodeMessage(encodeMessage(snap)).value()).cars[0];
 }
 
