@@ -9,11 +9,12 @@ set(REDLINE_FUZZ_REGRESSIONS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 # layers below the app, so the harness compiles them itself.
 add_library(redline_fuzz_settings STATIC ${CMAKE_SOURCE_DIR}/src/app/settings/settings_file.cpp
   ${CMAKE_SOURCE_DIR}/src/app/settings/settings_keys.cpp ${CMAKE_SOURCE_DIR}/src/app/io/feedback_choice.cpp
-  ${CMAKE_SOURCE_DIR}/src/render/quality_preset.cpp)
+  ${CMAKE_SOURCE_DIR}/src/render/quality_preset.cpp ${CMAKE_SOURCE_DIR}/src/render/time_of_day.cpp)
 target_link_libraries(redline_fuzz_settings PUBLIC redline_assets redline_input redline_audio
   PRIVATE tomlplusplus::tomlplusplus)
 # The app's include root (cmake/Layers.cmake) for those files' own headers, and the renderer's
-# for the quality preset's names (quality_preset.cpp is plain text, no GL).
+# for the quality preset's and the time of day's names (quality_preset.cpp, time_of_day.cpp: plain
+# text and arithmetic, no GL).
 redline_layer_headers(redline_fuzz_settings app)
 redline_layer_headers(redline_fuzz_settings render)
 redline_warnings(redline_fuzz_settings)
