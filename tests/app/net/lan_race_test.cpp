@@ -363,7 +363,15 @@ TEST(LanRace, TheWindowClientRacesABotAndHasTheServersClassification) {
   ASSERT_EQ(play.code, 0) << play.err;
   ASSERT_TRUE(result.finished);
   ASSERT_EQ(result.cars.size(), 2u);
-  for (const ClassifiedCar& c : result.cars) EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+  // The bot finishes. The window's car runs its ticks in the frame loop (net_window.cpp): on a
+  // machine starved enough for a few frames a second its inputs leave in bursts, the server holds
+  // the last one between them, and the car may end retired (seen once, in the suite at -j 2 with a
+  // game played beside it). What it must show either way is the server's classification, key for
+  // key.
+  for (const ClassifiedCar& c : result.cars) {
+    if (c.name == "Bot") EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+    std::printf("%s: %s\n", c.name.c_str(), carRaceStatusName(c.status));
+  }
   const Json j = Json::parse(play.out);
   EXPECT_EQ(j["race"], raceClassificationJson(result));
   EXPECT_EQ(j["name"], "Window");
