@@ -369,7 +369,9 @@ TEST(LanRace, TheWindowClientRacesABotAndHasTheServersClassification) {
   // game played beside it). What it must show either way is the server's classification, key for
   // key.
   for (const ClassifiedCar& c : result.cars) {
-    if (c.name == "Bot") EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+    if (c.name == "Bot") {
+      EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
+    }
     std::printf("%s: %s\n", c.name.c_str(), carRaceStatusName(c.status));
   }
   const Json j = Json::parse(play.out);
