@@ -353,7 +353,10 @@ TEST(LanRace, TheWindowClientRacesABotAndHasTheServersClassification) {
   RaceClassification result;
   std::thread host([&] { result = server.run(); });
   const pid_t bot = spawnClient(server.port(), "Bot", dir / "bot");
-  const std::string env = "SDL_VIDEODRIVER=offscreen SDL_AUDIODRIVER=dummy XDG_CONFIG_HOME=" + (dir / "config").string();
+  // As every windowed test's: the GL driver (Mesa) keeps allocations to the process's end, which
+  // LeakSanitizer would report as the game's.
+  const std::string env = "SDL_VIDEODRIVER=offscreen SDL_AUDIODRIVER=dummy ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 XDG_CONFIG_HOME=" +
+                          (dir / "config").string();
   const test::CommandRun play =
       test::runRedline(dir, "play --connect 127.0.0.1:" + std::to_string(server.port()) + " --autopilot --json --name Window", env);
   int status = 0;
