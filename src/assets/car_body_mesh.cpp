@@ -392,17 +392,17 @@ CarBodyLevel buildCarBody(const CarSettings& car, int level) {
   }
   // The end caps: fans from each end ring's middle.
   for (const int i : {0, n}) {
-    Vec3 mid{};
+    Vec3 centre{};
     for (int j = 0; j < around; ++j) {
       const Vec3& p = grid[static_cast<std::size_t>(i * around + j)].p;
-      mid = {mid.x + p.x / around, mid.y + p.y / around, mid.z + p.z / around};
+      centre = {centre.x + p.x / around, centre.y + p.y / around, centre.z + p.z / around};
     }
     const double t = i == 0 ? 0.0 : 1.0;
     for (int j = 0; j < around; ++j) {
       const auto& a = grid[static_cast<std::size_t>(i * around + j)];
       const auto& b = grid[static_cast<std::size_t>(i * around + (j + 1) % around)];
       const Part part = part_of(t, a, b, b, a);
-      const std::uint32_t m = e.vertex(base + grid.size() + (i == 0 ? 0 : 1), part, mid);
+      const std::uint32_t m = e.vertex(base + grid.size() + (i == 0 ? 0 : 1), part, centre);
       // The ring runs counter-clockwise in (x, z), a turn about −y: the tail's fan faces −y.
       if (i == 0) {
         e.triangle(part, m, vert(i, j + 1, part), vert(i, j, part));
