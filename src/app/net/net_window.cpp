@@ -16,21 +16,12 @@
 #include "app/cli/result_json.h"
 #include "app/game/gl_window.h"
 #include "app/game/opponents.h"
+#include "app/game/stop_signal.h"
 #include "app/game/window_loop_timing.h"
 #include "app/io/game_io.h"
-#include "app/net/message_codec.h"
-#include "app/net/own_car_prediction.h"
-#include "app/net/race_car.h"
-#include "app/net/remote_cars.h"
-#include "app/net/window_link.h"
+#include "app/net/net_window_thread.h"
 #include "assets/car_model.h"
 #include "render/renderer.h"
-#include "sim/ai/ai_driver.h"
-#include "sim/ai/car_limits.h"
-#include "sim/ai/difficulty.h"
-#include "sim/ai/racing_line.h"
-#include "sim/ai/speed_profile.h"
-#include "sim/track/track_progress.h"
 #include "ui/hud.h"
 #include "ui/imgui_layer.h"
 
@@ -39,13 +30,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using net::WindowLink;
-constexpr double kPingEveryS = 0.5;
-// Other cars are drawn this far behind the newest snapshot: two of the server's intervals
-// (8 ticks at 240 Hz each), so one lost snapshot still leaves one either side (s).
-constexpr double kInterpolationDelayS = 2.0 * 8 / 240;
-// A stall (a dragged window) catches up at most this much at once (s): the server's own rule
-// (race_server.cpp) is 0.25 s, past which it too starts again from now.
-constexpr double kMaxCatchUpS = 0.25;
 
 // The car's rotation applied to `v` (unit quaternion x, y, z, w).
 Vec3 rotate(const std::array<double, 4>& q, const Vec3& v) {
@@ -70,27 +54,18 @@ void fitWheels(const VehicleState& own, VehicleState& other) {
   }
 }
 
-// The autopilot: the field's AI (race_field.cpp) for the sim model, driving the predicted car.
-struct Autopilot {
-  AiDriverSettings ai = aiSettingsFor(Difficulty::Pro);
-  RacingLine line;
-  std::unique_ptr<AiDriver> driver;
-  std::unique_ptr<TrackProgress> progress;
-  std::vector<TrafficCar> traffic;
-};
-
-void lobbyPanel(const WindowLink& link, const std::string& connect, bool autopilot, bool& want_ready) {
+void lobbyPanel(const net::NetWindowView& link, const std::string& connect, bool autopilot, bool& want_ready) {
   const ImVec2 screen = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({screen.x / 2, screen.y / 2}, ImGuiCond_Always, {0.5f, 0.5f});
   ImGui::SetNextWindowSize({460, 0}, ImGuiCond_Always);
   ImGui::Begin("LAN race", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
   ImGui::Text("Server %s", connect.c_str());
-  if (link.phase() == WindowLink::Phase::Connecting) {
+  if (link.phase == WindowLink::Phase::Connecting) {
     ImGui::TextUnformatted("Connecting...");
-  } else if (const auto& w = link.welcome()) {
+  } else if (const auto& w = link.welcome) {
     ImGui::Text("%s, %d lap%s, car %s", w->track.c_str(), w->laps, w->laps == 1 ? "" : "s", w->car.c_str());
     ImGui::Separator();
-    if (const auto& lobby = link.lobby()) {
+    if (const auto& lobby = link.lobby) {
       if (ImGui::BeginTable("drivers", 3, ImGuiTableFlags_RowBg)) {
         ImGui::TableSetupColumn("Slot");
         ImGui::TableSetupColumn("Driver");
@@ -111,9 +86,9 @@ void lobbyPanel(const WindowLink& link, const std::string& connect, bool autopil
       if (lobby->start_in_s != net::Lobby::kNoCountdown) ImGui::Text("Starts in %d s, whoever is ready", lobby->start_in_s);
     }
     ImGui::Separator();
-    if (!autopilot && ImGui::Button(link.ready() ? "Not ready (Enter)" : "Ready (Enter)", {200, 0})) want_ready = !link.ready();
+    if (!autopilot && ImGui::Button(want_ready ? "Not ready (Enter)" : "Ready (Enter)", {200, 0})) want_ready = !want_ready;
     ImGui::SameLine();
-    ImGui::TextUnformatted(link.ready() ? "You are ready" : "Press Enter when you are ready");
+    ImGui::TextUnformatted(link.ready ? "You are ready" : "Press Enter when you are ready");
   }
   ImGui::TextUnformatted("Esc: leave");
   ImGui::End();
@@ -169,7 +144,7 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
     std::cerr << "redline: " << connected.error().message() << '\n';
     return kExitBadInput;
   }
-  WindowLink link = std::move(connected.value());
+  installStopSignals();  // Before GameIo and the window start SDL's subsystems.
   GameIo io({game.fullscreen, game.fps_cap, game.fps_cap_given});
   const GlWindowSettings ws{io.display().width_px, io.display().height_px, false, io.display().fullscreen, io.display().vsync};
   const std::unique_ptr<GlWindow> window = GlWindow::open(ws, why_no_window);
@@ -178,8 +153,12 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
   ImGuiLayer imgui(window->window(), window->context());
   CameraMode camera = parseCameraMode(game.camera).value_or(CameraMode::Chase);
 
-  const Clock::time_point t0 = Clock::now();
-  auto nowS = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  // From here the link is the network thread's (net_window_thread.h): it services ENet, runs
+  // the ticks and the prediction; this loop posts the controls and draws a copy of its view.
+  net::NetWindowThread::Options thread_options;
+  thread_options.autopilot = game.autopilot;
+  net::NetWindowThread link(std::move(connected.value()), thread_options);
+
   // What the Welcome names, loaded here: the same track and car the server races.
   std::optional<Track> track;
   std::optional<CarSettings> car;
@@ -187,23 +166,23 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<Minimap> minimap;
   RenderSettings settings;
-  std::unique_ptr<net::OwnCarPrediction> own;
-  std::unique_ptr<net::RemoteCars> remote;
-  std::unique_ptr<Autopilot> pilot;
-  std::optional<net::Snapshot> latest;
   std::vector<FieldCar> others;
-  std::uint32_t tick = 0;
-  double lap_started_tick = -1;  // Server tick the lap began (-1 before lights out, -2 after the flag).
-  std::uint16_t laps_seen = 0;
-  double next_ping_s = 0, fps = 0, results_at_s = -1, last_error_m = 0;
+  net::NetWindowView view;
+  double fps = 0, results_at_s = -1, last_error_m = 0;
   long frames = 0;
-  bool quit = false, said_ready = false, placed = false;
+  std::uint32_t last_tick_heard = 0;
+  bool quit = false, want_ready = false;
   int exit_code = kExitOk;
   std::string failure;
   auto last = Clock::now();
 
   while (!quit) {
-    bool want_ready = link.ready();
+    if (stopSignal() != 0) {
+      // kill / Ctrl+C (stop_signal.h): out of the race as Esc leaves it, the server told.
+      std::cerr << "redline: " << stopSignalName(stopSignal()) << ": stopping\n";
+      break;
+    }
+    view = link.view(link.nowS());
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
       if (io.handleEvent(e) || imgui.handle(e)) continue;
@@ -213,7 +192,7 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
       // Enter, not a driving key: R is reverse, and a gear asked for in the lobby would be
       // taken at the race's first tick.
       const bool enter = e.key.keysym.scancode == SDL_SCANCODE_RETURN || e.key.keysym.scancode == SDL_SCANCODE_KP_ENTER;
-      if (enter && link.phase() == WindowLink::Phase::Lobby) want_ready = !link.ready();
+      if (enter && view.phase == WindowLink::Phase::Lobby) want_ready = !want_ready;
     }
     const auto frame_now = Clock::now();
     const double frame_s = std::chrono::duration<double>(frame_now - last).count();
@@ -222,26 +201,26 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
     const MappedInput actions = io.frame(frame_s);
     if (actions.camera) camera = nextCameraMode(camera);
 
-    double now = nowS();
-    link.pump(now);
-    if (link.phase() == WindowLink::Phase::Failed) {
-      failure = link.failure();
+    if (view.phase == WindowLink::Phase::Failed) {
+      failure = view.failure;
       exit_code = kExitRuntime;
       break;
     }
-    if (link.welcome() && !track) {
+    if (view.welcome && !track) {
       CommonOptions o;
-      o.car = link.welcome()->car;
+      o.car = view.welcome->car;
       Result<CarSettings> c = loadSelectedCar(o);
-      Result<Track> t = loadSelectedTrack(link.welcome()->track);
+      Result<Track> t = loadSelectedTrack(view.welcome->track);
       if (!c || !t) {
-        failure = "the server's " + std::string(!c ? "car '" + o.car : "track '" + link.welcome()->track) +
+        failure = "the server's " + std::string(!c ? "car '" + o.car : "track '" + view.welcome->track) +
                   "', which this machine does not have";
         exit_code = kExitRuntime;
         break;
       }
       car = c.value();
       track = std::move(t.value());
+      // The thread's own copies: it steps Bullet on them while the renderer reads these.
+      link.prepare(*track, *car);
       if (!car->visual.path.empty()) {
         if (Result<TriangleMesh> model = loadCarModel(car->visual)) body = std::move(model.value());
       }
@@ -251,109 +230,35 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
           renderer->softwareRasteriser()));
       minimap = std::make_unique<Minimap>(track->centerline);
     }
-    // The predicted car and the autopilot's line made in the lobby, before saying ready (the
-    // line's relaxation takes seconds): at the start the car only moves to its grid slot.
-    if (track && !own) {
-      const AiDriverSettings ai = aiSettingsFor(Difficulty::Pro);
-      own = std::make_unique<net::OwnCarPrediction>(*track, net::raceCarFor(*car, !game.autopilot, ai),
-                                                    track->gridPose(link.welcome()->slot), link.welcome()->tick_hz);
-      remote = std::make_unique<net::RemoteCars>(1.0 / link.welcome()->tick_hz, kInterpolationDelayS);
-      if (game.autopilot) {
-        pilot = std::make_unique<Autopilot>();
-        const Centerline& c = track->centerline;
-        pilot->line = pilot->ai.minimum_curvature_line ? computeRacingLine(c, pilot->ai.edge_margin_m)
-                                                       : shortestPathLine(c, pilot->ai.edge_margin_m);
-        fillSpeedProfile(pilot->line, carLimits(*car, VehicleModel::Sim, pilot->ai.grip_margin));
-        pilot->driver = std::make_unique<AiDriver>(c, pilot->line, *car, pilot->ai);
-      }
+    const bool started = view.placed && renderer;
+    if (!started) link.wantReady(want_ready);
+    // The controls for the thread's next ticks. A gear asked for in the lobby is not kept for
+    // the race's first tick.
+    DriverInput in = io.tickInput();
+    if (!started) in.gear = GearRequest::None;
+    link.post(in);
+    // The car after the thread's latest tick: sound and feedback, the keys' speed-sensitive
+    // lock and brake-to-reverse (over the frame's time: their rules are in seconds).
+    if (started && view.drawn.tick != last_tick_heard) {
+      io.afterTick(view.drawn.previous, view.drawn.state, false, frame_s);
+      last_tick_heard = view.drawn.tick;
     }
-    if (link.start() && !placed && own) {
-      // The grid's slot, the lobby's order: another where a client before us left the lobby.
-      if (link.start()->your_slot != link.welcome()->slot) own->placeAt(track->gridPose(link.start()->your_slot));
-      placed = true;
-    }
-    if (link.phase() == WindowLink::Phase::Lobby && own) {
-      if (game.autopilot && !said_ready) want_ready = true;
-      if (want_ready != link.ready() || (want_ready && !said_ready)) {
-        link.setReady(want_ready);
-        said_ready = said_ready || want_ready;
-      }
-    }
-    const auto slot = link.start() ? static_cast<std::size_t>(link.start()->your_slot) : 0;
-    const bool started = placed;
-    if (started) {
-      for (auto& [snap, at] : link.takeSnapshots()) {
-        remote->add(snap, at);
-        if (snap.input_ack > 0 && slot < snap.cars.size()) own->reconcile(snap.input_ack, snap.cars[slot]);
-        // The lap clock: from lights out, then from each crossing the snapshots show (in the
-        // server's ticks, which a snapshot carries).
-        if (slot < snap.cars.size()) {
-          const bool racing_now = snap.phase != RacePhase::Grid && snap.phase != RacePhase::Lights;
-          if (racing_now && lap_started_tick < 0) lap_started_tick = snap.tick;
-          if (snap.cars[slot].laps != laps_seen) {
-            laps_seen = snap.cars[slot].laps;
-            if (snap.cars[slot].status == CarRaceStatus::Running) lap_started_tick = snap.tick;
-          }
-          if (snap.cars[slot].status != CarRaceStatus::Running) lap_started_tick = -2;  // Flag taken: the clock stops.
-        }
-        latest = snap;
-        if (pilot && pilot->progress) {
-          pilot->traffic.clear();
-          for (std::size_t j = 0; j < snap.cars.size(); ++j) {
-            if (j == slot) continue;
-            const net::CarSnapshot& c = snap.cars[j];
-            const Vec3 p{c.x_m, c.y_m, c.z_m};
-            pilot->traffic.push_back({c.lap_distance_m, track->centerline.lateralOffset(track->centerline.nearest(p), p),
-                                      c.forward_speed_mps});
-          }
-        }
-      }
-      // Our ticks at the sim's rate from the start's arrival, as the headless client keeps them.
-      const double dt = 1.0 / link.welcome()->tick_hz;
-      const double due_ticks = (now - link.startedAtS()) / dt;
-      if (due_ticks - tick > kMaxCatchUpS / dt) tick = static_cast<std::uint32_t>(due_ticks - kMaxCatchUpS / dt);
-      const bool racing = link.phase() == WindowLink::Phase::Racing;
-      while (racing && static_cast<double>(tick + 1) <= due_ticks) {
-        ++tick;
-        DriverInput in = io.tickInput();
-        const bool on_grid = !latest || latest->phase == RacePhase::Grid || latest->phase == RacePhase::Lights;
-        if (pilot) {
-          in = RaceControl::holdOnGrid();
-          if (!on_grid) {
-            const VehicleState& s = own->state();
-            if (!pilot->progress) pilot->progress = std::make_unique<TrackProgress>(track->centerline, ProgressSettings{}, s.position, 0.0);
-            pilot->progress->update(s.position, s.velocity, static_cast<double>(tick) * dt, dt);
-            in = pilot->driver->drive(s, pilot->progress->index(), pilot->progress->lapDistanceM(), pilot->traffic, dt);
-          }
-        }
-        in = net::asSent(in);  // Predicted from what the server will decode, to its rounding.
-        link.sendInput(tick, in);
-        own->step(tick, in);
-        io.afterTick(own->previous(), own->state(), false, dt);
-      }
-      if (now >= next_ping_s) {
-        link.ping(now);
-        next_ping_s = now + kPingEveryS;
-      }
-      link.pump(now);  // Flushes what this frame sent.
-    }
-    if (link.phase() == WindowLink::Phase::Results && results_at_s < 0) results_at_s = now;
+    const double now = link.nowS();
+    if (view.phase == WindowLink::Phase::Results && results_at_s < 0) results_at_s = now;
     if (game.autopilot && results_at_s >= 0 && now - results_at_s > kAutopilotResultsS) quit = true;
     // Sound and feedback; in the lobby none, and no gear request kept for the first tick.
-    io.output(started ? own->state() : VehicleState{}, started && link.phase() == WindowLink::Phase::Racing);
+    io.output(started ? view.drawn.state : VehicleState{}, started && view.phase == WindowLink::Phase::Racing);
 
     int width = 0, height = 0;
     window->size(width, height);
     HudData hud;
-    if (renderer && started) {
-      const double dt = 1.0 / link.welcome()->tick_hz;
-      const double alpha = std::clamp((now - link.startedAtS()) / dt - static_cast<double>(tick), 0.0, 1.0);
-      const VehicleState shown = own->drawn(alpha);
+    const std::size_t slot = view.start ? static_cast<std::size_t>(view.start->your_slot) : 0;
+    if (started) {
+      const VehicleState shown = view.drawn.at(view.alpha);
       others.clear();
-      const std::vector<VehicleState> cars = remote->at(now);
-      for (std::size_t i = 0; i < cars.size(); ++i) {
+      for (std::size_t i = 0; i < view.cars.size(); ++i) {
         if (i == slot) continue;
-        FieldCar f{cars[i], opponentPaint(static_cast<int>(i))};
+        FieldCar f{view.cars[i], opponentPaint(static_cast<int>(i))};
         fitWheels(shown, f.state);
         others.push_back(f);
       }
@@ -364,43 +269,44 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
       hud.gear = shown.gear;
       hud.fps = fps;
       hud.lap_length_m = track->centerline.length();
-      if (latest && slot < latest->cars.size()) {
-        const net::CarSnapshot& mine = latest->cars[slot];
-        hud.lap = std::min<int>(mine.laps + 1, link.welcome()->laps);
+      if (view.latest && slot < view.latest->cars.size()) {
+        const net::Snapshot& latest = *view.latest;
+        const net::CarSnapshot& mine = latest.cars[slot];
+        hud.lap = std::min<int>(mine.laps + 1, view.welcome->laps);
         hud.lap_distance_m = mine.lap_distance_m;
-        if (lap_started_tick >= 0) hud.lap_time_s = std::max(0.0, remote->drawnTick(now) - lap_started_tick) / link.welcome()->tick_hz;
+        if (view.lap_started_tick >= 0) hud.lap_time_s = std::max(0.0, view.drawn_tick - view.lap_started_tick) / view.welcome->tick_hz;
         HudRace r;
         r.position = mine.position;
-        r.cars = static_cast<int>(latest->cars.size());
-        r.laps = link.welcome()->laps;
-        if (latest->phase == RacePhase::Lights) r.lights_lit = latest->lights_lit;
-        r.chequered = latest->phase == RacePhase::Chequered || latest->phase == RacePhase::CoolDown || latest->phase == RacePhase::Done;
+        r.cars = static_cast<int>(latest.cars.size());
+        r.laps = view.welcome->laps;
+        if (latest.phase == RacePhase::Lights) r.lights_lit = latest.lights_lit;
+        r.chequered = latest.phase == RacePhase::Chequered || latest.phase == RacePhase::CoolDown || latest.phase == RacePhase::Done;
         r.finished = mine.status == CarRaceStatus::Finished;
         hud.race = r;
         hud.minimap = minimap.get();
-        for (std::size_t i = 0; i < cars.size(); ++i) {
-          const Vec3& p = i == slot ? shown.position : cars[i].position;
+        for (std::size_t i = 0; i < view.cars.size(); ++i) {
+          const Vec3& p = i == slot ? shown.position : view.cars[i].position;
           hud.map_cars.push_back({static_cast<float>(p.x), static_cast<float>(p.y),
                                   i == slot ? std::array<float, 3>{0.72f, 0.05f, 0.04f} : opponentPaint(static_cast<int>(i)), i == slot});
         }
       }
       io.decorateHud(hud);
-      last_error_m = own->stats().compared > 0 ? own->stats().sum_error_m / static_cast<double>(own->stats().compared) : 0;
+      last_error_m = view.prediction.compared > 0 ? view.prediction.sum_error_m / static_cast<double>(view.prediction.compared) : 0;
     } else {
       glViewport(0, 0, width, height);
       glClearColor(0.08f, 0.09f, 0.11f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
     imgui.beginFrame();
-    if (renderer && started) {
-      if (link.results()) clearHudMiddle(hud);
+    if (started) {
+      if (view.results) clearHudMiddle(hud);
       drawHud(hud);
-      pingPanel(link.pingMs(), last_error_m);
+      pingPanel(view.ping_ms, last_error_m);
     }
-    if (!started) lobbyPanel(link, net.connect, game.autopilot, want_ready);
-    if (const auto& r = link.results()) resultsPanel(*r);
+    if (!started) lobbyPanel(view, net.connect, game.autopilot, want_ready);
+    if (view.results) resultsPanel(*view.results);
     imgui.endFrame();
-    if (!started && own && want_ready != link.ready() && link.phase() == WindowLink::Phase::Lobby) link.setReady(want_ready);
+    if (!started) link.wantReady(want_ready);  // The button, pressed in this frame's panel.
     SDL_GL_SwapWindow(window->window());
     // The lobby draws almost nothing: without a vsync to wait on, it would spin a core.
     if (!started) SDL_Delay(10);
@@ -409,27 +315,28 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
       std::this_thread::sleep_until(frame_now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / game.fps_cap)));
     }
   }
-  link.leave();
+  link.stop();  // Leaves the server; the thread's last word.
+  view = link.view(link.nowS());
   if (!failure.empty()) {
     std::cerr << "redline: --connect " << net.connect << ": " << failure << '\n';
     return exit_code;
   }
-  if (!link.results()) {
+  const bool stopped = stopSignal() != 0;
+  if (!view.results && !stopped) {
     std::cerr << "redline: --connect " << net.connect << ": left before the results\n";
     return kExitRuntime;
   }
-  const RaceClassification& race = *link.results();
   if (options.json) {
     Json j;
     j["connect"] = net.connect;
     j["name"] = net.name;
-    j["grid"] = link.start() ? link.start()->your_slot : 0;
+    j["grid"] = view.start ? view.start->your_slot : 0;
     j["track"] = track ? track->name : "";
-    j["ping_ms"] = link.medianPingMs();
+    j["ping_ms"] = view.median_ping_ms;
     j["frames"] = frames;
-    if (own) {
-      const net::PredictionStats& s = own->stats();
-      j["prediction"] = {{"ticks", own->tick()},
+    if (view.prepared) {
+      const net::PredictionStats& s = view.prediction;
+      j["prediction"] = {{"ticks", view.drawn.tick},
                          {"compared", s.compared},
                          {"corrections", s.corrections},
                          {"resimulated_ticks", s.resimulated_ticks},
@@ -437,12 +344,17 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
                          {"mean_error_m", s.compared > 0 ? s.sum_error_m / static_cast<double>(s.compared) : 0.0},
                          {"max_error_m", s.max_error_m}};
     }
-    j["race"] = raceClassificationJson(race);
+    const net::NetThreadStats& t = view.thread;
+    j["thread"] = {{"ticks_run", t.ticks_run},     {"ticks_skipped", t.ticks_skipped}, {"input_messages", t.input_messages},
+                   {"late_ticks", t.late_ticks},   {"max_late_ms", t.max_late_s * 1000}, {"wakes", t.wakes},
+                   {"server_held_ticks", t.server_held_ticks}, {"server_dropped_ticks", t.server_dropped_ticks}};
+    if (stopped) j["stopped_by"] = stopSignalName(stopSignal());
+    if (view.results) j["race"] = raceClassificationJson(*view.results);
     std::cout << jsonLine(j) << '\n';
-  } else {
-    std::cout << "play --connect " << net.connect << " (car " << (link.start() ? link.start()->your_slot + 1 : 0) << ", ping "
-              << link.medianPingMs() << " ms)\n"
-              << raceResultsText(race);
+  } else if (view.results) {
+    std::cout << "play --connect " << net.connect << " (car " << (view.start ? view.start->your_slot + 1 : 0) << ", ping "
+              << view.median_ping_ms << " ms)\n"
+              << raceResultsText(*view.results);
   }
   return kExitOk;
 }

@@ -114,17 +114,30 @@ void OwnCarPrediction::reconcile(std::uint32_t applied_tick, const CarSnapshot& 
   corrected_at_tick_ = tick_;
 }
 
-VehicleState OwnCarPrediction::drawn(double alpha) const {
-  VehicleState s = interpolate(previous_, state(), alpha);
+DrawnCar OwnCarPrediction::drawnCar() const {
+  DrawnCar d;
+  d.previous = previous_;
+  d.state = state();
+  d.offset_m = offset_m_;
+  d.offset_rotation = offset_rotation_;
+  d.tick = tick_;
+  d.corrected_at_tick = corrected_at_tick_;
+  d.tick_s = dt_s_;
+  d.blend_s = settings_.blend_s;
+  return d;
+}
+
+VehicleState DrawnCar::at(double alpha) const {
+  VehicleState s = interpolate(previous, state, alpha);
   // The fade's clock starts at the last tick's pose as the correction saw it (alpha 1 of the
   // tick it came in), so the car drawn then is the car drawn before it.
-  const double since_s = std::max(0.0, static_cast<double>(tick_ - corrected_at_tick_) - 1 + alpha) * dt_s_;
-  const double left = settings_.blend_s > 0 ? std::clamp(1.0 - since_s / settings_.blend_s, 0.0, 1.0) : 0.0;
+  const double since_s = std::max(0.0, static_cast<double>(tick - corrected_at_tick) - 1 + alpha) * tick_s;
+  const double left = blend_s > 0 ? std::clamp(1.0 - since_s / blend_s, 0.0, 1.0) : 0.0;
   if (left <= 0) return s;
-  s.position = {s.position.x + offset_m_.x * left, s.position.y + offset_m_.y * left, s.position.z + offset_m_.z * left};
+  s.position = {s.position.x + offset_m.x * left, s.position.y + offset_m.y * left, s.position.z + offset_m.z * left};
   // The rotation's share `left` of the way from none to the whole error (nlerp, as interpolate.h).
   VehicleState none = s, all = s;
-  all.orientation = multiply(offset_rotation_, s.orientation);
+  all.orientation = multiply(offset_rotation, s.orientation);
   s.orientation = interpolate(none, all, left).orientation;
   return s;
 }

@@ -49,6 +49,20 @@ struct PredictionStats {
   std::int64_t missed = 0;         ///< Snapshots whose tick was not (or no longer) in our history.
 };
 
+/// What the drawn car is made of after a tick, as a value: the window's frame loop draws from a
+/// copy of it (net_window_thread.h) while the network thread steps the prediction on.
+struct DrawnCar {
+  VehicleState previous, state;  ///< After the last tick but one, and after the last.
+  Vec3 offset_m;                 ///< The last correction's error, drawn less corrected (m).
+  std::array<double, 4> offset_rotation{0, 0, 0, 1};
+  std::uint32_t tick = 0, corrected_at_tick = 0;
+  double tick_s = 1.0 / 240, blend_s = 0.1;
+
+  /// The car `alpha` of the way from `previous` to `state`, with what is left of the error
+  /// (it fades linearly over blend_s of ticks).
+  [[nodiscard]] VehicleState at(double alpha) const;
+};
+
 class OwnCarPrediction {
  public:
   /// `car` as the server drives it (RaceField::carFor), at `pose` (the grid slot's).
@@ -65,7 +79,8 @@ class OwnCarPrediction {
   void reconcile(std::uint32_t applied_tick, const CarSnapshot& server);
   /// The car to draw `alpha` of the way from the last tick but one to the last, with what is
   /// left of the last correction's error (it fades linearly over blend_s of ticks).
-  [[nodiscard]] VehicleState drawn(double alpha) const;
+  [[nodiscard]] VehicleState drawn(double alpha) const { return drawnCar().at(alpha); }
+  [[nodiscard]] DrawnCar drawnCar() const;
 
   [[nodiscard]] const VehicleState& state() const { return sim_->vehicle(0).state(); }
   [[nodiscard]] const VehicleState& previous() const { return previous_; }

@@ -33,11 +33,17 @@ void WindowLink::send(std::uint8_t channel, const std::vector<std::uint8_t>& byt
   if (server_) sendBytes(server_, channel, bytes, reliable);
 }
 
-void WindowLink::pump(double now_s) {
+void WindowLink::flush() {
+  if (host_) enet_host_flush(host_.get());
+}
+
+void WindowLink::pump(const std::function<double()>& clock, std::uint32_t wait_ms) {
   if (!host_) return;
-  if (last_heard_s_ == 0) last_heard_s_ = now_s;
+  if (last_heard_s_ == 0) last_heard_s_ = clock();
   ENetEvent event;
-  while (server_ && enet_host_service(host_.get(), &event, 0) > 0) {
+  double now_s = 0;
+  while (server_ && enet_host_service(host_.get(), &event, std::exchange(wait_ms, 0)) > 0) {
+    now_s = clock();
     if (event.type == ENET_EVENT_TYPE_CONNECT) {
       keepUnreliableFlowing(event.peer);
       enet_peer_timeout(event.peer, 0, 10000, 30000);  // As race_client.cpp: lenient on a lossy link.
@@ -52,15 +58,18 @@ void WindowLink::pump(double now_s) {
       enet_packet_destroy(event.packet);
     } else if (event.type == ENET_EVENT_TYPE_DISCONNECT) {
       server_ = nullptr;
+      ++version_;
       if (phase_ != Phase::Results && phase_ != Phase::Failed) {
         phase_ = Phase::Failed;
         failure_ = hello_sent_ ? "the server disconnected" : "no server answered";
       }
     }
   }
+  now_s = clock();
   if (phase_ != Phase::Results && phase_ != Phase::Failed && now_s - last_heard_s_ > kSilenceS) {
     phase_ = Phase::Failed;
     failure_ = hello_sent_ ? "the server went silent" : "no server answered";
+    ++version_;
   }
   enet_host_flush(host_.get());
 }
@@ -69,6 +78,7 @@ void WindowLink::onMessage(std::span<const std::uint8_t> bytes, double now_s) {
   Result<Message> m = decodeMessage(bytes);
   if (!m) return;  // Malformed: ignored, as the server ignores ours.
   last_heard_s_ = now_s;
+  if (!std::holds_alternative<Snapshot>(m.value()) && !std::holds_alternative<Pong>(m.value())) ++version_;
   if (const Welcome* w = std::get_if<Welcome>(&m.value())) {
     welcome_ = *w;
     if (phase_ == Phase::Connecting) phase_ = Phase::Lobby;
@@ -101,6 +111,7 @@ void WindowLink::onMessage(std::span<const std::uint8_t> bytes, double now_s) {
 
 void WindowLink::setReady(bool ready) {
   ready_ = ready;
+  ++version_;
   send(kControlChannel, encodeMessage(Ready{ready}), true);
 }
 
@@ -112,6 +123,7 @@ void WindowLink::sendInput(std::uint32_t tick, const DriverInput& input) {
   batch.last_tick = tick;
   batch.inputs.assign(sent_.begin(), sent_.end());
   send(kRaceChannel, encodeMessage(batch), false);
+  ++input_messages_;
 }
 
 void WindowLink::ping(double now_s) { send(kRaceChannel, encodeMessage(Ping{static_cast<std::uint32_t>(now_s * 1000)}), false); }

@@ -1,12 +1,14 @@
 #pragma once
 // The window client's link to a `redline server` (docs/design.md, "LAN races"): the same
-// messages as the headless client (race_client.h), pumped once a frame instead of in a loop
-// of its own, so the game window keeps drawing while it waits: connect, Hello, the lobby
+// messages as the headless client (race_client.h), pumped by the window client's network
+// thread (net_window_thread.h), which waits in it for the next packet or its next tick,
+// whichever comes first, so the game window keeps drawing meanwhile: connect, Hello, the lobby
 // (Welcome, Lobby, Ready), RaceStart, then snapshots in and inputs out, pings for the HUD,
 // and the server's classification at the end.
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -28,8 +30,12 @@ class WindowLink {
   WindowLink& operator=(WindowLink&&) = default;
   ~WindowLink();
 
-  /// ENet's events and the messages that came, at `now_s` (the caller's clock, s).
-  void pump(double now_s);
+  /// ENet's events and the messages that came, each stamped with `now_s()` as it is taken (the
+  /// caller's clock, s), waiting up to `wait_ms` for the first: a Pong is timed when it comes,
+  /// not when the caller next looks. Sends what was queued.
+  void pump(const std::function<double()>& now_s, std::uint32_t wait_ms = 0);
+  /// Sends what was queued (inputs, pings) now, without reading.
+  void flush();
   void setReady(bool ready);
   /// Client tick `tick`'s input: sent with the 7 before it every 4 ticks (race_client.cpp's rule).
   void sendInput(std::uint32_t tick, const DriverInput& input);
@@ -51,6 +57,14 @@ class WindowLink {
   [[nodiscard]] double pingMs() const { return ping_ms_; }
   [[nodiscard]] double medianPingMs() const;
   [[nodiscard]] bool ready() const { return ready_; }
+  /// The server is still connected (a pump can wait on it).
+  [[nodiscard]] bool connected() const { return server_ != nullptr; }
+  /// Counts the messages that change the lobby or the race (Welcome, Lobby, RaceStart, the
+  /// classification, a refusal, a disconnect): a copy taken at one count is current until the next.
+  [[nodiscard]] std::uint64_t version() const { return version_; }
+  /// Pongs so far; InputBatch messages sent so far.
+  [[nodiscard]] std::size_t pongs() const { return pings_ms_.size(); }
+  [[nodiscard]] std::int64_t inputMessages() const { return input_messages_; }
 
  private:
   WindowLink() = default;
@@ -73,6 +87,8 @@ class WindowLink {
   std::deque<DriverInput> sent_;
   double ping_ms_ = 0;
   std::vector<double> pings_ms_;
+  std::uint64_t version_ = 0;
+  std::int64_t input_messages_ = 0;
 };
 
 }  // namespace redline::net
