@@ -5,7 +5,13 @@
 
 #include "app/net/net_window_thread.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +25,7 @@
 #include "app/net/net_window_input.h"
 #include "app/net/net_window_ticks.h"
 #include "app/net/race_server.h"
+#include "app/run_redline.h"
 #include "sim/race/race_control.h"
 #include "test_car.h"
 #include "test_track.h"
@@ -294,6 +301,82 @@ TEST(NetWindowThread, ASlowFrameLoopsCarStaysWhereTheRaceServerHasIt) {
   // at 20 m/s; one whose inputs came a tick at a time is centimetres off, a tick's travel at worst
   // where the server held one.
   EXPECT_LT(mean_error_m, 0.5);
+}
+
+// `kill` on `play --connect` mid-race (the autopilot driving, offscreen): the frame loop sees the
+// signal (stop_signal.h; the network thread has it blocked), the thread leaves the server and
+// ends, and the game exits 0 saying so; the server hands the car to its AI. The bound on the
+// wait only turns a hang into a failure.
+TEST(PlayConnect, SigtermMidRaceLeavesTheServerAndExitsZero) {
+  const std::filesystem::path dir = test::scratch("play_connect_stop");
+  std::filesystem::create_directories(dir / "config");
+  ServerSettings s;
+  s.port = 0;
+  s.track = std::string(REDLINE_TEST_DATA_DIR) + "/tracks/short_loop.toml";
+  s.laps = 3;
+  s.min_clients = 1;
+  RaceServer server(test::shortLoop(), test::shippedR8(), s);
+  ASSERT_TRUE(server.open().ok());
+  std::atomic<bool> stop{false};
+  std::thread host([&] { server.run(&stop); });
+  const std::string connect = "127.0.0.1:" + std::to_string(server.port());
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setenv("SDL_VIDEODRIVER", "offscreen", 1);
+    setenv("SDL_AUDIODRIVER", "dummy", 1);
+    setenv("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1", 1);
+    setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
+    setenv("XDG_DATA_HOME", (dir / "xdg").c_str(), 1);
+    const int out = open((dir / "out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open((dir / "err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    execl(REDLINE_BINARY, REDLINE_BINARY, "play", "--connect", connect.c_str(), "--autopilot", "--json", "--name", "Window",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  bool exited = false;
+  const auto began = std::chrono::steady_clock::now();
+  // Racing, past the lights (about 9 s): the thread has ticks, inputs and snapshots in flight.
+  while (!exited && (!server.racing() || std::chrono::steady_clock::now() - began < std::chrono::seconds(20)) &&
+         std::chrono::steady_clock::now() - began < std::chrono::minutes(3)) {
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (exited) {
+    stop = true;
+    host.join();
+    const std::string err = test::slurp(dir / "err");
+    if (err.find("cannot open the game window") != std::string::npos) GTEST_SKIP() << err;
+    FAIL() << "the game ended before it was sent SIGTERM:\n" << err;
+  }
+  ASSERT_TRUE(server.racing());
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  const auto sent = std::chrono::steady_clock::now();
+  while (!exited && std::chrono::steady_clock::now() - sent < std::chrono::seconds(60)) {
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (!exited) kill(pid, SIGKILL);
+  std::printf("SIGTERM to exit: %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count());
+  // The client waited for the server's answer to its disconnect before exiting; a moment more
+  // for the server's loop, then its stats are read once it has returned.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  stop = true;
+  host.join();
+  ASSERT_TRUE(exited) << "still running a minute after SIGTERM";
+  const std::string err = test::slurp(dir / "err");
+  ASSERT_TRUE(WIFEXITED(status)) << err;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << err;
+  EXPECT_NE(err.find("SIGTERM: stopping"), std::string::npos) << err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir / "out"));
+  EXPECT_EQ(j["stopped_by"], "SIGTERM");
+  EXPECT_GT(j["thread"]["ticks_run"].get<int>(), 240 * 5);
+  EXPECT_FALSE(j.contains("race"));  // Stopped before the flag: no classification.
+  // The server saw the client go (a disconnect, not ENet's 10-30 s timeout) and gave its car to the AI.
+  EXPECT_EQ(server.stats().handed_to_ai, std::vector<int>{0});
 }
 
 }  // namespace
