@@ -254,6 +254,8 @@ void NetWindowThread::run() {
     if (!link.connected() && !stop_.load()) std::this_thread::sleep_for(std::chrono::duration<double>(kIdleWaitS));
   }
   own_->link.leave();
+  // The ENet host, Bullet's world and the AI end on the thread that used them.
+  own_.reset();
 }
 
 void NetWindowThread::publish() {
