@@ -175,7 +175,18 @@ void NetWindowThread::run() {
       std::vector<std::pair<Snapshot, double>> arrived = link.takeSnapshots();
       for (auto& [snap, at] : arrived) {
         if (snap.input_ack > 0 && slot < snap.cars.size()) {
-          o.prediction->reconcile(snap.input_ack, snap.cars[slot]);
+          const CarSnapshot& mine = snap.cars[slot];
+          bool near = false;
+          for (std::size_t j = 0; j < snap.cars.size(); ++j) {
+            const CarSnapshot& c = snap.cars[j];
+            near = near || (j != slot && std::hypot(c.x_m - mine.x_m, c.y_m - mine.y_m, c.z_m - mine.z_m) < NetThreadStats::kNearM);
+          }
+          const std::int64_t corrections = o.prediction->stats().corrections;
+          o.prediction->reconcile(snap.input_ack, mine);
+          if (near) {
+            ++o.stats.near_snapshots;
+            o.stats.near_corrections += o.prediction->stats().corrections - corrections;
+          }
           const std::int64_t lag = static_cast<std::int64_t>(snap.tick) - static_cast<std::int64_t>(snap.input_ack);
           if (o.ack_lag_ticks) {
             if (lag > *o.ack_lag_ticks) o.stats.server_held_ticks += lag - *o.ack_lag_ticks;

@@ -53,6 +53,12 @@ struct NetThreadStats {
   /// dropped (its queue was over kInputQueueTicks). Either makes a correction.
   std::int64_t server_held_ticks = 0;
   std::int64_t server_dropped_ticks = 0;
+  /// Snapshots with another car within kNearM of ours, and the corrections they made: contacts
+  /// are the server's alone (the prediction's world has our car only), so a correction there
+  /// may be a touch rather than an input the server held or dropped.
+  std::int64_t near_snapshots = 0;
+  std::int64_t near_corrections = 0;
+  static constexpr double kNearM = 5;
 };
 
 /// A consistent copy of what the frame loop draws and shows, taken under the thread's mutex.
