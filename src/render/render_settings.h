@@ -113,6 +113,8 @@ struct FrameStats {
   /// two behind; negative where the driver has no timer queries or none has arrived yet.
   double gpu_ms = -1;
   int gl_errors = 0;                 ///< glGetError's queue at the frame's end (gl/debug_output.h).
+  std::size_t triangles_shadow = 0;  ///< The shadow pass's share of triangles_drawn (every map).
+  std::size_t car_triangles_shadow = 0;  ///< The cars' share of triangles_shadow (car_lights.h's carShadowLevel).
 };
 
 }  // namespace redline

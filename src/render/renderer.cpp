@@ -530,6 +530,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   active_ = nullptr;
   if (s.shadows) {
     timer_->begin(GpuPass::Shadow);
+    const std::size_t triangles_before_shadow = stats.triangles_drawn;
     for (int cascade = 0; cascade < 3; ++cascade) {
       if ((cascade == 1 && !far_cascade) || (cascade == 2 && !car_cascade)) continue;
       const SunView& view = cascade == 0 ? sun : cascade == 1 ? sun_far : sun_car;
@@ -558,6 +559,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
       }
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
+    stats.triangles_shadow = stats.triangles_drawn - triangles_before_shadow;
     timer_->end();
   }
 

@@ -27,7 +27,10 @@ int Renderer::carLevel(const VehicleState& car) const {
 
 void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats) {
   if (mode == CameraMode::Bumper) return;  // The bumper camera sits in front of the car.
+  // The shadow pass: no scene program bound.
+  const bool shadow_pass = active_ == nullptr;
   const auto level = static_cast<std::size_t>(carLevel(car));
+  const std::size_t triangles_before = stats.triangles_drawn;
   const Mat4 body = rigid(car.orientation, toF(car.position));
   const bool coat = clear_coat_ && active_ != nullptr;
   const Material paint = coat ? kPaintUnderCoat : kPaint;
@@ -53,6 +56,7 @@ void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_loc
     ++stats.draw_calls;
     drawCockpitParts(car, body, model_location, stats);
     setMaterial(kSceneMaterial.roughness, kSceneMaterial.f0);
+    if (shadow_pass) stats.car_triangles_shadow += stats.triangles_drawn - triangles_before;
     return;  // From the driver's seat the wheels are out of sight.
   }
   setMaterial(kTyre.roughness, kTyre.f0);
@@ -82,6 +86,7 @@ void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_loc
     }
   }
   setMaterial(kSceneMaterial.roughness, kSceneMaterial.f0);
+  if (shadow_pass) stats.car_triangles_shadow += stats.triangles_drawn - triangles_before;
 }
 
 void Renderer::drawCockpitParts(const VehicleState& car, const Mat4& body, GLint model_location, FrameStats& stats) {

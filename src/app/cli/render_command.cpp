@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -44,6 +46,17 @@ void takeGpuFrames(GpuTimer& timer, std::vector<double>& total_ms, std::array<st
       if (t.pass_ms[p] >= 0) pass_ms[p].push_back(t.pass_ms[p]);
     }
   }
+}
+
+// CPU time used so far (ms) by `clock`: CLOCK_PROCESS_CPUTIME_ID, every thread of the process (on a
+// software rasteriser its threads too), or CLOCK_THREAD_CPUTIME_ID, this one. A frame's CPU time
+// is the work it took wherever it ran; on a loaded machine its wall time also holds the time the
+// process waited for a core. Three runs of the low preset at load 15–21 here: 3.4–4.9 fps, and
+// 60.6–67.5 ms of CPU a frame (cache and memory shared with the load still move it).
+double cpuMs(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 }  // namespace
@@ -104,8 +117,8 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.view_distance_m = static_cast<float>(r.view_distance_m);
   settings.view_bearing_deg = static_cast<float>(r.view_bearing_deg);
   bool smoothed_on_cpu = false;
-  std::vector<double> frame_ms;
-  std::vector<double> triangles, hidden, draw_calls, gpu_ms;
+  std::vector<double> frame_ms, cpu_ms, cpu_main_ms;
+  std::vector<double> triangles, triangles_shadow, car_triangles_shadow, hidden, draw_calls, gpu_ms;
   std::array<std::vector<double>, kGpuPasses> pass_ms;
   int gl_errors = 0;
   std::vector<std::uint8_t> pixels;
@@ -113,6 +126,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   double tick_debt = 0;
   for (int f = 0; f < r.frames; ++f) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpuMs(CLOCK_PROCESS_CPUTIME_ID), main_start = cpuMs(CLOCK_THREAD_CPUTIME_ID);
     // The fixed tick runs at its own rate; the frame shows the point between the last two ticks
     // that its time falls on.
     tick_debt += ticks_per_frame;
@@ -137,7 +151,11 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     SDL_GL_SwapWindow(window->window());
     glFinish();  // Count the frame only once the rasteriser has finished it.
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    cpu_ms.push_back(cpuMs(CLOCK_PROCESS_CPUTIME_ID) - cpu_start);
+    cpu_main_ms.push_back(cpuMs(CLOCK_THREAD_CPUTIME_ID) - main_start);
     triangles.push_back(static_cast<double>(stats.triangles_drawn));
+    triangles_shadow.push_back(static_cast<double>(stats.triangles_shadow));
+    car_triangles_shadow.push_back(static_cast<double>(stats.car_triangles_shadow));
     hidden.push_back(stats.chunks_hidden);
     draw_calls.push_back(stats.draw_calls);
     gl_errors += stats.gl_errors;
@@ -158,7 +176,17 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["height"] = height;
   j["fps_median"] = 1000.0 / median_ms;
   j["frame_ms_p95"] = percentile(frame_ms, 0.95);
+  // The CPU time a frame took, in all the process's threads and in this (the main) one (cpuMs).
+  j["cpu_ms_median"] = percentile(cpu_ms, 0.5);
+  j["cpu_main_thread_ms_median"] = percentile(cpu_main_ms, 0.5);
+  {
+    double load[1] = {-1};
+    j["load_average_1m"] = getloadavg(load, 1) == 1 ? nlohmann::ordered_json(load[0]) : nlohmann::ordered_json(nullptr);
+  }
   j["triangles_drawn_median"] = percentile(triangles, 0.5);
+  // The shadow pass's share of triangles_drawn_median, and the cars' part of that.
+  j["triangles_shadow_median"] = percentile(triangles_shadow, 0.5);
+  j["car_triangles_shadow_median"] = percentile(car_triangles_shadow, 0.5);
   j["triangles_scene"] = renderer.sceneTriangles();
   j["chunks_hidden_median"] = percentile(hidden, 0.5);
   j["gl_renderer"] = gl_renderer != nullptr ? gl_renderer : "";
