@@ -3,6 +3,7 @@
 // at. The lamps' light is added to their colour in the scene shaders (u_lights: head, tail,
 // reverse), as a multiple of the lamp's own colour.
 
+#include "assets/car_body_mesh.h"
 #include "render/render_settings.h"
 #include "sim/vehicle/vehicle_state.h"
 
@@ -29,5 +30,11 @@ CarLightLevels carLightLevels(const VehicleState& car);
 /// eye: the preset's finest (ultra and high 0, medium 1, low 2) near, one coarser past 20 m and the
 /// coarsest past 50 m, where a car is under a tenth of the screen's height at a 60° view.
 int carDetailLevel(QualityPreset preset, double distance_m);
+
+/// The level every car is drawn at in the sun's shadow maps, at every preset: the coarsest. A map
+/// holds only the body's outline seen from the sun, which the levels draw alike at the maps'
+/// texels (high's 90 m / 2048 = 4.4 cm; low's car square 7.8 mm, where low draws the coarsest
+/// anyway); the finest level in high's two cascades was 2 × 33,608 triangles for that outline.
+constexpr int carShadowLevel() { return kCarLevels - 1; }
 
 }  // namespace redline

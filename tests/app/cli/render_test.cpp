@@ -23,6 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "assets/car_loader.h"
+#include "assets/car_mesh.h"
+#include "render/car_lights.h"
 #include "render/quality_preset.h"
 #include "scratch_dir.h"
 
@@ -345,6 +348,29 @@ TEST(RenderOffscreen, AShortRenderReportsAPossibleGpuTime) {
       EXPECT_LT(jsonNumber(json, pass), wall_ms) << q << ": the " << pass << " pass took longer than the command: " << json;
     }
   }
+}
+
+TEST(RenderOffscreen, TheShadowPassesDrawTheCoarsestCar) {
+  // car_lights.h's carShadowLevel: high's two cascades once drew the finest body (33,608
+  // triangles) for an outline the coarsest draws alike. From 5 m away the view draws the finest
+  // car; each of the two maps holds the coarsest shell (body and glass) and its four wheels.
+  const Result<CarSettings> car = loadCarFile(std::string(REDLINE_DATA_DIR) + "/cars/audi_r8.toml");
+  ASSERT_TRUE(car) << car.error().message();
+  const CarMeshes meshes = buildCarMeshes(car.value());
+  const CarLevel& coarse = meshes.levels[static_cast<std::size_t>(carShadowLevel())];
+  const double per_map = static_cast<double>(coarse.body.triangles.size() + coarse.glass.triangles.size() +
+                                             4 * coarse.wheel.triangles.size());
+  std::string why, json;
+  const std::optional<Image> img =
+      render(tempPng("shadow_car_level"), "--no-hud --quality high --view-distance-m 5", why, &json);
+  if (!img && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+  ASSERT_TRUE(img) << why;
+  EXPECT_EQ(jsonNumber(json, "car_triangles_shadow_median"), 2 * per_map) << json;
+  // The view's car is the finer: the shadow passes' level is their own, not the view's.
+  const CarLevel& finest = meshes.levels[0];
+  EXPECT_GT(jsonNumber(json, "triangles_drawn_median") - jsonNumber(json, "triangles_shadow_median"),
+            static_cast<double>(finest.body.triangles.size()))
+      << json;
 }
 
 TEST(RenderOffscreen, AutoQualityIsLowOnASoftwareRasteriser) {
