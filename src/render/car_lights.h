@@ -34,7 +34,8 @@ int carDetailLevel(QualityPreset preset, double distance_m);
 /// The level every car is drawn at in the sun's shadow maps, at every preset: the coarsest. A map
 /// holds only the body's outline seen from the sun, which the levels draw alike at the maps'
 /// texels (high's 90 m / 2048 = 4.4 cm; low's car square 7.8 mm, where low draws the coarsest
-/// anyway); the finest level in high's two cascades was 2 × 33,608 triangles for that outline.
+/// anyway). High's two cascades drew the finest body and wheels, 2 × 41,996 triangles a frame
+/// (`render --quality high --json`'s car_triangles_shadow_median), for that outline; now 2 × 5,328.
 constexpr int carShadowLevel() { return kCarLevels - 1; }
 
 }  // namespace redline

@@ -28,8 +28,7 @@ int Renderer::carLevel(const VehicleState& car) const {
 void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_location, FrameStats& stats) {
   if (mode == CameraMode::Bumper) return;  // The bumper camera sits in front of the car.
   // The shadow pass (no scene program bound) draws the coarsest level (car_lights.h's
-  // carShadowLevel): a map sees only the outline from the sun, and high's two cascades drew the
-  // finest body's 33,608 triangles twice for it.
+  // carShadowLevel): a map sees only the outline from the sun.
   const bool shadow_pass = active_ == nullptr;
   const auto level = static_cast<std::size_t>(shadow_pass ? carShadowLevel() : carLevel(car));
   const std::size_t triangles_before = stats.triangles_drawn;
@@ -47,8 +46,8 @@ void Renderer::drawCar(const VehicleState& car, CameraMode mode, GLint model_loc
   // In the shadow pass outside the car, the closed shell of body and glass (car_body_mesh_test:
   // each edge once each way, wound outwards) with only its faces towards the sun: every ray from
   // the sun into the car enters through one of those, so the outline is the whole car's, with
-  // about half the texels of the body's two sides to fill (low's car square: 7.8 mm texels, the
-  // car a third of it). The glass casts as the body does (the map has no partial light). Not from
+  // one face to fill per texel where the body's two sides were two (low's car square has 7.8 mm
+  // texels). The glass casts as the body does (the map has no partial light). Not from
   // inside: there the dash, within the shell, takes the roof's and the pillars' shadows as before.
   const bool sun_faces_only = shadow_pass && mode != CameraMode::Inside;
   if (sun_faces_only) glEnable(GL_CULL_FACE);
