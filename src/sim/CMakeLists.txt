@@ -33,6 +33,7 @@ add_library(redline_sim STATIC
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp
   world/wall_only_contacts.cpp
+  world/body_contacts.cpp
   world/internal_edges.cpp
   world/proving_ground.cpp
   world/triangle_mesh.cpp

@@ -1,9 +1,12 @@
 #include "sim/simulation.h"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <cassert>
 
 #include "core/state_hash.h"
 #include "sim/vehicle/vehicle_factory.h"
+#include "sim/world/body_contacts.h"
 
 namespace redline {
 
@@ -39,6 +42,9 @@ void Simulation::step(std::span<const DriverInput> inputs, TickPhaseTimer* phase
   world_->step(dt);
   if (phases) phases->enter(TickPhase::Vehicles);
   for (auto& vehicle : vehicles_) vehicle->afterStep(dt);
+  // Each body's contacts as the step left them (read only: body_contacts.h).
+  btDispatcher& dispatcher = *world_->dynamics().getDispatcher();
+  for (auto& vehicle : vehicles_) vehicle->setBodyContact(bodyContactOf(dispatcher, vehicle->chassisBody(), dt));
   clock_.advance();
 }
 

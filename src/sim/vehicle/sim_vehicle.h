@@ -54,6 +54,7 @@ class SimVehicle final : public Vehicle {
   void beforeStep(const DriverInput& input, double dt_s) override;
   void afterStep(double dt_s) override;
   [[nodiscard]] const VehicleState& state() const override { return state_; }
+  void setBodyContact(const BodyContact& contact) override { state_.body_contact = contact; }
   void hash(StateHash& h) const override;
   [[nodiscard]] const CarSettings& settings() const override { return settings_; }
   void setSettings(const CarSettings& settings) override;

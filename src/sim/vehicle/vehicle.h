@@ -36,6 +36,10 @@ class Vehicle {
 
   /// The chassis as Bullet sees it (contacts with walls and other cars).
   [[nodiscard]] virtual const btRigidBody& chassisBody() const = 0;
+
+  /// Keeps this tick's body contact report in state() (the simulation's, after afterStep; what
+  /// is drawn only: the physics never reads it).
+  virtual void setBodyContact(const BodyContact& contact) = 0;
 };
 
 }  // namespace redline

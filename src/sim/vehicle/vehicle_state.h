@@ -5,6 +5,7 @@
 #include <array>
 
 #include "core/vec3.h"
+#include "sim/vehicle/body_contact.h"
 
 namespace redline {
 
@@ -49,6 +50,9 @@ struct VehicleState {
   /// The brake pedal the last tick was driven with, 0..1 (the stop lights; read by nothing in
   /// the physics).
   double brake_input = 0;
+  /// Where the body touched something this tick (a wall scrape's sparks: body_contact.h); filled
+  /// by the simulation from Bullet's manifolds after the step, read by nothing in the physics.
+  BodyContact body_contact;
 };
 
 /// The car's forward axis in the world (unit vector).

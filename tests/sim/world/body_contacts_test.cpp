@@ -1,0 +1,64 @@
+// The body contact report (sim/world/body_contacts.h, VehicleState::body_contact): a sim-model
+// car driven along a wall and steered into it scrapes it; the report puts the point on the wall,
+// the normal out of it and the sliding speed at the car's speed along it.
+
+#include "sim/world/body_contacts.h"
+
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/scenarios/proving_ground_rig.h"
+#include "sim/world/physics_world.h"
+#include "test_car.h"
+
+namespace redline {
+namespace {
+
+constexpr double kWallX = 2.2;  // The wall's face (m): the car starts on x = 0 heading about +y.
+
+TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) {
+  // Heading 2° towards the wall, 1.2 m of gap from its side: it meets the wall 35 m on.
+  ProvingGroundRig rig(test::shippedR8(), ScenarioOptions{.model = VehicleModel::Sim},
+                       Pose{{0, 0, 0}, 2.0 * M_PI / 180, 0});
+  // A concrete wall 1 m thick and 1.5 m high along +y, its face at x = kWallX.
+  btTransform at = btTransform::getIdentity();
+  at.setOrigin(btVector3(static_cast<btScalar>(kWallX + 0.5), 500, 0.75f));
+  rig.simulation().world().addStatic(std::make_unique<btBoxShape>(btVector3(0.5f, 600, 0.75f)), at, 0.5);
+  rig.settle();
+  rig.simulation().vehicle(0).setForwardSpeed(25.0);
+  rig.step(DriverInput{});
+  // On its wheels on open road, the body touches nothing.
+  EXPECT_FALSE(rig.state().body_contact.touching);
+  int touching = 0;
+  double worst_point_m = 0, worst_normal = 0, worst_speed_share = 0, impulse_Ns = 0;
+  for (int tick = 0; tick < 3 * 240; ++tick) {
+    DriverInput in;
+    in.throttle = 0.4f;
+    in.steer = 0.01f;  // A touch of right lock after the first hit, to keep it along the wall.
+    rig.step(in);
+    const VehicleState& s = rig.state();
+    const BodyContact& c = s.body_contact;
+    if (!c.touching || c.normal_impulse_Ns <= 0) continue;
+    ++touching;
+    impulse_Ns += c.normal_impulse_Ns;
+    worst_point_m = std::max(worst_point_m, std::abs(c.point.x - kWallX));
+    worst_normal = std::max(worst_normal, std::abs(c.normal.x + 1));
+    // The car's speed along the wall, at its centre of mass: the scrape's sliding speed within
+    // what its yaw rate adds at the contact, ω·r with r about the half length (2.2 m).
+    const double along_mps = std::abs(s.velocity.y);
+    const double allowance = 0.05 * along_mps + std::abs(s.yaw_rate_radps) * 2.3;
+    worst_speed_share = std::max(worst_speed_share, std::abs(c.sliding_speed_mps - along_mps) / allowance);
+    EXPECT_NEAR(c.normal_force_N, c.normal_impulse_Ns / rig.dt(), 1e-6 * c.normal_force_N);
+  }
+  EXPECT_GT(touching, 240);  // At least a second along the wall.
+  EXPECT_LT(worst_point_m, 0.02);
+  EXPECT_LT(worst_normal, 0.02);
+  EXPECT_LE(worst_speed_share, 1.0);
+  EXPECT_GT(impulse_Ns, 0);
+}
+
+}  // namespace
+}  // namespace redline
