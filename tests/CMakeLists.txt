@@ -109,7 +109,7 @@ redline_cli_test(track_import_cli_tests)
 redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.cpp
   render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/software/smoothing_filter_test.cpp render/smooth_normals_test.cpp render/quality_preset_test.cpp
-  render/surface_detail_test.cpp render/gl/gpu_timer_test.cpp render/passes/effects_emit_test.cpp
+  render/surface_detail_test.cpp render/gl/gpu_timer_test.cpp render/passes/effects_emit_test.cpp render/passes/effects_sparks_test.cpp
   render/car_lights_test.cpp)
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
@@ -140,7 +140,7 @@ redline_cli_test(play_race_tests)
 # the refusals of --players and --names.
 redline_test(play_split_tests LINKS redline_app SOURCES app/cli/play_split_test.cpp)
 redline_cli_test(play_split_tests)
-redline_test(split_layout_tests LINKS redline_app SOURCES app/game/split_layout_test.cpp)
+redline_test(split_layout_tests LINKS redline_app SOURCES app/game/split_layout_test.cpp app/game/field_view_test.cpp)
 # SIGTERM to an offscreen `play` mid-race: it stops at once, cleanly, the laps stored (stop_signal.h).
 redline_test(play_stop_signal_tests LINKS redline_app SOURCES app/game/stop_signal_test.cpp)
 redline_cli_test(play_stop_signal_tests)

@@ -34,6 +34,10 @@ VehicleState interpolate(const VehicleState& previous, const VehicleState& curre
     s.wheels[w].steer_rad = a.steer_rad + (b.steer_rad - a.steer_rad) * alpha;
     s.wheels[w].spin_rad = a.spin_rad + (b.spin_rad - a.spin_rad) * alpha;
   }
+  // The body's contact is the current tick's: it moves with the car drawn between the ticks.
+  s.body_contact.point = {current.body_contact.point.x + s.position.x - current.position.x,
+                          current.body_contact.point.y + s.position.y - current.position.y,
+                          current.body_contact.point.z + s.position.z - current.position.z};
   s.engine_rpm = previous.engine_rpm + (current.engine_rpm - previous.engine_rpm) * alpha;
   s.forward_speed_mps = previous.forward_speed_mps + (current.forward_speed_mps - previous.forward_speed_mps) * alpha;
   return s;

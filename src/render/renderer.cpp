@@ -639,9 +639,10 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // The car first: in the chase and inside views it is the nearest thing and hides the most.
   // On a software rasteriser it is handed on at once (as the scene's runs are, below), to be
   // shaded while the culling runs.
+  const GLint paint = active_ != nullptr ? active_->uniform("u_paint") : -1;
+  if (car_paint_) glUniform4f(paint, (*car_paint_)[0], (*car_paint_)[1], (*car_paint_)[2], 1);
   drawCar(car, mode, model, stats);
   // The other cars of the field in view, each in its own paint.
-  const GLint paint = active_ != nullptr ? active_->uniform("u_paint") : -1;
   visible_others_.clear();
   visible_other_boxes_.clear();
   for (std::size_t i = 0; i < others.size(); ++i) {
@@ -741,6 +742,12 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
       }
       skyline_.addBox(smoke);
     }
+  }
+  // Sparks from the bodies' scrapes (passes/effects_pass_sparks.cpp): light added over the smoke.
+  if (s.effects && effects_pass_ && effects_.sparks().alive() > 0) {
+    stats.draw_calls += effects_pass_->drawSparks(effects_, cam.eye, view_projection, hdr);
+    active_->use();
+    if (sky_clear) skyline_.addBox(sparksBox(effects_.sparks(), effects_.settings().sparks.streak_s));
   }
   if (s.mirror) drawMirror(car, width, height, s.occlusion && !s.naive, hdr, stats);
 

@@ -24,6 +24,7 @@
 #include <array>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -93,6 +94,9 @@ class Renderer {
   /// Forgets the smoke and the marks (a new session, a replay restarted).
   void clearEffects() { effects_.clear(); }
   [[nodiscard]] const EffectsState& effects() const { return effects_; }
+  /// The paint (RGB 0..1) of the car draw() follows, from the next draw on; unset, the body's own
+  /// red. Split screen paints each player's car its entrant's colour, as the others' views do.
+  void setCarPaint(const std::array<float, 3>& rgb) { car_paint_ = rgb; }
   /// The start lights on the gantry over the grid: red lights lit, 0..5 (passes/scenery_pass.h).
   void setStartLights(int lit) { scenery_->setStartLights(lit); }
 
@@ -177,6 +181,7 @@ class Renderer {
   Aabb car_box_;  ///< The car's meshes' bounds in its own frame, grown for the wheels.
   std::vector<Aabb> other_boxes_;  ///< This frame's other cars' world boxes, as `others` in draw().
   std::vector<const FieldCar*> visible_others_;  ///< This frame's other cars in the view.
+  std::optional<std::array<float, 3>> car_paint_;  ///< setCarPaint's.
   std::vector<const Aabb*> visible_other_boxes_;  ///< Their boxes, in other_boxes_.
   Skyline skyline_;
   int target_w_ = 0, target_h_ = 0;

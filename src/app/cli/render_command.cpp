@@ -181,6 +181,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   // What the effects pass had at the last frame (render/passes/effects_emit.h).
   j["smoke_puffs"] = renderer.effects().smoke().alive();
   j["skid_segments"] = renderer.effects().marks().size();
+  j["sparks"] = renderer.effects().sparks().alive();
   // KHR_debug's callback, where installed, sees every error glGetError would report (and the
   // high-severity messages too): counting both would count one error twice.
   j["gl_errors"] = glDebugOutputInstalled() ? glDebugErrors() : gl_errors;

@@ -17,11 +17,16 @@ constexpr float kTagAboveRoofM = 0.9f;
 }  // namespace
 
 std::array<float, 3> carPaint(const GameSession& session, std::size_t car) {
-  if (car == session.playerIndex()) return kCarPaint;
-  // Opponents in grid order, the player's slot skipped.
-  const int k = static_cast<int>(car < session.playerIndex() ? car : car - 1);
+  // By the first person's car, not the seated one's: a second player's car would otherwise be
+  // red in their own view and an opponent's colour in the first player's.
+  const std::size_t first = session.seatCar(0);
+  if (car == first) return kCarPaint;
+  // The others in grid order, the first person's slot skipped.
+  const int k = static_cast<int>(car < first ? car : car - 1);
   return opponentPaint(k);
 }
+
+std::array<float, 3> ownPaint(const GameSession& session) { return carPaint(session, session.playerIndex()); }
 
 void fieldCars(const GameSession& session, double alpha, std::vector<FieldCar>& out) {
   out.clear();

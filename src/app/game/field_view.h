@@ -13,8 +13,13 @@
 
 namespace redline {
 
-/// Car `car`'s paint: the player's the body's own red, opponent k the k-th of opponents.h.
+/// Car `car`'s paint, one per entrant and the same in every view whichever seat looks (split
+/// screen): the first person's car the body's own red, the others the k-th of opponents.h in
+/// grid order, that car skipped.
 std::array<float, 3> carPaint(const GameSession& session, std::size_t car);
+/// The seated player's own car's paint: what the renderer paints the car it follows
+/// (Renderer::setCarPaint), so that it looks the same in its own view as in the others'.
+std::array<float, 3> ownPaint(const GameSession& session);
 
 /// Every car but the player's, `alpha` of the way from its previous tick to its current one.
 void fieldCars(const GameSession& session, double alpha, std::vector<FieldCar>& out);

@@ -304,6 +304,7 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
       // The effects (one state for the whole field) age and emit once a frame, in the first view;
       // the other views draw them as they are (a step of 0 does nothing).
       renderer->advanceEffects(k == 0 ? std::max(0.0, shown_s - effects_shown_s) : 0.0);
+      renderer->setCarPaint(ownPaint(session));  // Each entrant's colour in every view (field_view.h).
       renderer->draw(shown[i], cameras[i], mine, width, height, {}, others);
     }
     effects_shown_s = shown_s;

@@ -88,19 +88,24 @@ void SkidRing::step(double dt_s) {
 
 const SkidSegment& SkidRing::at(std::size_t i) const { return ring_[(head_ + ring_.size() - count_ + i) % ring_.size()]; }
 
-EffectsState::EffectsState(EffectsSettings settings, std::size_t puffs, std::size_t segments)
-    : settings_(settings), smoke_(puffs), marks_(segments) {}
+EffectsState::EffectsState(EffectsSettings settings, std::size_t puffs, std::size_t segments, std::size_t sparks)
+    : settings_(settings), smoke_(puffs), marks_(segments), sparks_(sparks) {}
 
 void EffectsState::clear() {
   smoke_ = SmokePool(smoke_.puffs().size());
   marks_ = SkidRing(marks_.capacity());
   trails_.clear();
+  sparks_ = SparkPool(sparks_.capacity());
+  scrapes_.clear();
 }
 
 void EffectsState::step(double dt_s, const std::vector<const VehicleState*>& cars) {
   if (dt_s <= 0) return;
   smoke_.step(dt_s);
   marks_.step(dt_s);
+  sparks_.step(dt_s, settings_.sparks);
+  if (scrapes_.size() < cars.size()) scrapes_.resize(cars.size());
+  for (std::size_t c = 0; c < cars.size(); ++c) emitSparksOf(c, *cars[c], dt_s);
   // Old marks go: the ring's oldest are dropped by overwriting, the faded ones simply draw nothing.
   if (trails_.size() < cars.size()) trails_.resize(cars.size());
   const EffectsSettings& k = settings_;
@@ -158,6 +163,36 @@ void EffectsState::step(double dt_s, const std::vector<const VehicleState*>& car
       trail.previous = at;
     }
   }
+}
+
+void EffectsState::emitSparksOf(std::size_t c, const VehicleState& car, double dt_s) {
+  const BodyContact& contact = car.body_contact;
+  Scrape& scrape = scrapes_[c];
+  const double rate = sparkRatePerS(contact, settings_.sparks);
+  if (rate <= 0) {
+    scrape = Scrape{};
+    return;
+  }
+  scrape.debt += rate * dt_s;
+  const int count = static_cast<int>(std::floor(scrape.debt));
+  scrape.debt -= count;
+  // From where it touched at the last step, unless that is further than the car could have gone
+  // (a reset, a seek): then all from here.
+  const double reach_m = 2 * groundSpeedMps(car) * dt_s + 0.5;
+  const Vec3 from = scrape.touching && distance(scrape.last, contact.point) <= reach_m ? scrape.last : contact.point;
+  // The road under it: the wheels on the ground's contact height; a body on the ground (its
+  // normal up) is on the road itself; a car in the air, half a metre under the contact.
+  double floor_z = 0;
+  int on = 0;
+  for (const WheelState& w : car.wheels) {
+    if (!w.in_contact) continue;
+    floor_z += contactPoint(w).z;
+    ++on;
+  }
+  floor_z = on > 0 ? floor_z / on : contact.normal.z > 0.7 ? contact.point.z : contact.point.z - 0.5;
+  emitSparks(sparks_, contact, from, count, dt_s, floor_z, settings_.sparks, seed_);
+  scrape.touching = true;
+  scrape.last = contact.point;
 }
 
 }  // namespace redline

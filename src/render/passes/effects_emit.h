@@ -10,12 +10,14 @@
 // (longitudinally κ·v, laterally v·tan α). Rubber is scrubbed off and heated in proportion to it:
 // a mark once the patch slides at walking pace, smoke once it slides at a run. The classic model's
 // wheels have no κ or α, only a sliding state: for them the car's sideways speed stands in.
+// Sparks come from the body's contact report instead (effects_sparks.h).
 
 #include <array>
 #include <cstddef>
 #include <vector>
 
 #include "core/vec3.h"
+#include "render/passes/effects_sparks.h"
 #include "sim/vehicle/vehicle_state.h"
 
 namespace redline {
@@ -32,6 +34,7 @@ struct EffectsSettings {
   double mark_life_s = 40.0;     ///< A skid mark's life, fading over it.
   double mark_segment_m = 0.3;   ///< A new quad each time the wheel has moved this far.
   double mark_width_m = 0.24;    ///< The tread's width.
+  SparkSettings sparks;          ///< Sparks from the body's scrapes (effects_sparks.h).
 };
 
 /// The contact patch's speed over the road (m/s): see the file's comment.
@@ -92,12 +95,14 @@ class SkidRing {
 /// Both pools and each car's wheels' last mark point, stepped once a frame.
 class EffectsState {
  public:
-  explicit EffectsState(EffectsSettings settings = {}, std::size_t puffs = 512, std::size_t segments = 2048);
+  explicit EffectsState(EffectsSettings settings = {}, std::size_t puffs = 512, std::size_t segments = 2048,
+                        std::size_t sparks = 384);
   /// Advances `dt_s` and emits from `cars` (the player first, then the field's others).
   void step(double dt_s, const std::vector<const VehicleState*>& cars);
   void clear();
   [[nodiscard]] const SmokePool& smoke() const { return smoke_; }
   [[nodiscard]] const SkidRing& marks() const { return marks_; }
+  [[nodiscard]] const SparkPool& sparks() const { return sparks_; }
   [[nodiscard]] const EffectsSettings& settings() const { return settings_; }
 
  private:
@@ -111,6 +116,14 @@ class EffectsState {
   SmokePool smoke_;
   SkidRing marks_;
   std::vector<std::array<WheelTrail, 4>> trails_;
+  struct Scrape {
+    bool touching = false;  ///< The body touched at the last step.
+    Vec3 last;              ///< Its contact point then.
+    double debt = 0;        ///< Sparks owed, carried between frames.
+  };
+  SparkPool sparks_;
+  std::vector<Scrape> scrapes_;
+  void emitSparksOf(std::size_t car, const VehicleState& state, double dt_s);
   std::size_t seed_ = 0;  ///< For the puffs' spread: a fixed sequence, so a run repeats.
 };
 

@@ -5,7 +5,8 @@
 // target's colour. Two draws a frame at most per kind, from one stream buffer rebuilt each frame.
 //   - marks and the contact shadow (drawGround): on the road, before the glass, pulled towards the
 //     eye by a polygon offset so that they never fight the road's depth;
-//   - smoke (drawSmoke): squares facing the camera, after the glass.
+//   - smoke (drawSmoke): squares facing the camera, after the glass;
+//   - sparks (drawSparks, effects_pass_sparks.cpp): streaks added to the light, after the smoke.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
 #include <epoxy/gl.h>
@@ -13,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "render/frustum.h"
 #include "render/gl/program.h"
 #include "render/mat4.h"
 #include "render/passes/effects_emit.h"
@@ -27,6 +29,9 @@ struct ContactShadow {
   double heading_rad = 0;
 };
 
+/// The box round every live spark and its streak (m): the low preset's skyline must reach it.
+Aabb sparksBox(const SparkPool& sparks, double streak_s);
+
 class EffectsPass {
  public:
   EffectsPass();
@@ -40,6 +45,9 @@ class EffectsPass {
                  bool linear);
   /// The smoke, facing the camera whose view matrix is `view`. Returns the draw calls made.
   int drawSmoke(const EffectsState& fx, const Mat4& view, const Mat4& view_projection, bool linear);
+  /// The sparks (effects_sparks.h), streaks facing the eye at `eye`, added to the scene's light.
+  /// Returns the draw calls made (one, or none with no spark alive).
+  int drawSparks(const EffectsState& fx, Vec3f eye, const Mat4& view_projection, bool linear);
 
  private:
   struct Vertex {
