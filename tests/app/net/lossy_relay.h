@@ -7,6 +7,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <time.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -47,6 +48,8 @@ class LossyRelay {
   [[nodiscard]] std::uint16_t port() const { return port_; }
   [[nodiscard]] std::int64_t dropped() const { return dropped_; }
   [[nodiscard]] std::int64_t delivered() const { return delivered_; }
+  /// The relay thread's CPU time so far (s): what it took from the server and clients beside it.
+  [[nodiscard]] double cpuS() const { return cpu_s_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -80,18 +83,26 @@ class LossyRelay {
   void loop() {
     char buf[65536];
     while (!stop_) {
+      timespec cpu{};
+      ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+      cpu_s_ = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9;
       std::vector<pollfd> fds{{listen_, POLLIN, 0}};
       std::vector<std::uint64_t> keys{0};
       for (const auto& [key, up] : upstream_) {
         fds.push_back({up.fd, POLLIN, 0});
         keys.push_back(key);
       }
-      int wait_ms = 5;
+      // Until the next datagram is due, to the nanosecond, or 5 ms. Not poll()'s milliseconds:
+      // rounded down, they made every wait under 1 ms a poll(0), and with a datagram due about
+      // every millisecond (8 clients' inputs, their snapshots) the relay spun a whole core,
+      // starving the server and clients it stood between on a 2-core machine.
+      auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(5));
       if (!queue_.empty()) {
-        const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(queue_.begin()->first - Clock::now()).count();
-        wait_ms = static_cast<int>(std::clamp<long long>(ms, 0, 5));
+        wait = std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(queue_.begin()->first - Clock::now()),
+                          std::chrono::nanoseconds(0), wait);
       }
-      ::poll(fds.data(), fds.size(), wait_ms);
+      const timespec timeout{0, static_cast<long>(wait.count())};
+      ::ppoll(fds.data(), fds.size(), &timeout, nullptr);
       for (std::size_t i = 0; i < fds.size(); ++i) {
         if (!(fds[i].revents & POLLIN)) continue;
         sockaddr_in from{};
@@ -131,6 +142,7 @@ class LossyRelay {
   std::multimap<Clock::time_point, Pending> queue_;
   std::atomic<bool> stop_{false};
   std::atomic<std::int64_t> dropped_{0}, delivered_{0};
+  std::atomic<double> cpu_s_{0};
   std::thread thread_;
 };
 
