@@ -25,12 +25,17 @@ double threadCpuS() {
 // A race that has run this long per lap is over whatever race control says (s): the headless
 // race's own give-up (race.h's kMaxSecondsPerLap) applies to a server too.
 constexpr double kGiveUpSPerLap = 600;
-// The results are sent; clients get this long to receive them and leave (s). ENet resends a
-// lost reliable packet only while the host is serviced, after a timeout that doubles each time
-// (from about a round trip and a half): at 300 ms round trip, three losses in a row of the
-// results take some 4 s to get through, and a 3 s linger lost them for one client in eight
-// through the 10 % relay. Clients leave as soon as they have them, so the wait is rarely long.
+// The results are sent; clients get this long to receive them and leave (s). Clients leave as
+// soon as they have them, so the wait is rarely long.
 constexpr double kLingerS = 10;
+// Meanwhile a copy of the results goes, unreliably, to each client still there this often (s).
+// The reliable copy alone was not enough: ENet resends a lost reliable packet after a timeout of
+// a round trip plus four of its deviations, doubled at each loss, so on a loaded machine (the
+// round trip seen at a second and more, its deviation as large) 10 s held only two or three
+// tries, and at 10 % loss each way (19 % a try) a client in some dozens never got them. A copy
+// every 0.1 s makes 100 tries, each lost with 10 % (the client's leaving, its confirmation, is
+// ENet's reliable disconnect).
+constexpr double kResultsEveryS = 0.1;
 
 }  // namespace
 
@@ -308,6 +313,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   const double race_start_s = nowS();
   const std::uint64_t sent_before = host_->totalSentData;
   std::vector<DriverInput> inputs(field.cars());
+  stats_.starved_ai_ticks.assign(field.cars(), 0);
   double cpu_total_s = 0;
   std::int64_t tick = 0;
   const double give_up_s = kGiveUpSPerLap * settings_.laps;
@@ -322,7 +328,9 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     // A host far behind (suspended, overloaded) starts again from now rather than race
     // through the backlog: the clients see a pause, not a car in fast forward.
     if (now - due > 0.25) {
-      tick = static_cast<std::int64_t>(std::floor((now - race_start_s) / dt));
+      const auto caught_up = static_cast<std::int64_t>(std::floor((now - race_start_s) / dt));
+      stats_.skipped_ticks += caught_up - tick;
+      tick = caught_up;
     }
     const double cpu0 = threadCpuS();
     field.observe();
@@ -341,6 +349,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
         inputs[i] = RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
       } else if (++c->starved_ticks > kStarvedTicks) {
         inputs[i] = field.aiInput(i);
+        ++stats_.starved_ai_ticks[i];
       } else {
         inputs[i] = c->held;
       }
@@ -377,21 +386,36 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   }
 
   race_over = true;
+  stats_.cars = field.results();
   RaceClassification result = field.control()->classification();
   const std::vector<std::uint8_t> bytes = encodeMessage(result);
+  auto waiting = [this](const auto& c) { return c->peer && !c->gone && c->grid >= 0; };
   for (const auto& c : clients_) {
-    if (c->peer && !c->gone && c->grid >= 0) {
-      sendBytes(c->peer, kControlChannel, bytes, true);
-      enet_peer_disconnect_later(c->peer, 0);
-    }
+    if (waiting(c)) sendBytes(c->peer, kControlChannel, bytes, true);
   }
-  // Until every client has its results and has gone, or the linger is up.
+  // Until every client has its results and has gone, or the linger is up. Not
+  // enet_peer_disconnect_later: a peer waiting to disconnect takes no more packets, not even
+  // the copies. The copies on the race channel, which carries nothing reliable: an unreliable
+  // packet on a channel with reliable ones waits behind the reliable one before it.
   const double linger_until = nowS() + kLingerS;
+  double next_copy_s = nowS() + kResultsEveryS;
   while (nowS() < linger_until && !stopped()) {
     service(10);
-    const bool anyone = std::any_of(clients_.begin(), clients_.end(), [](const auto& c) { return c->peer && !c->gone; });
-    if (!anyone) break;
+    if (std::none_of(clients_.begin(), clients_.end(), waiting)) break;
+    if (nowS() >= next_copy_s) {
+      for (const auto& c : clients_) {
+        if (waiting(c)) sendBytes(c->peer, kRaceChannel, bytes, false);
+      }
+      enet_host_flush(host_.get());
+      next_copy_s += kResultsEveryS;
+    }
   }
+  for (const auto& c : clients_) {
+    if (!waiting(c)) continue;
+    stats_.results_unconfirmed.push_back(c->grid);
+    enet_peer_disconnect(c->peer, 0);  // Told, at least, that the server is going.
+  }
+  enet_host_flush(host_.get());
   return result;
 }
 

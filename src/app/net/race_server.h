@@ -28,6 +28,7 @@
 #include "app/net/race_messages.h"
 #include "app/net/token_bucket.h"
 #include "core/error.h"
+#include "sim/race/race.h"
 #include "sim/race/race_control.h"
 #include "sim/track/track.h"
 #include "sim/vehicle/car_settings.h"
@@ -75,6 +76,16 @@ struct ServerStats {
   std::int64_t out_of_turn = 0;      ///< Well-formed but not the client's to send now.
   std::int64_t leaderboard_unhandled = 0;
   std::int64_t late_ticks = 0;       ///< Ticks stepped late by over one tick (the host was busy).
+  /// Of those, ticks the host skipped, running more than 0.25 s behind the wall clock.
+  std::int64_t skipped_ticks = 0;
+  /// What each car did, by grid slot (RaceField's results: resets, wall hits, contacts), and for
+  /// each client's car the ticks it was the AI's for want of inputs (kStarvedTicks): why a car
+  /// did not finish, read after run().
+  std::vector<CarRaceResult> cars;
+  std::vector<std::int64_t> starved_ai_ticks;
+  /// Grid slots whose client had not confirmed the results (by ENet's acknowledgement, then its
+  /// leaving) when the server left.
+  std::vector<int> results_unconfirmed;
 };
 
 class RaceServer {
