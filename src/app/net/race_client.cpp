@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "app/cli/car_selection.h"
-#include "app/net/dead_reckoning.h"
 #include "app/net/enet_host.h"
 #include "app/net/message_codec.h"
+#include "app/net/own_car_prediction.h"
+#include "app/net/race_car.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
 #include "sim/ai/difficulty.h"
@@ -30,23 +31,37 @@ constexpr double kPingEveryS = 0.5;
 // A predicted position this far from the last prediction: the server put the car back on the
 // road (m); the AI eases onto its line from there.
 constexpr double kResetJumpM = 8;
-// After a gear request, the next waits a round trip and this: a snapshot's interval (1/30 s)
-// and the gearbox's shift (the R8's 0.1 s), so that the next request sees the last one's gear (s).
-constexpr double kGearSettleS = 0.15;
 
 Error netError(const std::string& expected, const std::string& got) { return Error{"", 0, "--connect", expected, got}; }
 
 // The AI of a car raced on a server: the field's AI (race_field.cpp) for the sim model, fed
-// from snapshots instead of the sim.
+// from its own car as predicted here (own_car_prediction.h) and the others from snapshots.
+//
+// Why predicted, not the last snapshot carried forward at its speed and yaw rate (dead
+// reckoning, as before): the input sent now reaches the server's car half a round trip later,
+// and the snapshot showing its effect comes back half a trip after that; at 300 ms of round
+// trip, a car seen carried forward on constant speed and yaw rate knows nothing of the 300 ms of
+// steering and throttle already sent, so the AI corrected errors it had already corrected, and
+// the loop through the server oscillated: in one lap through the 10 % / 150 ms relay the bots hit
+// the walls 2 to 35 times each (one was put back on the road), where on loopback they did not.
+// The prediction simulates those inputs: the car the AI drives is the one the server will have
+// when this tick's input arrives, corrected whenever a snapshot disagrees (contacts with other
+// cars, which the local world does not hold; a stall where the server held our last input).
 struct Driver {
   Track track;
   CarSettings car;
   AiDriverSettings ai = aiSettingsFor(Difficulty::Pro);
   RacingLine line;
   std::unique_ptr<AiDriver> driver;
+  std::unique_ptr<OwnCarPrediction> own;
   std::unique_ptr<TrackProgress> progress;
   std::optional<Vec3> last_position;
-  std::vector<TrafficCar> traffic;
+  /// Every other car as the last snapshot had it, and as the AI sees it this tick: carried
+  /// forward along the road by the horizon its own car is (predictState), so that all the cars
+  /// it judges gaps between are at the same instant. Left at the snapshot's instant, a car
+  /// running beside ours at 50 m/s would seem 15 m behind (a 300 ms horizon), and the bot would
+  /// turn across it.
+  std::vector<TrafficCar> traffic_at_snapshot, traffic;
 };
 
 }  // namespace
@@ -91,15 +106,16 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       latest = *s;
       latest_at_s = now;
       ++out.snapshots;
+      if (d && d->own && s->input_ack > 0) d->own->reconcile(s->input_ack, s->cars[static_cast<std::size_t>(start->your_slot)]);
       if (d && d->progress) {
         // Every other car as the AI's traffic rules see it, once per snapshot.
-        d->traffic.clear();
+        d->traffic_at_snapshot.clear();
         for (std::size_t j = 0; j < s->cars.size(); ++j) {
           if (static_cast<int>(j) == start->your_slot) continue;
           const CarSnapshot& c = s->cars[j];
           const Vec3 p{c.x_m, c.y_m, c.z_m};
-          d->traffic.push_back({c.lap_distance_m, d->track.centerline.lateralOffset(d->track.centerline.nearest(p), p),
-                                c.forward_speed_mps});
+          d->traffic_at_snapshot.push_back(
+              {c.lap_distance_m, d->track.centerline.lateralOffset(d->track.centerline.nearest(p), p), c.forward_speed_mps});
         }
       }
     } else if (const Pong* p = std::get_if<Pong>(&m.value())) {
@@ -158,6 +174,9 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       d->line = d->ai.minimum_curvature_line ? computeRacingLine(c, d->ai.edge_margin_m) : shortestPathLine(c, d->ai.edge_margin_m);
       fillSpeedProfile(d->line, carLimits(d->car, VehicleModel::Sim, d->ai.grip_margin));
       d->driver = std::make_unique<AiDriver>(c, d->line, d->car, d->ai);
+      // The car as the server makes it for a bot (race_car.h), on our lobby slot's grid place.
+      d->own = std::make_unique<OwnCarPrediction>(d->track, raceCarFor(d->car, false, d->ai), d->track.gridPose(welcome->slot),
+                                                  welcome->tick_hz);
       out.track = d->track.name;
       sendBytes(server, kControlChannel, encodeMessage(Ready{true}), true);
       said_ready = true;
@@ -166,14 +185,14 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
   if (failure) return *failure;
   if (stopped() || !start) return netError("a race", "stopped before the start");
   out.grid = start->your_slot;
+  // The grid's slot is the lobby's order: another where a client before us left the lobby.
+  if (start->your_slot != welcome->slot) d->own->placeAt(d->track.gridPose(start->your_slot));
 
   // The race: a tick of our own every 1/240 s from the start's arrival.
   const double race_t0 = nowS();
   std::deque<DriverInput> sent;
   std::uint32_t tick = 0;
   double next_ping_s = race_t0;
-  double gear_wait_until_s = 0;
-  const auto grid = static_cast<std::size_t>(start->your_slot);
   while (!result && !failure && server && !stopped()) {
     const double due = race_t0 + static_cast<double>(tick + 1) * kTickS;
     double now = nowS();
@@ -189,29 +208,33 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
     ++tick;
     DriverInput in = RaceControl::holdOnGrid();
     if (latest && latest->phase != RacePhase::Grid && latest->phase != RacePhase::Lights) {
-      // The input sent now drives the car half a round trip from now; the snapshot left the
-      // car half a round trip before it arrived: a whole round trip, plus its age here.
-      const double rtt_s = pings_ms.empty() ? server->roundTripTime / 1000.0 : pings_ms.back() / 1000.0;
-      const VehicleState s = predictState(latest->cars[grid], now - latest_at_s + rtt_s);
+      // Our car after the last input we sent: as the server will have it when this one arrives.
+      const VehicleState& s = d->own->state();
       if (!d->progress) d->progress = std::make_unique<TrackProgress>(d->track.centerline, ProgressSettings{}, s.position, 0.0);
       if (d->last_position) {
         const double dx = s.position.x - d->last_position->x, dy = s.position.y - d->last_position->y;
-        if (std::hypot(dx, dy) > kResetJumpM) d->driver->rejoin();
+        if (std::hypot(dx, dy) > kResetJumpM) {
+          d->driver->rejoin();
+          ++out.rejoins;
+        }
       }
       d->last_position = s.position;
       d->progress->update(s.position, s.velocity, static_cast<double>(tick) * kTickS, kTickS);
-      in = d->driver->drive(s, d->progress->index(), d->progress->lapDistanceM(), d->traffic, kTickS);
-      // The AI asks for a gear until it sees it; the snapshot that shows it comes a round trip
-      // later, so one request per round trip (and a snapshot's interval): otherwise every tick
-      // of that trip asks again, and a car off the line shifts to its top gear and bogs down.
-      if (in.gear != GearRequest::None) {
-        if (now < gear_wait_until_s) {
-          in.gear = GearRequest::None;
-        } else {
-          gear_wait_until_s = now + rtt_s + kGearSettleS;
-        }
+      // The others carried forward to that instant: the snapshot left the server half a round
+      // trip before it arrived, and this input reaches it half a trip from now. By their speeds
+      // along the road (their lateral places change little in that time, and the traffic rules
+      // keep a lane's width between cars anyway).
+      const double rtt_s = pings_ms.empty() ? server->roundTripTime / 1000.0 : pings_ms.back() / 1000.0;
+      const double horizon_s = std::clamp(now - latest_at_s + rtt_s, 0.0, 1.0);
+      const double lap_m = d->track.centerline.length();
+      d->traffic = d->traffic_at_snapshot;
+      for (TrafficCar& t : d->traffic) {
+        t.lap_distance_m = std::fmod(t.lap_distance_m + std::max(0.0, t.speed_mps) * horizon_s, lap_m);
       }
+      // Its gear requests see their gear at once, in the predicted car: no wait for a snapshot.
+      in = d->driver->drive(s, d->progress->index(), d->progress->lapDistanceM(), d->traffic, kTickS);
     }
+    d->own->step(tick, in);
     sent.push_back(in);
     while (sent.size() > kInputsPerSend) sent.pop_front();
     if (tick % kSendEveryTicks == 0) {
@@ -230,12 +253,14 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
   if (stopped()) return netError("a race", "stopped");  // The host goes without a word: a kill.
   if (!result) return failure ? *failure : netError("the results", "none");
   if (server) {
-    // Leave politely: the server sees a disconnect, not a timeout.
+    // Leave politely: the server sees a disconnect, not a timeout, and stops sending the results
+    // (race_server.cpp). ENet resends the disconnect while we wait: 3 s is several tries.
     enet_peer_disconnect(server, 0);
-    const double until = nowS() + 1;
+    const double until = nowS() + 3;
     while (server && nowS() < until) service(10);
   }
   out.race = *result;
+  out.prediction = d->own->stats();
   if (!pings_ms.empty()) {
     std::vector<double> sorted = pings_ms;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());

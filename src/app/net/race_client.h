@@ -2,13 +2,15 @@
 // A headless LAN race client (`redline drive --connect`, docs/design.md "LAN races"): it joins a
 // `redline server`, says it is ready, and its AI drives its car from the server's snapshots,
 // one DriverInput per tick at the fixed 240 Hz, sent in batches (the last 8 every 4 ticks, so a
-// lost packet loses no tick). The AI sees its car carried forward a round trip plus the
-// snapshot's age (dead_reckoning.h). It ends with the server's classification.
+// lost packet loses no tick). The AI drives its car as predicted here from those inputs
+// (own_car_prediction.h), corrected by the snapshots, and sees the other cars carried forward
+// to the same instant. It ends with the server's classification.
 
 #include <atomic>
 #include <cstdint>
 #include <string>
 
+#include "app/net/own_car_prediction.h"
 #include "core/error.h"
 #include "sim/race/race_control.h"
 
@@ -30,6 +32,10 @@ struct ClientOutcome {
   double ping_ms = 0;       ///< The median round trip of its pings (ms).
   std::int64_t snapshots = 0;
   std::int64_t inputs_sent = 0;
+  /// Its car's prediction against the server's snapshots (own_car_prediction.h): how often the
+  /// two disagreed, by how much, and the times the AI rejoined its line after a jump.
+  PredictionStats prediction;
+  int rejoins = 0;
 };
 
 class RaceClient {
