@@ -28,6 +28,9 @@ constexpr double kTickS = 1.0 / 240;
 constexpr int kSendEveryTicks = 4;   // 60 messages a second...
 constexpr std::size_t kInputsPerSend = 8;  // ...each with the last 8 ticks: every tick sent twice.
 constexpr double kPingEveryS = 0.5;
+// A client this far behind its tick clock (its thread starved of CPU) starts again from now
+// rather than run the backlog through (s), as the server does (race_server.cpp).
+constexpr double kCatchUpS = 0.25;
 // A predicted position this far from the last prediction: the server put the car back on the
 // road (m); the AI eases onto its line from there.
 constexpr double kResetJumpM = 8;
@@ -194,8 +197,19 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
   std::uint32_t tick = 0;
   double next_ping_s = race_t0;
   while (!result && !failure && server && !stopped()) {
-    const double due = race_t0 + static_cast<double>(tick + 1) * kTickS;
+    double due = race_t0 + static_cast<double>(tick + 1) * kTickS;
     double now = nowS();
+    // Behind, ENet is still read once a tick: before, a client behind ran its backlog of ticks
+    // without a look at the network, and one starved for long enough (load 25 on 2 cores) never
+    // caught up, read nothing, acknowledged nothing, and ENet or its silence timeout ended its
+    // race ("none for 15 s", "the server disconnected").
+    if (now >= due) service(0);
+    if (now - due > kCatchUpS) {
+      const auto caught_up = static_cast<std::uint32_t>(std::floor((now - race_t0) / kTickS));
+      out.skipped_ticks += caught_up - 1 - tick;
+      tick = caught_up - 1;
+      due = race_t0 + static_cast<double>(tick + 1) * kTickS;
+    }
     while (now < due && server && !result) {
       service(static_cast<std::uint32_t>(std::max(0.0, std::floor((due - now) * 1000))));
       now = nowS();

@@ -36,6 +36,8 @@ struct ClientOutcome {
   /// two disagreed, by how much, and the times the AI rejoined its line after a jump.
   PredictionStats prediction;
   int rejoins = 0;
+  /// Ticks skipped, the client more than 0.25 s behind its clock (its thread starved of CPU).
+  std::int64_t skipped_ticks = 0;
 };
 
 class RaceClient {
