@@ -6,6 +6,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "app/cli/car_selection.h"
@@ -13,6 +14,7 @@
 #include "app/net/message_codec.h"
 #include "app/net/own_car_prediction.h"
 #include "app/net/race_car.h"
+#include "app/net/tick_wait.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
 #include "sim/ai/difficulty.h"
@@ -34,6 +36,13 @@ constexpr double kCatchUpS = 0.25;
 // A predicted position this far from the last prediction: the server put the car back on the
 // road (m); the AI eases onto its line from there.
 constexpr double kResetJumpM = 8;
+// The server's car moved between two snapshots this much farther than its speed in either
+// allows (m): it was put back on the road (stuck, upset, off it). A car stuck against a wall is
+// put on the road's centre a few metres away, at rest, under kResetJumpM; the field's own AI
+// rejoins its line there (RaceField::putBack), and ours must too, or it steers on from where it
+// was (its line offset and steering state) and back into the wall. A metre is well above a
+// snapshot's rounding (millimetres) and the speed's change over a snapshot's 33 ms.
+constexpr double kResetSlackM = 1;
 
 Error netError(const std::string& expected, const std::string& got) { return Error{"", 0, "--connect", expected, got}; }
 
@@ -59,6 +68,8 @@ struct Driver {
   std::unique_ptr<OwnCarPrediction> own;
   std::unique_ptr<TrackProgress> progress;
   std::optional<Vec3> last_position;
+  std::optional<std::pair<std::uint32_t, CarSnapshot>> last_own;  ///< Our car in the last snapshot, at its tick.
+  bool put_back = false;  ///< A snapshot showed our car put back on the road; rejoin at the next tick.
   /// Every other car as the last snapshot had it, and as the AI sees it this tick: carried
   /// forward along the road by the horizon its own car is (predictState), so that all the cars
   /// it judges gaps between are at the same instant. Left at the snapshot's instant, a car
@@ -109,7 +120,18 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       latest = *s;
       latest_at_s = now;
       ++out.snapshots;
-      if (d && d->own && s->input_ack > 0) d->own->reconcile(s->input_ack, s->cars[static_cast<std::size_t>(start->your_slot)]);
+      const CarSnapshot& mine = s->cars[static_cast<std::size_t>(start->your_slot)];
+      if (d && d->own && s->input_ack > 0) d->own->reconcile(s->input_ack, mine);
+      if (d) {
+        if (d->last_own) {
+          const CarSnapshot& was = d->last_own->second;
+          const double dt_s = static_cast<double>(s->tick - d->last_own->first) * kTickS;
+          const double moved_m = std::hypot(mine.x_m - was.x_m, mine.y_m - was.y_m);
+          const double could_m = std::max(std::hypot(was.vx_mps, was.vy_mps), std::hypot(mine.vx_mps, mine.vy_mps)) * dt_s;
+          if (moved_m > could_m + kResetSlackM) d->put_back = true;
+        }
+        d->last_own = std::make_pair(s->tick, mine);
+      }
       if (d && d->progress) {
         // Every other car as the AI's traffic rules see it, once per snapshot.
         d->traffic_at_snapshot.clear();
@@ -210,10 +232,8 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       tick = caught_up - 1;
       due = race_t0 + static_cast<double>(tick + 1) * kTickS;
     }
-    while (now < due && server && !result) {
-      service(static_cast<std::uint32_t>(std::max(0.0, std::floor((due - now) * 1000))));
-      now = nowS();
-    }
+    serveUntil(due, nowS, service, [&] { return server && !result; });
+    now = nowS();
     if (!server || result) break;
     if (now - last_heard_s > settings_.silence_timeout_s) {
       failure = netError("snapshots from the server", "none for " + std::to_string(static_cast<int>(settings_.silence_timeout_s)) + " s");
@@ -225,12 +245,15 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       // Our car after the last input we sent: as the server will have it when this one arrives.
       const VehicleState& s = d->own->state();
       if (!d->progress) d->progress = std::make_unique<TrackProgress>(d->track.centerline, ProgressSettings{}, s.position, 0.0);
+      bool jumped = false;
       if (d->last_position) {
         const double dx = s.position.x - d->last_position->x, dy = s.position.y - d->last_position->y;
-        if (std::hypot(dx, dy) > kResetJumpM) {
-          d->driver->rejoin();
-          ++out.rejoins;
-        }
+        jumped = std::hypot(dx, dy) > kResetJumpM;
+      }
+      if (jumped || d->put_back) {
+        d->driver->rejoin();
+        d->put_back = false;
+        ++out.rejoins;
       }
       d->last_position = s.position;
       d->progress->update(s.position, s.velocity, static_cast<double>(tick) * kTickS, kTickS);

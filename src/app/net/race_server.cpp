@@ -8,6 +8,7 @@
 
 #include "app/net/car_snapshot_of.h"
 #include "app/net/message_codec.h"
+#include "app/net/tick_wait.h"
 #include "sim/ai/difficulty.h"
 #include "sim/race/race_field.h"
 
@@ -319,11 +320,8 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   const double give_up_s = kGiveUpSPerLap * settings_.laps;
   while (!stopped() && !field.over() && field.sim().clock().seconds() < give_up_s) {
     const double due = race_start_s + static_cast<double>(tick + 1) * dt;
-    double now = nowS();
-    while (now < due) {
-      service(static_cast<std::uint32_t>(std::max(0.0, std::floor((due - now) * 1000))));
-      now = nowS();
-    }
+    serveUntil(due, [this] { return nowS(); }, service, [] { return true; });
+    const double now = nowS();
     if (now - due > dt) ++stats_.late_ticks;
     // A host far behind (suspended, overloaded) starts again from now rather than race
     // through the backlog: the clients see a pause, not a car in fast forward.
