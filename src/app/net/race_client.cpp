@@ -70,6 +70,9 @@ struct Driver {
   std::optional<Vec3> last_position;
   std::optional<std::pair<std::uint32_t, CarSnapshot>> last_own;  ///< Our car in the last snapshot, at its tick.
   bool put_back = false;  ///< A snapshot showed our car put back on the road; rejoin at the next tick.
+  /// Until a snapshot shows the server's car in gear (our Up reached it), its neutral is not a
+  /// reset: off the grid (it starts there), or after the prediction was put back with it.
+  bool awaiting_gear = true;
   /// Every other car as the last snapshot had it, and as the AI sees it this tick: carried
   /// forward along the road by the horizon its own car is (predictState), so that all the cars
   /// it judges gaps between are at the same instant. Left at the snapshot's instant, a car
@@ -131,6 +134,24 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
           if (moved_m > could_m + kResetSlackM) d->put_back = true;
         }
         d->last_own = std::make_pair(s->tick, mine);
+        // Put back on the road, the server's car is in neutral (SimVehicle::resetTo resets the
+        // gearbox; a manual box starts there, as on the grid), at rest on the road's pose there
+        // (RaceField::putBack). The prediction takes the server's body at a correction but keeps
+        // its own gearbox: still in gear, its AI (which picks its own gears) asked for none, the
+        // server's car sat in neutral with its engine revving, was put back every 4 s for
+        // standing still, and was retired 30 s on, its followers queued behind it (7 of 8 cars
+        // retired in one lossy run). For a bot the server's neutral mid-race means only that:
+        // our car is put back the same way, in neutral, and the AI asks for first.
+        const bool racing_now = s->phase != RacePhase::Grid && s->phase != RacePhase::Lights;
+        if (mine.gear != 0) {
+          d->awaiting_gear = false;
+        } else if (racing_now && d->own && !d->awaiting_gear && d->own->state().gear != 0) {
+          const Vec3 p{mine.x_m, mine.y_m, mine.z_m};
+          d->own->placeAt(d->track.roadPose(d->track.centerline.nearest(p)));
+          d->awaiting_gear = true;
+          d->put_back = true;
+          ++out.put_back_in_neutral;
+        }
       }
       if (d && d->progress) {
         // Every other car as the AI's traffic rules see it, once per snapshot.

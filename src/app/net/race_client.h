@@ -38,6 +38,8 @@ struct ClientOutcome {
   int rejoins = 0;
   /// Ticks skipped, the client more than 0.25 s behind its clock (its thread starved of CPU).
   std::int64_t skipped_ticks = 0;
+  /// Times a snapshot showed its car put back on the road in neutral, and the prediction was too.
+  int put_back_in_neutral = 0;
 };
 
 class RaceClient {
