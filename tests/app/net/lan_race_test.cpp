@@ -83,6 +83,36 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
               clients, laps, run.server.cars.front().time_s.value_or(-1), run.server.cars.back().time_s.value_or(-1),
               run.server.fastest_lap ? run.server.fastest_lap->time_s : -1.0, run.stats.tick_cpu_mean_us,
               run.stats.bytes_per_client_per_s, static_cast<long long>(run.stats.late_ticks));
+  // Each car's race as the server saw it and each client's as it ended, for the log: when a car
+  // did not finish, these say whether it crashed (resets, walls, contacts), was starved of its
+  // client's inputs, or its client never confirmed the results.
+  std::printf("server: %lld ticks, %lld skipped, results unconfirmed by %zu\n", static_cast<long long>(run.stats.ticks),
+              static_cast<long long>(run.stats.skipped_ticks), run.stats.results_unconfirmed.size());
+  for (const ClassifiedCar& c : run.server.cars) {
+    const auto g = static_cast<std::size_t>(c.car);
+    const CarRaceResult* r = g < run.stats.cars.size() ? &run.stats.cars[g] : nullptr;
+    std::printf("  P%d %s (grid %d): %s, %d laps, %.3f s; resets %d (off road %d), walls %d, contacts %d, %.0f m; "
+                "AI for want of inputs %lld ticks\n",
+                c.position, c.name.c_str(), c.car, carRaceStatusName(c.status), c.laps, c.time_s.value_or(-1),
+                r ? r->resets : -1, r ? r->off_road_resets : -1, r ? r->wall_hits : -1, r ? r->car_contacts : -1,
+                r ? r->distance_m : -1.0,
+                static_cast<long long>(g < run.stats.starved_ai_ticks.size() ? run.stats.starved_ai_ticks[g] : -1));
+  }
+  for (const Result<net::ClientOutcome>& o : run.clients) {
+    if (o.ok()) {
+      const net::PredictionStats& p = o.value().prediction;
+      std::printf("  client %s (grid %d): %lld snapshots, %lld input batches, ping %.0f ms; prediction: %lld compared, "
+                  "%lld corrected, %lld ticks resimulated, error mean %.3f max %.2f m, %lld missed; %d rejoins (%d put back in neutral); %lld ticks skipped\n",
+                  o.value().name.c_str(), o.value().grid, static_cast<long long>(o.value().snapshots),
+                  static_cast<long long>(o.value().inputs_sent), o.value().ping_ms, static_cast<long long>(p.compared),
+                  static_cast<long long>(p.corrections), static_cast<long long>(p.resimulated_ticks),
+                  p.compared > 0 ? p.sum_error_m / static_cast<double>(p.compared) : 0.0, p.max_error_m,
+                  static_cast<long long>(p.missed), o.value().rejoins, o.value().put_back_in_neutral, static_cast<long long>(o.value().skipped_ticks));
+    } else {
+      std::printf("  client failed: %s\n", o.error().message().c_str());
+    }
+  }
+  std::fflush(stdout);
   const Json server = raceClassificationJson(run.server);
   for (const ClassifiedCar& c : run.server.cars) {
     EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
@@ -111,11 +141,15 @@ TEST(LanRace, EightClientsRaceThreeLapsAndEachHasTheServersClassification) {
 
 TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassification) {
   std::unique_ptr<test::LossyRelay> relay;
-  const LanRun run = race(8, 1, [&relay](std::uint16_t server_port) {
+  // 3 laps, as the issue asks (issue 20's Must show): a race long enough for the bots' driving
+  // through 300 ms of round trip, and the results' delivery at its end, to be what is tested.
+  const LanRun run = race(8, 3, [&relay](std::uint16_t server_port) {
     relay = std::make_unique<test::LossyRelay>(server_port, 0.10, 0.150, 20);
     return relay->port();
   });
-  expectEveryClientHasTheServersClassification(run, 8, 1);
+  std::printf("relay: %.1f s of CPU over the race's %.1f s\n", relay->cpuS(), run.stats.race_wall_s);
+  expectEveryClientHasTheServersClassification(run, 8, 3);
+  EXPECT_TRUE(run.stats.results_unconfirmed.empty()) << run.stats.results_unconfirmed.size() << " clients never confirmed the results";
   // The relay did lose about a tenth of what it carried, so the run above was a lossy one.
   const double lost = static_cast<double>(relay->dropped()) / static_cast<double>(relay->dropped() + relay->delivered());
   EXPECT_GT(lost, 0.08);
