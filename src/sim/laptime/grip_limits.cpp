@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/units.h"
+#include "sim/laptime/wheel_drive.h"
 #include "sim/tire/brush_tire.h"
 
 namespace redline {
@@ -69,16 +70,36 @@ double axlePeakN(const TireSettings& tire, double axle_N, double transfer_N) {
   return tirePeakN(tire, outer) + tirePeakN(tire, axle_N - outer);   // ΔF = half the axle's load.
 }
 
-// The largest x in [0, hi] where holds(x), for a predicate true on [0, x*] and false beyond:
-// hi where it holds there, 0 where it fails at 0.
-template <typename Holds>
-double largestHolding(const Holds& holds, double hi) {
-  if (holds(hi)) return hi;
-  double lo = 0;
-  if (!holds(lo)) return 0;
-  for (int i = 0; i < kMaxBisections && hi - lo > kRelativeTolerance * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (holds(mid) ? lo : hi) = mid;
+// The largest x in [0, hi] where margin(x) ≥ 0, for a continuous margin that is ≥ 0 on [0, x*]
+// and < 0 beyond: hi where it holds there, 0 where it fails at 0. Found by the Illinois
+// method (regula falsi, the end that stays put twice having its margin halved): the margins
+// here are smooth but for a kink where an inner wheel lifts, so it closes the bracket in about
+// ten steps where halving it took 45; a step that lands outside the bracket's middle 98 %
+// bisects instead, so it never does worse than halving. It returns the bracket's holding end.
+template <typename Margin>
+double largestHolding(const Margin& margin, double hi) {
+  double f_hi = margin(hi);
+  if (f_hi >= 0) return hi;
+  double lo = 0, f_lo = margin(lo);
+  if (!(f_lo >= 0)) return 0;
+  const double tolerance = kRelativeTolerance * hi;
+  int kept = 0;  // +: lo stayed put in a row, −: hi did.
+  for (int i = 0; i < kMaxBisections && hi - lo > tolerance; ++i) {
+    double x = lo + (hi - lo) * f_lo / (f_lo - f_hi);
+    const double edge = 0.01 * (hi - lo);
+    if (!(x > lo + edge && x < hi - edge)) x = 0.5 * (lo + hi);
+    const double f = margin(x);
+    if (f >= 0) {
+      lo = x;
+      f_lo = f;
+      if (kept < 0) f_hi *= 0.5;  // hi stayed put twice: pull the secant towards it.
+      kept = kept < 0 ? kept - 1 : -1;
+    } else {
+      hi = x;
+      f_hi = f;
+      if (kept > 0) f_lo *= 0.5;
+      kept = kept > 0 ? kept + 1 : 1;
+    }
   }
   return lo;
 }
@@ -97,7 +118,7 @@ double longitudinalBoundN(const LapTimeCar& car, const TireSettings& tire, doubl
                           double gains) {
   const double transfer = car.cg_height_m / car.wheelbase_m;
   const auto holds = [&](double force) {
-    return share * force <= axlePeakN(tire, std::max(0.0, axle_N + gains * force * transfer), 0);
+    return axlePeakN(tire, std::max(0.0, axle_N + gains * force * transfer), 0) - share * force;
   };
   // An axle's load is never more than the whole car's weight and the force that moves load
   // onto it: a bound at a hundred times the weight that still holds is no bound at all.
@@ -124,50 +145,127 @@ WheelLoads wheelLoads(const LapTimeCar& car, const PathPoint& p, double v, doubl
   return w;
 }
 
-double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double v) {
-  const double wf = car.front_weight_fraction;
-  const auto holds = [&](double a) {
-    const WheelLoads w = wheelLoads(car, p, v, a);
-    const double front = cornerPeakN(car, car.front_tire, w.front_outer_N) + cornerPeakN(car, car.front_tire, w.front_inner_N);
-    const double rear = cornerPeakN(car, car.rear_tire, w.rear_outer_N) + cornerPeakN(car, car.rear_tire, w.rear_inner_N);
-    return wf * car.mass_kg * a <= front && (1 - wf) * car.mass_kg * a <= rear;
-  };
-  // Neither axle gives more than the ceiling μ times its load, so the weaker one's share bounds a.
-  const AxleLoads axle = axleLoads(car, p, v);
-  const double mu = ceilingMu(car);
-  double hi = kInfinity;
-  if (wf > 0) hi = std::min(hi, mu * axle.front_N / (wf * car.mass_kg));
-  if (wf < 1) hi = std::min(hi, mu * axle.rear_N / ((1 - wf) * car.mass_kg));
-  return std::min(largestHolding(holds, hi), car.lateral_accel_cap_mps2);
+namespace {
+
+// What one wheel at u of its peak drags by (N): its force times the sine of the slip angle that
+// gives it.
+double wheelSlipDragN(const TireSettings& tire, double fz_N, double u) {
+  if (fz_N <= 0) return 0.0;
+  const double r = 1 - std::cbrt(1 - u);
+  const double tan_alpha = r * slidingOnset(tire, fz_N) / corneringStiffness(tire, fz_N);
+  return u * tirePeakN(tire, fz_N) * tan_alpha / std::sqrt(1 + tan_alpha * tan_alpha);
 }
 
-double slipDragN(const LapTimeCar& car, const PathPoint& p, double v) {
-  if (!car.tires_slip) return 0;
-  const double a = std::min(lateralDemandMps2(forces(p), v), lateralLimitMps2(car, p, v));
-  if (!(a > 0)) return 0;
+// The slip drag at lateral acceleration `a` (N), each axle giving its yaw-balance share at the
+// loads the cornering alone gives (the drive's own small shifts of load and share, below, are
+// left out of it: they move the 1-2 kN of drag by about 1 % of itself).
+double slipDragAtN(const LapTimeCar& car, const PathPoint& p, double v, double a) {
+  if (!car.tires_slip || !(a > 0)) return 0;
   const WheelLoads w = wheelLoads(car, p, v, a);
-  // One wheel at `u` of its peak: its force times the sine of the slip angle that gives it.
-  const auto wheel = [](const TireSettings& tire, double fz_N, double u) {
-    if (fz_N <= 0) return 0.0;
-    const double r = 1 - std::cbrt(1 - u);
-    const double tan_alpha = r * slidingOnset(tire, fz_N) / corneringStiffness(tire, fz_N);
-    return u * tirePeakN(tire, fz_N) * tan_alpha / std::sqrt(1 + tan_alpha * tan_alpha);
-  };
   const auto axle = [&](const TireSettings& tire, double outer_N, double inner_N, double share) {
     const double peak = tirePeakN(tire, outer_N) + tirePeakN(tire, inner_N);
     if (!(peak > 0)) return 0.0;
     const double u = std::clamp(share * car.mass_kg * a / peak, 0.0, 1.0);
-    return wheel(tire, outer_N, u) + wheel(tire, inner_N, u);
+    return wheelSlipDragN(tire, outer_N, u) + wheelSlipDragN(tire, inner_N, u);
   };
   return axle(car.front_tire, w.front_outer_N, w.front_inner_N, car.front_weight_fraction) +
          axle(car.rear_tire, w.rear_outer_N, w.rear_inner_N, 1 - car.front_weight_fraction);
 }
 
+// How much harder a differential drives its inner wheel than its outer one in a steady corner
+// (N at the road), the axle pushing `axle_N` in all at rolling radius r on a track t, the
+// wheels' loads `inner_N` and `outer_N`, on a path of curvature κ = a/v².
+//   The outer wheel runs a path t·κ longer per metre than the inner, so an open axle turns it
+//   faster. A plate limited-slip unit moves torque from the faster side to the slower, up to
+//   a difference of preload + lock·|T| between the wheels (T = axle_N·r its input, lock_drive
+//   pushing, lock_coast on the overrun: sim/driveline/differential.h, which moves T_x of half
+//   that each way). Short of that the two wheels turn together and the tires take up the
+//   path's difference as slip ratio, +t·κ/2 on the inner and −t·κ/2 on the outer, which with
+//   their longitudinal stiffnesses Cκ pushes them apart by (Cκ,in + Cκ,out)·t·κ/2. The unit
+//   slips at whichever is less:
+//     ΔF = min((preload + lock·|F·r|)/r, (Cκ,in + Cκ,out)·t·κ/2)
+//   By hand, the R8's rear on the 45.72 m skidpad at its limit, pushing about 1.9 kN through
+//   r = 0.322 m: (50 + 0.25 × 610)/0.322 ≈ 630 N against a locked pair's ~3 kN, so the plates
+//   slip (a per-wheel probe of the sim's car read 770 N there, docs/design.md).
+//   0 for an open differential (all three values 0) or one with no radius.
+double diffPushN(const LimitedSlipSettings& lsd, double axle_N, double radius_m, double track_m,
+                 const TireSettings& tire, double inner_N, double outer_N, double curvature) {
+  if (!(radius_m > 0)) return 0;
+  const double lock = axle_N >= 0 ? lsd.lock_drive : lsd.lock_coast;
+  const double capacity = (lsd.preload_Nm + lock * std::fabs(axle_N) * radius_m) / radius_m;
+  if (!(capacity > 0)) return 0;
+  const double stiff = (inner_N > 0 ? longitudinalStiffness(tire, inner_N) : 0.0) +
+                       (outer_N > 0 ? longitudinalStiffness(tire, outer_N) : 0.0);
+  return std::min(capacity, stiff * track_m * std::fabs(curvature) / 2);
+}
+
+// What one wheel at load Fz gives towards the corner's centre with `fx_N` of its force along
+// it (N): the friction circle leaves √(P² − Fx²) across the wheel, cos α* of which pulls the car
+// round (cornerPeakN). The drive's own lean into the corner, Fx·sin α, is left out (a few tens
+// of newtons on the front, the axle that runs out first here).
+double cornerPeakWithDriveN(const LapTimeCar& car, const TireSettings& tire, double fz_N, double fx_N) {
+  const double peak = tirePeakN(tire, fz_N);
+  if (!(peak > std::fabs(fx_N))) return 0;
+  const double across = std::sqrt(peak * peak - fx_N * fx_N);
+  return peak > 0 ? cornerPeakN(car, tire, fz_N) * across / peak : 0.0;
+}
+
+}  // namespace
+
+// In a steady corner the car holds its speed, so the driven wheels push the drag, the rolling
+// resistance and the slip drag at `a`: F = D(v) + R(v) + F_slip(a), split front_drive_share :
+// rest. That force (a) moves F·h/L of load off the front (wheelLoads), (b) takes each driven
+// wheel's Fx out of its friction circle, and (c) through a limited-slip differential pushes
+// the inner wheel ΔF harder than the outer one (diffPushN): a yaw moment
+//   M = ΔF_f·t_f/2 + ΔF_r·t_r/2
+// turning the car out of the corner, which the axles' side forces must answer. With the front
+// axle a = (1 − w_f)·L ahead of the centre of mass and the rear b = w_f·L behind, the yaw
+// balance F_y,f·a − F_y,r·b = M and F_y,f + F_y,r = m·a_y give
+//   F_y,f = w_f·m·a_y + M/L,   F_y,r = (1 − w_f)·m·a_y − M/L:
+// the front carries M/L more than its weight's share (the R8 on the skidpad, by hand: 630 N ×
+// 1.593/2 / 2.65 ≈ 190 N, 2.8 % of its 6.8 kN), the rear as much less. Measured with the
+// bound itself: 0.993 g on the skidpad with none of this, 0.965 g with the drive, 0.948 g with
+// the differential too; the sim's car holds 0.941 g.
+double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double v) {
+  const double wf = car.front_weight_fraction;
+  const double L = car.wheelbase_m;
+  const double resist = car.dragN(v) + rollingResistanceN(car, v);
+  const auto holds = [&](double a) {
+    const double drive = resist + slipDragAtN(car, p, v, a);
+    const WheelLoads w = wheelLoads(car, p, v, a, drive);
+    const double curvature = v > 0 ? a / (v * v) : 0.0;
+    const double front_N = car.front_drive_share * drive, rear_N = drive - front_N;
+    const double push_f = diffPushN(car.front_diff, front_N, car.front_wheel_radius_m, car.track_front_m,
+                                    car.front_tire, w.front_inner_N, w.front_outer_N, curvature);
+    const double push_r = diffPushN(car.rear_diff, rear_N, car.rear_wheel_radius_m, car.track_rear_m,
+                                    car.rear_tire, w.rear_inner_N, w.rear_outer_N, curvature);
+    const double moment = push_f * car.track_front_m / 2 + push_r * car.track_rear_m / 2;
+    const double front =
+        cornerPeakWithDriveN(car, car.front_tire, w.front_outer_N, 0.5 * (front_N - push_f)) +
+        cornerPeakWithDriveN(car, car.front_tire, w.front_inner_N, 0.5 * (front_N + push_f));
+    const double rear = cornerPeakWithDriveN(car, car.rear_tire, w.rear_outer_N, 0.5 * (rear_N - push_r)) +
+                        cornerPeakWithDriveN(car, car.rear_tire, w.rear_inner_N, 0.5 * (rear_N + push_r));
+    return std::min(front - (wf * car.mass_kg * a + moment / L), rear - ((1 - wf) * car.mass_kg * a - moment / L));
+  };
+  // Neither axle gives more than the ceiling μ times its load, and the front's need is never
+  // less than its weight's share (M ≥ 0), so that share bounds a; a car with no front weight,
+  // by its rear's.
+  const AxleLoads axle = axleLoads(car, p, v);
+  const double mu = ceilingMu(car);
+  const double hi = wf > 0 ? mu * axle.front_N / (wf * car.mass_kg) : mu * axle.rear_N / car.mass_kg;
+  return std::min(largestHolding(holds, hi), car.lateral_accel_cap_mps2);
+}
+
+double slipDragN(const LapTimeCar& car, const PathPoint& p, double v) {
+  if (!car.tires_slip) return 0;
+  return slipDragAtN(car, p, v, std::min(lateralDemandMps2(forces(p), v), lateralLimitMps2(car, p, v)));
+}
+
 double corneringSpeedMps(const LapTimeCar& car, const PathPoint& p) {
   const Linear f = forces(p);
   if (f.a1 == 0 && f.a0 == 0) return kInfinity;  // Nothing to hold: a level straight.
-  const auto holds = [&](double v) { return lateralDemandMps2(f, v) <= lateralLimitMps2(car, p, v); };
-  if (!holds(0)) return 0;  // Banked so steeply that the car slides down it at rest.
+  const auto holds = [&](double v) { return lateralLimitMps2(car, p, v) - lateralDemandMps2(f, v); };
+  if (!(holds(0) >= 0)) return 0;  // Banked so steeply that the car slides down it at rest.
   // The speeds that hold are one interval from 0, so a bisection finds its end: an axle's peak
   // is a concave function of its wheels' loads (each μ(Fz)·Fz is, and an inner wheel lifting
   // takes a min of two), the loads are linear in a and in u = v², so the (a, u) an axle holds

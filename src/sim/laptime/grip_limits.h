@@ -30,8 +30,9 @@
 // cornering speed by bisection on v of |f_y(v)| ≤ a_y,max(v).
 // With a tire of constant μ, no downforce and no banking this is the point mass's
 // v = √(μ·g/|κ|) (the transfers cost a constant-μ tire nothing, even once a wheel lifts). The
-// R8 on `test skidpad`'s 45.72 m circle: 1.004 g, 0.92 of its static μ (1.092); the sim's car
-// holds 0.941 g there, losing besides what this leaves out (laptime_car_test.cpp says what).
+// R8 on `test skidpad`'s 45.72 m circle, with the drive and the differential (lateralLimitMps2):
+// 0.948 g, 0.87 of its static μ (1.092); the sim's car holds 0.941 g there
+// (laptime_car_test.cpp says what the rest is).
 
 #include "sim/laptime/laptime_car.h"
 
@@ -54,8 +55,11 @@ struct WheelLoads {
 WheelLoads wheelLoads(const LapTimeCar& car, const PathPoint& p, double speed_mps, double lateral_mps2,
                       double longitudinal_N = 0);
 
-/// The most lateral acceleration both axles hold at speed `v` with no longitudinal force
-/// (m/s², per unit mass in the road's plane): a_y,max above, and never more than the car's
+/// The most lateral acceleration both axles hold at speed `v` holding that speed (m/s², per
+/// unit mass in the road's plane): a_y,max above, with the drive that holds the speed against
+/// drag, rolling and slip drag taking load off the front, using the driven wheels' friction and,
+/// through a limited-slip differential, pushing the inner wheel harder than the outer (a yaw
+/// moment the front must answer: grip_limits.cpp says how much); never more than the car's
 /// lateral_accel_cap_mps2 (the classic model's friction step).
 double lateralLimitMps2(const LapTimeCar& car, const PathPoint& p, double speed_mps);
 

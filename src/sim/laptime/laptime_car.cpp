@@ -70,6 +70,8 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
     c.engine_inertia_kg_m2 = car.engine.inertia_kg_m2;
     const auto wheel = [](const WheelSettings& w) { return w.inertia_kg_m2 / (w.rolling_radius_m * w.rolling_radius_m); };
     c.wheels_equivalent_mass_kg = 2 * wheel(car.front_wheel) + 2 * wheel(car.rear_wheel);
+    c.front_diff = car.drivetrain.front_diff;
+    c.rear_diff = car.drivetrain.rear_diff;
   }
 
   const double weight_N = c.mass_kg * units::kGravity;
@@ -113,6 +115,8 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
                          (1 - front_share) * car.rear_tire.rolling_resistance_coefficient;
   c.brake_torque_Nm = car.brakes.max_torque_Nm;
   c.brake_front_bias = car.brakes.front_bias;
+  c.front_wheel_radius_m = car.front_wheel.rolling_radius_m;
+  c.rear_wheel_radius_m = car.rear_wheel.rolling_radius_m;
   c.brake_radius_m = 0.5 * (car.front_wheel.rolling_radius_m + car.rear_wheel.rolling_radius_m);
 
   c.drag_area_m2 = car.aero.drag_coefficient * car.aero.frontal_area_m2;

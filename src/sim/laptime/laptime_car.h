@@ -52,6 +52,14 @@ struct LapTimeCar {
   /// rolling_radius_m for the sim model; 0 for the classic model (btRaycastVehicle's wheels have
   /// no spin inertia).
   double wheels_equivalent_mass_kg = 0;
+  /// Each axle's differential (sim model): in a corner the outer wheel turns faster, so a
+  /// limited-slip unit moves torque to the inner one, (preload + lock·|T_axle|) of difference
+  /// between the two wheels at most (sim/driveline/differential.h). Open (all 0) for the classic
+  /// model, whose Bullet wheels are driven each on its own.
+  LimitedSlipSettings front_diff;
+  LimitedSlipSettings rear_diff;
+  double front_wheel_radius_m = 0;  ///< Front wheels' rolling radius (m): front_wheel.
+  double rear_wheel_radius_m = 0;   ///< Rear wheels' rolling radius (m): rear_wheel.
 
   // Tires and brakes.
   /// Peak tire friction at the static load (-): see lapTimeCarFor. Reported; the limits use the

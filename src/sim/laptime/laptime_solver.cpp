@@ -38,7 +38,7 @@ double slopeAccel(const LapPath& path, std::size_t i) {
 // One forward step from point i at speed v over step i: the speed reached at i + 1 and what
 // held the car back. The engine's pull also spins up the wheels and itself (rotatingMassKg);
 // the tires' grip pushes the body alone, the engine supplying the spin on top:
-//   a = min((F_engine − R + m·g_s) / (m + m_rot),  (F_traction·e − R) / m + g_s)
+//   a = min((F_engine − R + m·g_s) / (m + m_rot),  (F_traction − R)·e / m + g_s)
 // with R drag, rolling and the tires' slip-angle drag in a corner, g_s gravity along the road.
 std::pair<double, SpeedLimit> accelerate(const LapTimeCar& car, const LapPath& path, std::size_t i, double v) {
   const PathPoint p = pointAt(path, i);
@@ -46,7 +46,10 @@ std::pair<double, SpeedLimit> accelerate(const LapTimeCar& car, const LapPath& p
   const double resist = car.dragN(v) + rollingResistanceN(car, v) + slipDragN(car, p, v);
   const double slope = slopeAccel(path, i);
   const double engine = (drive.force_N - resist + car.mass_kg * slope) / (car.mass_kg + rotatingMassKg(car, drive));
-  const double tires = (tractionLimitN(car, p, v) * ellipseShare(car, p, v) - resist) / car.mass_kg + slope;
+  // The lateral limit already keeps back the drive that holds the speed in the bend (grip_limits.h),
+  // so the ellipse shares out what is left beyond it: at the limit the car holds its speed, on a
+  // straight it has the whole traction less the resistance.
+  const double tires = (tractionLimitN(car, p, v) - resist) * ellipseShare(car, p, v) / car.mass_kg + slope;
   const SpeedLimit limit =
       drive.gear == 0 ? SpeedLimit::RevLimit : (engine <= tires ? SpeedLimit::Power : SpeedLimit::Traction);
   const double a = std::min(engine, tires);

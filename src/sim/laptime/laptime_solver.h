@@ -2,7 +2,7 @@
 // A quasi-steady-state lap: the car at every point of the path as fast as the least of three
 // limits allows (OptimumLap, TUMFTM's laptime-simulation):
 //   cornering  v ≤ v_corner(κ, downforce)                                     (grip_limits.h)
-//   forwards   v²ᵢ₊₁ ≤ v²ᵢ + 2·sᵢ·a,  a = (min(F_engine, F_traction·e) − R)/m − g·grade
+//   forwards   v²ᵢ₊₁ ≤ v²ᵢ + 2·sᵢ·a,  a = min((F_engine − R)/(m + m_spin), (F_traction − R)·e/m) − g·grade
 //   backwards  v²ᵢ ≤ v²ᵢ₊₁ + 2·sᵢ·d,  d = (min(F_brake,tires·e, T/r) + R)/m + g·grade
 // with R drag, rolling resistance and the tires' slip-angle drag in a corner (slipDragN), e the
 // friction ellipse's share √(1 − (a_y/a_y,max)²) and F_engine the best gear's pull

@@ -158,9 +158,46 @@ TEST(GripLimits, SlippingTiresDragByTheirForceTimesTheSineOfTheirSlipAngle) {
   const double drag = u * car.mu * car.mass_kg * units::kGravity * std::sin(std::atan(tan_alpha));
   EXPECT_NEAR(slipDragN(car, p, v), drag, 1e-9 * drag);
   EXPECT_GT(slipDragN(car, p, 1.2 * v), slipDragN(car, p, v));  // Nearer the limit, more.
-  // At the peak every wheel runs at tan α* = 3μ/C: cos α* of its force turns the car.
+  // At the peak every wheel runs at tan α* = 3μ/C: cos α* of its force turns the car, of what
+  // the friction circle leaves it beside the drive that pays the drag, a quarter F/4 on each
+  // wheel (half the drive at each axle): a = μ·g·cos α*·√(1 − (F/4 / P)²), P = μ·m·g/4.
   const double cos_peak = 1 / std::sqrt(1 + std::pow(3 * car.mu / 16, 2));
-  EXPECT_NEAR(lateralLimitMps2(car, p, v), car.mu * units::kGravity * cos_peak, 1e-9);
+  const double a = lateralLimitMps2(car, p, v);
+  const double drive = slipDragN(car, p, std::sqrt(a * 80));  // At the limit, this car has no drag.
+  const double wheel_peak = car.mu * car.mass_kg * units::kGravity / 4;
+  const double share = std::sqrt(1 - std::pow(drive / 4 / wheel_peak, 2));
+  EXPECT_NEAR(a, car.mu * units::kGravity * cos_peak * share, 1e-9);
+  EXPECT_LT(share, 0.999);  // The drive's share of the circle is there to see.
+}
+
+// A limited-slip rear differential in a steady corner, by hand. The round-number car (μ 1.5 at
+// every load, half its weight on each axle, the centre of mass on the road) driven at the rear
+// against 2 m² of drag at 20 m/s, F = ½·1.25·2·20² = 500 N, with preload 100 N·m and lock 0.25
+// at r = 0.5 m: the inner wheel pushes ΔF = (100 + 0.25 × 500 × 0.5)/0.5 = 325 N harder than the
+// outer (the tires' stiffness would take far more to keep the pair turning together), a moment
+// M = ΔF·t/2 = 260 N·m turning the car out of the corner. The front must then give
+// w·m·a + M/L of its μ·w·m·g, so a = μ·g − M/(w·m·L): 0.208 m/s² less than without the diff.
+TEST(GripLimits, ALimitedSlipDiffsYawMomentCostsTheFrontWhatTheYawBalanceSays) {
+  LapTimeCar car = roundNumberCar();
+  car.front_drive_share = 0;
+  car.rear_tire = constantMuTire(2.0);  // So that the front, not the driven rear, runs out first.
+  car.drag_area_m2 = 2;
+  car.rear_wheel_radius_m = car.front_wheel_radius_m = 0.5;
+  const PathPoint p;
+  const double v = 20, g = units::kGravity;
+  const double open = lateralLimitMps2(car, p, v);
+  EXPECT_NEAR(open, car.mu * g, 1e-9);  // Open: the front holds μ·g; the rear has room for its Fx.
+  car.rear_diff.preload_Nm = 100;
+  car.rear_diff.lock_drive = 0.25;
+  const double drive = car.dragN(v);
+  ASSERT_NEAR(drive, 500, 1e-9);
+  const double push = (100 + 0.25 * drive * 0.5) / 0.5, moment = push * car.track_rear_m / 2;
+  const double expected = car.mu * g - moment / (0.5 * car.mass_kg * car.wheelbase_m);
+  EXPECT_NEAR(lateralLimitMps2(car, p, v), expected, 1e-9 * expected);
+  EXPECT_LT(lateralLimitMps2(car, p, v), open);  // Its sign: an understeering moment.
+  // Holding its speed the axle drives, so the overrun's lock plays no part.
+  car.rear_diff.lock_coast = 0.45;
+  EXPECT_NEAR(lateralLimitMps2(car, p, v), expected, 1e-9 * expected);
 }
 
 }  // namespace

@@ -100,11 +100,13 @@ TEST(LapTimeCar, TheR8sRollStiffnessIsSplitAsItsCarFileSays) {
 
 // The bound's steady cornering on `test skidpad`'s 45.72 m circle against the sim car's own run
 // of it. The bound is the car's tires at their loads (lateral transfer split by roll stiffness,
-// load sensitivity, the weaker axle, the slip angle's share of the force); the sim's car also
-// loses what the bound leaves out: the locked rear differential pushing the inner rear wheel
-// harder (a yaw moment the front must answer), the drive taking load off the front and the two
-// front tires peaking at different slip angles (docs/design.md, "The lap-time bound").
-// Measured: bound 0.993 g, car 0.941 g (5.5 %); the point mass at μ = 1.092 was 16 % above.
+// load sensitivity, the weaker axle, the slip angle's share of the force), the drive that holds
+// the speed taking load off the front and using the driven wheels' friction, and the rear
+// limited-slip differential pushing the inner rear wheel harder (a yaw moment the front must
+// answer); the sim's car also loses what the bound leaves out, the two front tires peaking at
+// different slip angles while they share one (docs/design.md, "The lap-time bound").
+// Measured: bound 0.948 g (0.965 with the differential open, 0.993 without the drive either),
+// car 0.941 g (0.8 %); the point mass at μ = 1.092 was 16 % above.
 TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
   const CarSettings& r8 = test::shippedR8();
   const LapTimeCar c = lapTimeCarFor(r8, VehicleModel::Sim);
@@ -114,7 +116,13 @@ TEST(LapTimeCar, TheR8sBoundOnTheSkidpadIsJustAboveWhatTheSimsCarHolds) {
   const double bound_g = v * v / kSkidpadRadiusM / units::kGravity;
   const double car_g = runSkidpad(r8, ScenarioOptions{}).lateral_g;
   EXPECT_GT(bound_g, car_g);  // A bound.
-  EXPECT_LT(bound_g, 1.07 * car_g);
+  EXPECT_LT(bound_g, 1.02 * car_g);
+  // The differential's part: with the rear open the bound is higher, by its yaw moment's cost.
+  LapTimeCar open = c;
+  open.rear_diff = LimitedSlipSettings{};
+  PathPoint p;
+  p.curvature = 1 / kSkidpadRadiusM;
+  EXPECT_GT(corneringSpeedMps(open, p), 1.005 * corneringSpeedMps(c, p));
   EXPECT_LT(bound_g, 0.95 * c.mu);  // Well below the point mass at the static μ.
 }
 
