@@ -7,6 +7,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -20,9 +21,11 @@ namespace {
 constexpr double kWallX = 2.2;  // The wall's face (m): the car starts on x = 0 heading about +y.
 
 TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) {
-  // Heading 2° towards the wall, 1.2 m of gap from its side: it meets the wall 35 m on.
+  // Parallel to the wall, 0.15 m of gap from its side, steered to drift in at a quarter of a
+  // degree: the side meets the wall along its length, as in a scrape, not the front corner first
+  // (which the wall's friction turns further in and spins off).
   ProvingGroundRig rig(test::shippedR8(), ScenarioOptions{.model = VehicleModel::Sim},
-                       Pose{{0, 0, 0}, 2.0 * M_PI / 180, 0});
+                       Pose{{kWallX - 0.5 * test::shippedR8().chassis.body_width_m - 0.15, 0, 0}, 0, 0});
   // A concrete wall 1 m thick and 1.5 m high along +y, its face at x = kWallX.
   btTransform at = btTransform::getIdentity();
   at.setOrigin(btVector3(static_cast<btScalar>(kWallX + 0.5), 500, 0.75f));
@@ -35,9 +38,13 @@ TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) 
   int touching = 0;
   double worst_point_m = 0, worst_normal = 0, worst_speed_share = 0, impulse_Ns = 0;
   for (int tick = 0; tick < 3 * 240; ++tick) {
+    // Steered to hold its course a quarter of a degree into the wall (x right, y ahead; positive
+    // lock turns right, towards the wall), so that it keeps scraping.
+    const VehicleState& before = rig.state();
+    const double course_rad = std::atan2(before.velocity.x, before.velocity.y);
     DriverInput in;
     in.throttle = 0.4f;
-    in.steer = 0.01f;  // A touch of right lock after the first hit, to keep it along the wall.
+    in.steer = static_cast<float>(std::clamp(2.0 * (0.25 * M_PI / 180 - course_rad), -0.05, 0.05));
     rig.step(in);
     const VehicleState& s = rig.state();
     const BodyContact& c = s.body_contact;
