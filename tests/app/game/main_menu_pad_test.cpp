@@ -12,6 +12,8 @@
 
 #include <cstdlib>
 
+#include "app/virtual_pad.h"
+
 namespace redline {
 namespace {
 
@@ -25,14 +27,7 @@ class MainMenuPadTest : public ::testing::Test {
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER) != 0) {
       GTEST_SKIP() << "no SDL video or controllers: " << SDL_GetError();
     }
-    SDL_VirtualJoystickDesc pad;
-    SDL_zero(pad);
-    pad.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
-    pad.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
-    pad.naxes = SDL_CONTROLLER_AXIS_MAX;
-    pad.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
-    pad.name = "Redline test pad";
-    index_ = SDL_JoystickAttachVirtualEx(&pad);
+    index_ = test::attachVirtualPad();
     ASSERT_GE(index_, 0) << SDL_GetError();
     ASSERT_TRUE(SDL_IsGameController(index_)) << "SDL did not map its virtual game controller";
     controller_ = SDL_GameControllerOpen(index_);

@@ -11,6 +11,8 @@
 #include "app/io/game_controls.h"
 #include "input/binding_label.h"
 
+#include "app/virtual_pad.h"
+
 namespace redline {
 namespace {
 
@@ -18,14 +20,7 @@ class GamePadTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (SDL_Init(SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER) != 0) GTEST_SKIP() << "no SDL controllers: " << SDL_GetError();
-    SDL_VirtualJoystickDesc pad;
-    SDL_zero(pad);
-    pad.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
-    pad.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
-    pad.naxes = SDL_CONTROLLER_AXIS_MAX;
-    pad.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
-    pad.name = "Redline test pad";
-    index_ = SDL_JoystickAttachVirtualEx(&pad);
+    index_ = test::attachVirtualPad();
     ASSERT_GE(index_, 0) << SDL_GetError();
     ASSERT_TRUE(SDL_IsGameController(index_)) << "SDL did not map its virtual game controller";
   }
