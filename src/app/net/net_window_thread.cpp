@@ -10,6 +10,7 @@
 #include "app/net/message_codec.h"
 #include "app/net/net_window_ticks.h"
 #include "app/net/race_car.h"
+#include "app/net/server_reset.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
 #include "sim/ai/difficulty.h"
@@ -26,9 +27,6 @@ using Clock = std::chrono::steady_clock;
 // The thread's longest wait in ENet when no tick is due (the lobby, the results): short enough
 // that a stop() or a ready pressed is taken within it (s).
 constexpr double kIdleWaitS = 0.010;
-// A correction that moves the car this far is the server's reset (back on the road): the
-// autopilot eases onto the line from there, as race_client.cpp's AI does (m).
-constexpr double kResetJumpM = 8;
 
 // The autopilot: the field's AI (race_field.cpp) for the sim model, driving the predicted car.
 struct Autopilot {
@@ -188,7 +186,7 @@ void NetWindowThread::run() {
           const Vec3 was = o.prediction->state().position;
           o.prediction->reconcile(snap.input_ack, mine);
           const Vec3& is = o.prediction->state().position;
-          if (o.pilot && std::hypot(is.x - was.x, is.y - was.y) > kResetJumpM) o.pilot->driver->rejoin();
+          if (o.pilot && std::hypot(is.x - was.x, is.y - was.y) > kServerResetJumpM) o.pilot->driver->rejoin();
           if (near) {
             ++o.stats.near_snapshots;
             o.stats.near_corrections += o.prediction->stats().corrections - corrections;

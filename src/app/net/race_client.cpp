@@ -14,6 +14,7 @@
 #include "app/net/message_codec.h"
 #include "app/net/own_car_prediction.h"
 #include "app/net/race_car.h"
+#include "app/net/server_reset.h"
 #include "app/net/tick_wait.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
@@ -33,12 +34,9 @@ constexpr double kPingEveryS = 0.5;
 // A client this far behind its tick clock (its thread starved of CPU) starts again from now
 // rather than run the backlog through (s), as the server does (race_server.cpp).
 constexpr double kCatchUpS = 0.25;
-// A predicted position this far from the last prediction: the server put the car back on the
-// road (m); the AI eases onto its line from there.
-constexpr double kResetJumpM = 8;
 // The server's car moved between two snapshots this much farther than its speed in either
 // allows (m): it was put back on the road (stuck, upset, off it). A car stuck against a wall is
-// put on the road's centre a few metres away, at rest, under kResetJumpM; the field's own AI
+// put on the road's centre a few metres away, at rest, under kServerResetJumpM; the field's own AI
 // rejoins its line there (RaceField::putBack), and ours must too, or it steers on from where it
 // was (its line offset and steering state) and back into the wall. A metre is well above a
 // snapshot's rounding (millimetres) and the speed's change over a snapshot's 33 ms.
@@ -269,7 +267,7 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       bool jumped = false;
       if (d->last_position) {
         const double dx = s.position.x - d->last_position->x, dy = s.position.y - d->last_position->y;
-        jumped = std::hypot(dx, dy) > kResetJumpM;
+        jumped = std::hypot(dx, dy) > kServerResetJumpM;
       }
       if (jumped || d->put_back) {
         d->driver->rejoin();

@@ -67,6 +67,17 @@ int EffectsPass::flush(const Mat4& view_projection, int shape, bool linear) {
   return 1;
 }
 
+int EffectsPass::flushOverScene(const Mat4& view_projection, int shape, bool linear, GLenum dst_factor) {
+  if (vertices_.empty()) return 0;
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, dst_factor);
+  glDepthMask(GL_FALSE);
+  const int calls = flush(view_projection, shape, linear);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  return calls;
+}
+
 int EffectsPass::drawGround(const EffectsState& fx, std::span<const ContactShadow> shadows,
                             const Mat4& view_projection, bool linear) {
   glEnable(GL_BLEND);
@@ -116,14 +127,7 @@ int EffectsPass::drawSmoke(const EffectsState& fx, const Mat4& view, const Mat4&
     const float size = static_cast<float>(p.size_m);
     quad(toF(p.position), right * size, up * size, colour);
   }
-  if (vertices_.empty()) return 0;
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  const int calls = flush(view_projection, 1, linear);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  return calls;
+  return flushOverScene(view_projection, 1, linear, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 }  // namespace redline

@@ -55,6 +55,9 @@ class EffectsPass {
   };
   void quad(Vec3f centre, Vec3f half_u, Vec3f half_v, const float colour[4]);
   int flush(const Mat4& view_projection, int shape, bool linear);
+  /// flush() blended over the scene (source alpha times `dst_factor` of what is there), tested
+  /// against the scene's depth but not writing it: smoke (GL_ONE_MINUS_SRC_ALPHA), sparks (GL_ONE).
+  int flushOverScene(const Mat4& view_projection, int shape, bool linear, GLenum dst_factor);
 
   Program program_;
   GLuint vao_ = 0, vbo_ = 0;

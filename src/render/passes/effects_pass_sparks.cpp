@@ -73,16 +73,9 @@ int EffectsPass::drawSparks(const EffectsState& fx, Vec3f eye, const Mat4& view_
                              cool[2] + (hot[2] - cool[2]) * heat, std::pow(heat, 0.35f)};
     quad(centre, across, run * 0.5f, colour);
   }
-  if (vertices_.empty()) return 0;
   // Added light: tested against the scene's depth (a wall hides the sparks behind it), never
   // writing it, in any order.
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE);
-  glDepthMask(GL_FALSE);
-  const int calls = flush(view_projection, 3, linear);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  return calls;
+  return flushOverScene(view_projection, 3, linear, GL_ONE);
 }
 
 }  // namespace redline
