@@ -2,6 +2,8 @@
 
 #include <toml++/toml.h>
 
+#include <cmath>
+
 #include "assets/io/regular_file.h"
 #include "assets/toml_table_reader.h"
 #include "sim/vehicle/raycast_geometry.h"
@@ -35,6 +37,54 @@ void readSpec(R t, CarSpec& s) {
   t.finish();
 }
 
+/// [chassis.outline]: the body's shape for collisions, stations along the car from the nose.
+void readOutline(R t, ChassisSettings& c) {
+  BodyOutline& o = c.outline;
+  const Bounds length = Bounds::closed(0, c.body_length_m), height = Bounds::closed(0, c.body_height_m);
+  const Bounds half_width = Bounds::closed(0, 0.5 * c.body_width_m);
+  o.front_axle_from_nose_m = t.number("front_axle_from_nose_m", Bounds::open(0, c.body_length_m), "m");
+  const std::vector<double> at = t.numbers("from_nose_m", 2, length, "m");
+  const std::vector<double> bottom = t.numbers("bottom_m", 2, height, "m");
+  const std::vector<double> top = t.numbers("top_m", 2, height, "m");
+  const std::vector<double> hw = t.numbers("half_width_m", 2, half_width, "m");
+  const std::vector<double> cab_at = t.numbers("cabin_from_nose_m", 2, length, "m");
+  const std::vector<double> roof = t.numbers("cabin_roof_m", 2, height, "m");
+  const std::vector<double> base_hw = t.numbers("cabin_base_half_width_m", 2, half_width, "m");
+  const std::vector<double> roof_hw = t.numbers("cabin_roof_half_width_m", 2, half_width, "m");
+  t.finish();
+  // After an earlier error every read is a no-op returning nothing: there is nothing to check.
+  if (at.size() < 2 || cab_at.size() < 2) return;
+  if (bottom.size() != at.size() || top.size() != at.size() || hw.size() != at.size()) {
+    t.fail("bottom_m", "bottom_m, top_m and half_width_m with one value per from_nose_m station");
+    return;
+  }
+  if (roof.size() != cab_at.size() || base_hw.size() != cab_at.size() || roof_hw.size() != cab_at.size()) {
+    t.fail("cabin_roof_m", "cabin_roof_m and the cabin half widths with one value per cabin_from_nose_m station");
+    return;
+  }
+  if (at.front() != 0.0 || std::abs(at.back() - c.body_length_m) > 0.01) {
+    t.fail("from_nose_m", "stations from 0 (the nose) to body_length_m (the tail)");
+  }
+  if (o.front_axle_from_nose_m + c.wheelbase_m >= c.body_length_m) {
+    t.fail("front_axle_from_nose_m", "a front overhang that leaves the rear axle inside the body (+ wheelbase_m < body_length_m)");
+  }
+  o.body.clear();
+  o.cabin.clear();
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (i > 0 && at[i] <= at[i - 1]) t.fail("from_nose_m", "stations in increasing order");
+    if (bottom[i] >= top[i]) t.fail("bottom_m", "each bottom below the top_m at its station");
+    o.body.push_back({at[i], bottom[i], top[i], hw[i]});
+  }
+  for (std::size_t i = 0; i < cab_at.size(); ++i) {
+    if (i > 0 && cab_at[i] <= cab_at[i - 1]) t.fail("cabin_from_nose_m", "stations in increasing order");
+    if (roof_hw[i] > base_hw[i]) t.fail("cabin_roof_half_width_m", "a roof no wider than the cabin's base");
+    o.cabin.push_back({cab_at[i], roof[i], base_hw[i], roof_hw[i]});
+  }
+  for (std::size_t i = 0; i < cab_at.size(); ++i) {
+    if (roof[i] < o.topAt(cab_at[i])) t.fail("cabin_roof_m", "a roof at or above the body's top_m under it");
+  }
+}
+
 void readChassis(R t, ChassisSettings& c) {
   c.mass_kg = t.number("mass_kg", Bounds::closed(kMinCarMassKg, kMaxCarMassKg), "kg");
   c.driver_mass_kg = t.number("driver_mass_kg", Bounds::closed(0, 500), "kg");
@@ -51,6 +101,10 @@ void readChassis(R t, ChassisSettings& c) {
     t.fail("ground_clearance_m", "a clearance below body_height_m");
   }
   if (c.cg_height_m >= c.body_height_m) t.fail("cg_height_m", "a height below body_height_m");
+  // Optional: a car file without an outline gets the R8's, stretched to its own size.
+  c.outline = BodyOutline{}.scaledTo(kOutlineLengthM, kOutlineWidthM, kOutlineHeightM, c.body_length_m,
+                                     c.body_width_m, c.body_height_m);
+  if (t.has("outline")) readOutline(t.table("outline"), c);
   t.finish();
 }
 

@@ -24,6 +24,8 @@ add_library(redline_sim STATIC
   vehicle/body_motion.cpp
   vehicle/vehicle_factory.cpp
   vehicle/raycast_geometry.cpp
+  vehicle/body_hulls.cpp
+  vehicle/body_outline.cpp
   vehicle/chassis_body.cpp
   vehicle/raycast_chassis.cpp
   vehicle/raycast_bump_stop.cpp

@@ -222,3 +222,64 @@ TEST(CarLoader, TextOutsideAsciiIsRefusedOutsideStringsAndCommentsOnly) {
 }
 
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+// The shipped file without its [chassis.outline] table: every line from the header to the next
+// table's header dropped.
+std::string withoutOutline() {
+  std::string text = shippedText();
+  const auto from = text.find("[chassis.outline]");
+  const auto to = text.find("\n[", from + 1);
+  EXPECT_NE(from, std::string::npos);
+  if (from != std::string::npos && to != std::string::npos) text.erase(from, to + 1 - from);
+  return text;
+}
+
+TEST(CarLoader, TheShippedR8HasItsOwnOutline) {
+  const Result<CarSettings> r = parseCarToml(shippedText(), kPath);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const BodyOutline& o = r.value().chassis.outline;
+  ASSERT_EQ(o.body.size(), 11u);
+  ASSERT_EQ(o.cabin.size(), 5u);
+  EXPECT_DOUBLE_EQ(o.front_axle_from_nose_m, 0.997);
+  EXPECT_DOUBLE_EQ(o.body.back().from_nose_m, 4.431);
+  EXPECT_DOUBLE_EQ(o.cabin[1].roof_m, 1.24);
+}
+
+TEST(CarLoader, ACarWithoutAnOutlineGetsTheR8sStretchedToItsSize) {
+  std::string text = withoutOutline();
+  const auto at = text.find("body_length_m = 4.431");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 21, "body_length_m = 4.8");
+  const Result<CarSettings> r = parseCarToml(text, "no_outline.toml");
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  const BodyOutline& o = r.value().chassis.outline;
+  EXPECT_NEAR(o.body.back().from_nose_m, 4.8, 1e-9);
+  EXPECT_NEAR(o.front_axle_from_nose_m, 0.997 * 4.8 / kOutlineLengthM, 1e-9);
+  EXPECT_NEAR(o.cabin[1].roof_m, 1.24, 1e-9);  // Same height: 1.252 m.
+}
+
+TEST(CarLoader, OutlineArraysMustHaveOneValuePerStation) {
+  const Error e = errorOf(mutated("top_m        = [0.49,  0.59,", "top_m        = [0.59,"));
+  EXPECT_EQ(e.key, "chassis.outline.bottom_m");
+}
+
+TEST(CarLoader, OutlineMustSpanTheBodyFromNoseToTail) {
+  const Error e = errorOf(mutated("from_nose_m  = [0.000,", "from_nose_m  = [0.050,"));
+  EXPECT_EQ(e.key, "chassis.outline.from_nose_m");
+}
+
+TEST(CarLoader, OutlineWiderThanTheBodyIsRefused) {
+  const Error e = errorOf(mutated("half_width_m = [0.48,", "half_width_m = [1.48,"));
+  EXPECT_EQ(e.key, "chassis.outline.half_width_m[0]");
+}
+
+TEST(CarLoader, ARoofWiderThanItsCabinIsRefused) {
+  const Error e = errorOf(mutated("cabin_roof_half_width_m = [0.38,", "cabin_roof_half_width_m = [0.78,"));
+  EXPECT_EQ(e.key, "chassis.outline.cabin_roof_half_width_m");
+}
+
+}  // namespace
+}  // namespace redline

@@ -106,7 +106,7 @@ TEST(GoldenHash, OneLapRaceClassic) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   RaceOptions options = race(VehicleModel::Sim, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x9ff868854fa39c78");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x04c1d8a25672573c");
 }
 // The classic's two 24-car hashes moved with its wall-only tire colliders (issue 16, design.md
 // "The classic's bowl rollovers"): in a pack some car's tire meets a wall. Every classic run
@@ -114,7 +114,7 @@ TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sClassic) {
   RaceOptions options = race(VehicleModel::Classic, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0xd1e562818011bff4");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0xd38759dcd7275722");
 }
 
 // The whole race, `redline drive --laps 1 --cars 24 [--model classic] --json`'s state_hash:
@@ -130,12 +130,12 @@ constexpr bool kSanitized = false;
 TEST(GoldenHash, TwentyFourCarRaceSim) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 24)).state_hash),
-            "0x104e6eb936af5766");
+            "0xe8e8e0406a737d38");
 }
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0x230f307197bafcea");
+            "0xf7ca662c3d51d2fe");
 }
 
 }  // namespace redline

@@ -10,17 +10,12 @@ namespace redline {
 
 BodyGeometry computeBodyGeometry(const ChassisSettings& c, double com_height_m) {
   BodyGeometry g;
-  // The collision box starts above the real floor: full bump travel with the nose pitched under
-  // braking and the body rolled in a corner brings the floor's corners within a few centimetres
-  // of the road, and a box corner touching a triangle mesh at speed gets a launching impulse. A
-  // scraping splitter is not what this box is for; walls and other cars are.
-  const double floor = c.ground_clearance_m + kFloorMarginM;
-  const double body_height = c.body_height_m - floor;
-  g.half_extents = {0.5 * c.body_width_m, 0.5 * c.body_length_m, 0.5 * body_height};
-  // Centred between the axles, from the ground clearance to the roof.
-  g.centre = {0.0, 0.5 * (c.cgToFrontAxleM() - c.cgToRearAxleM()),
-              floor + 0.5 * body_height - com_height_m};
-  // Solid box of the body's real size: I = m/12 · (a² + b²) about each axis.
+  g.hulls = bodyHulls(c, com_height_m, kBodyHullMarginM);
+  g.half_width_m = 0.5 * c.body_width_m;
+  // Solid box of the body's real size: I = m/12 · (a² + b²) about each axis. The car file's
+  // dimensions give it, not the collision pieces: the mass is where the car has it (engine,
+  // floor, fuel), which the outline does not say, and the shape must not move the physics of a
+  // car that touches nothing.
   const double lx = c.body_width_m, ly = c.body_length_m, lz = c.body_height_m - c.ground_clearance_m;
   const double m12 = c.totalMassKg() / 12.0;
   g.inertia_kg_m2 = {m12 * (ly * ly + lz * lz), m12 * (lx * lx + lz * lz),
@@ -48,14 +43,20 @@ ChassisBody::ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, do
                          double spawn_height_m, const Pose& pose, const std::vector<TireCollider>& tires)
     : world_(world), geometry_(computeBodyGeometry(chassis, com_height_m)),
       spawn_height_m_(spawn_height_m) {
-  box_ = std::make_unique<btBoxShape>(toBt(geometry_.half_extents));
   shape_ = std::make_unique<btCompoundShape>();
   btTransform local;
   local.setIdentity();
-  local.setOrigin(toBt(geometry_.centre));  // The body sits above the CoM: the CoM is low in it.
-  shape_->addChildShape(local, box_.get());
-  // The tires after the box, so the box stays child 0 and its contacts come first, as before.
-  // They add no mass: the inertia below is the whole car's, given, not summed from the shapes.
+  // The pieces' corners are already relative to the centre of mass, which sits low in them.
+  for (const std::vector<Vec3>& corners : geometry_.hulls.pieces) {
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const Vec3& p : corners) hull->addPoint(toBt(p), false);
+    hull->recalcLocalAabb();
+    hull->setMargin(static_cast<btScalar>(kBodyHullMarginM));
+    shape_->addChildShape(local, hull.get());
+    pieces_.push_back(std::move(hull));
+  }
+  // The tires after the body's pieces. They add no mass: the inertia below is the whole car's,
+  // given, not summed from the shapes.
   for (const TireCollider& tire : tires) {
     auto cylinder = std::make_unique<btCylinderShapeX>(btVector3(
         static_cast<btScalar>(tire.half_width_m), static_cast<btScalar>(tire.radius_m),
@@ -75,7 +76,7 @@ ChassisBody::ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, do
   body_->setActivationState(DISABLE_DEACTIVATION);
   // Swept-sphere continuous collision for fast motion: engaged when a tick moves the body more
   // than a quarter of its half width.
-  const auto half_width = static_cast<btScalar>(geometry_.half_extents.x);
+  const auto half_width = static_cast<btScalar>(geometry_.half_width_m);
   body_->setCcdMotionThreshold(0.25f * half_width);
   body_->setCcdSweptSphereRadius(0.8f * half_width);
   world_.dynamics().addRigidBody(body_.get());

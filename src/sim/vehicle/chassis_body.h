@@ -1,13 +1,14 @@
 #pragma once
-// The car's body as a Bullet rigid body: a box from the ground clearance to the roof, the centre
-// of mass at its given height, inertia of a solid box of the body's size. Both vehicle models
-// build on it. Continuous collision is on, so a car at 330 km/h (0.38 m per tick at 240 Hz)
+// The car's body as a Bullet rigid body: a compound of convex pieces with the car's outline
+// (sim/vehicle/body_hulls.h), the centre of mass at its given height, inertia of a solid box of
+// the body's size, whatever the shape. Both vehicle models build on it. Continuous collision is on, so a car at 330 km/h (0.38 m per tick at 240 Hz)
 // cannot pass through a thin wall between two ticks.
 
 #include <memory>
 #include <vector>
 
 #include "core/vec3.h"
+#include "sim/vehicle/body_hulls.h"
 #include "sim/vehicle/car_settings.h"
 #include "sim/vehicle/pose.h"
 
@@ -20,13 +21,13 @@ namespace redline {
 
 class PhysicsWorld;
 
-/// The collision box's bottom sits this far above the car's real floor (m); see chassis_body.cpp.
-inline constexpr double kFloorMarginM = 0.10;
+/// Bullet's collision margin round each convex piece of the body (m); the pieces are inset by it.
+inline constexpr double kBodyHullMarginM = 0.02;
 
 struct BodyGeometry {
-  Vec3 half_extents;     ///< Collision box half sizes (m).
-  Vec3 centre;           ///< Box centre relative to the centre of mass (m).
-  Vec3 inertia_kg_m2;    ///< Principal moments about x, y, z (kg·m²).
+  BodyHulls hulls;          ///< The collision body's convex pieces, inset by kBodyHullMarginM.
+  double half_width_m = 0;  ///< Half the body's width (m), for the continuous-collision sphere.
+  Vec3 inertia_kg_m2;       ///< Principal moments about x, y, z (kg·m²).
 };
 
 /// A tire's collision volume on the body: a cylinder about the body's x axis (the axle) that meets
@@ -42,7 +43,7 @@ BodyGeometry computeBodyGeometry(const ChassisSettings& chassis, double com_heig
 
 class ChassisBody {
  public:
-  /// `tires`: wall-only tire colliders added to the box as children 1.. of its compound shape.
+  /// `tires`: wall-only tire colliders added to the compound shape after the body's pieces.
   ChassisBody(PhysicsWorld& world, const ChassisSettings& chassis, double com_height_m,
               double spawn_height_m, const Pose& pose, const std::vector<TireCollider>& tires = {});
   ~ChassisBody();
@@ -61,7 +62,7 @@ class ChassisBody {
   PhysicsWorld& world_;
   BodyGeometry geometry_;
   double spawn_height_m_;
-  std::unique_ptr<btCollisionShape> box_;
+  std::vector<std::unique_ptr<btCollisionShape>> pieces_;
   std::vector<std::unique_ptr<btCollisionShape>> tires_;
   std::unique_ptr<btCompoundShape> shape_;
   std::unique_ptr<btRigidBody> body_;

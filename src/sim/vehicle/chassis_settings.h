@@ -2,6 +2,8 @@
 // The physical car: body, mass, wheels, steering, brakes, drivetrain layout. Shared by every
 // vehicle model. All SI; sources are in data/cars/*.toml next to each value.
 
+#include "sim/vehicle/body_outline.h"
+
 namespace redline {
 
 struct ChassisSettings {
@@ -16,6 +18,7 @@ struct ChassisSettings {
   double body_height_m = 1.252;         ///< Roof height above the ground (m).
   double ground_clearance_m = 0.12;     ///< Underbody above the ground (m).
   double cg_height_m = 0.47;            ///< Centre of mass above the ground (m).
+  BodyOutline outline;                  ///< The shape that meets walls and cars (not its mass).
 
   /// What the physics carries: the car and its driver (kg).
   [[nodiscard]] double totalMassKg() const { return mass_kg + driver_mass_kg; }
