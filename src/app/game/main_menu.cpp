@@ -34,19 +34,49 @@ std::vector<std::filesystem::path> savedReplays() {
   return out;
 }
 
+namespace {
+/// m:ss.s (or m:ss.ss), as a lap clock reads.
+std::string clockText(double s, int decimals) {
+  const int minutes = static_cast<int>(s / 60);
+  char text[32];
+  std::snprintf(text, sizeof text, "%d:%0*.*f", minutes, decimals + 3, decimals, s - 60.0 * minutes);
+  return text;
+}
+}  // namespace
+
 std::string replaySummary(const Replay& replay) {
-  // By its spec's file name: a spec given by its path, a shipped one by its name, and the
-  // default track (a session started with no --track records none) by the default's.
-  std::string text = selectedTrackPath(replay.track).stem().string() + ": ";
+  // The track by its spec's name; a spec given by a path that no longer opens by its file's
+  // name, and the default track (a session started with no --track records none) by its own.
+  const Result<TrackSpec> spec = loadTrackSpec(selectedTrackPath(replay.track));
+  std::string text = spec && !spec.value().name.empty() ? spec.value().name : selectedTrackPath(replay.track).stem().string();
+  const auto player = static_cast<std::size_t>(std::max(0, replay.player));
+  if (player < replay.names.size() && !replay.names[player].empty()) text += " - " + replay.names[player];
   if (replay.race_control) {
-    text += "race, " + std::to_string(replay.cars) + " cars, " + std::to_string(replay.laps) + (replay.laps == 1 ? " lap" : " laps");
+    text += " - race, " + std::to_string(replay.cars) + " cars, " + std::to_string(replay.laps) + (replay.laps == 1 ? " lap" : " laps");
   } else {
-    text += replay.cars == 1 ? std::string("alone") : std::to_string(replay.cars) + " cars";
+    text += replay.cars == 1 ? std::string(" - alone") : " - " + std::to_string(replay.cars) + " cars";
   }
-  char time[32];
-  std::snprintf(time, sizeof time, ", %.1f s", static_cast<double>(replay.ticks()) / std::max(1, replay.tick_hz));
-  text += time;
+  text += " - " + clockText(static_cast<double>(replay.ticks()) / std::max(1, replay.tick_hz), 1);
+  if (player < replay.lap_times_s.size() && !replay.lap_times_s[player].empty()) {
+    const std::vector<double>& laps = replay.lap_times_s[player];
+    text += ", best " + clockText(*std::min_element(laps.begin(), laps.end()), 2);
+  }
   if (replay.ending == ReplayEnding::Stopped) text += ", stopped";
+  return text;
+}
+
+std::string replayDateLabel(const std::filesystem::path& file) {
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
+  char z = 0;
+  const std::string name = file.stem().string();
+  if (std::sscanf(name.c_str(), "session-%4d-%2d-%2dT%2d-%2d-%2d%c", &year, &month, &day, &hour, &minute, &second, &z) != 7 ||
+      z != 'Z' || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59) {
+    return {};
+  }
+  static constexpr const char* kMonths[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                            "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+  char text[48];
+  std::snprintf(text, sizeof text, "%d %s %d %02d:%02d UTC", day, kMonths[month - 1], year, hour, minute);
   return text;
 }
 
@@ -86,8 +116,11 @@ MainMenuAction MainMenu::draw() {
     replay_labels_.clear();
     for (const std::filesystem::path& p : replay_files_) {
       const Result<Replay> read = readReplayFile(p);
-      replay_labels_.push_back(p.filename().string() + "  " +
-                               (read ? replaySummary(read.value()) : "(unreadable: " + read.error().key + ")"));
+      // What a player reads first: the track, who drove, what and when; the file's name only
+      // where the date cannot be read from it.
+      const std::string date = replayDateLabel(p);
+      replay_labels_.push_back((read ? replaySummary(read.value()) : "(unreadable: " + read.error().key + ")") + " - " +
+                               (date.empty() ? p.filename().string() : date));
     }
     replays_open_ = true;
     focus_ = true;

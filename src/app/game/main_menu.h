@@ -48,10 +48,14 @@ class MainMenu {
 
 /// The saved replays (the results screen's "Save replay"), newest first.
 std::vector<std::filesystem::path> savedReplays();
-/// A replay as the Replays list describes it, beside its file's name: its track, what was
-/// driven and for how long ("greeble_city: race, 6 cars, 2 laps, 30.2 s, stopped"); played
-/// under Xvfb, the list showed only session-<date>.rlr names.
+/// A replay as the Replays list describes it: its track by name, the player, what was driven,
+/// for how long and the player's best lap ("Greeble City - Anna - race, 6 cars, 2 laps - 3:30.2,
+/// best 1:41.07, stopped"). Played under Xvfb, the list first showed only session-<date>.rlr
+/// names, then began each line with them and the track's id.
 std::string replaySummary(const Replay& replay);
+/// When a saved replay was recorded, from its file's name (session-2026-12-21T09-12-33Z.rlr,
+/// UTC): "21 Dec 2026 09:12 UTC"; empty for a name of another form.
+std::string replayDateLabel(const std::filesystem::path& file);
 /// A track as the menu's list shows it: its spec's name ("Greeble City"), or its id where the
 /// spec cannot be read or names none. The id stays what the session and the CLI are given.
 std::string trackMenuLabel(const std::string& track_id);

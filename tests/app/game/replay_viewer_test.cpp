@@ -291,19 +291,35 @@ TEST(SessionReplay, ARaceReplayWhoseHeaderWasEditedIsRefused) {
   EXPECT_EQ(fewer_back.error().key, "names");
 }
 
-// The main menu's Replays list says what each file holds.
-TEST(ReplayList, SaysTheTrackWhatWasDrivenAndForHowLong) {
+// The main menu's Replays list says what each file holds as a player reads it: the track by its
+// name, who drove, what, how long and the best lap; no file names or ids.
+TEST(ReplayList, SaysTheTrackWhoDroveWhatAndForHowLong) {
   const Replay race = playedRace().replay;
-  char time[32];
-  std::snprintf(time, sizeof time, "%.1f s", static_cast<double>(race.ticks()) / 240);
-  EXPECT_EQ(replaySummary(race), "short: race, 4 cars, 1 lap, " + std::string(time));
+  ASSERT_FALSE(race.lap_times_s[0].empty());
+  const double best = *std::min_element(race.lap_times_s[0].begin(), race.lap_times_s[0].end());
+  const double length_s = static_cast<double>(race.ticks()) / 240;
+  char text[96];
+  std::snprintf(text, sizeof text, "short - Me - race, 4 cars, 1 lap - %d:%04.1f, best %d:%05.2f",
+                static_cast<int>(length_s / 60), length_s - 60 * static_cast<int>(length_s / 60),
+                static_cast<int>(best / 60), best - 60 * static_cast<int>(best / 60));
+  EXPECT_EQ(replaySummary(race), text);
   Replay alone = recordedSession(8);
-  alone.track = "/some/where/short_loop.toml";
-  EXPECT_EQ(replaySummary(alone), "short_loop: alone, 8.0 s, stopped");
+  alone.track = "/some/where/short_loop.toml";  // No longer there: by its file's name.
+  EXPECT_EQ(replaySummary(alone), "short_loop - alone - 0:08.0, stopped");
   // A session started with no --track records none: the default track, by its name (played
-  // under Xvfb, the list read ": race, 6 cars ...").
+  // under Xvfb, the list read ": race, 6 cars ...", then "greeble_city: ...").
   alone.track = "";
-  EXPECT_EQ(replaySummary(alone), "greeble_city: alone, 8.0 s, stopped");
+  EXPECT_EQ(replaySummary(alone), "Greeble City - alone - 0:08.0, stopped");
+  alone.track = "proving_ground";
+  EXPECT_EQ(replaySummary(alone), "Proving Ground - alone - 0:08.0, stopped");
+}
+
+// When it was recorded, from the name the results screen's "Save replay" gives the file.
+TEST(ReplayList, ReadsTheDateFromTheFilesName) {
+  EXPECT_EQ(replayDateLabel("/x/replays/session-2026-12-21T09-12-33Z.rlr"), "21 Dec 2026 09:12 UTC");
+  EXPECT_EQ(replayDateLabel("session-2027-01-02T23-05-00Z.rlr"), "2 Jan 2027 23:05 UTC");
+  EXPECT_EQ(replayDateLabel("my_race.rlr"), "");
+  EXPECT_EQ(replayDateLabel("session-2026-13-21T09-12-33Z.rlr"), "");
 }
 
 TEST(SessionReplay, AHeadlessRaceUnderRaceControlRoundTripsThroughTheFile) {
