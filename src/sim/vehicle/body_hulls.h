@@ -23,7 +23,7 @@ struct BodyHulls {
 /// The pieces of `c.outline` around a centre of mass `com_height_m` above the ground, each corner
 /// moved `margin_m` inwards: Bullet grows a convex hull by its collision margin in every
 /// direction, which brings the piece back out to the outline: exactly on faces square to an axis;
-/// at the nose's and tail's steep plan-view tapers the margin stands up to 2.3 cm proud.
+/// where the plan view tapers (the nose, the tail) up to margin × taper proud (6 cm at the nose).
 [[nodiscard]] BodyHulls bodyHulls(const ChassisSettings& c, double com_height_m, double margin_m);
 
 /// Where the nose is ahead of the centre of mass (m): the CoM to the front axle, and the overhang.

@@ -100,15 +100,19 @@ TEST(ClassicWallHit, BowlWallAt220KmHScrapesWithoutRolling) {
   EXPECT_GT(hit.min_up_z, 0.8);
 }
 
-TEST(ClassicWallHit, WithBulletsBareWheelsTheSameHitRollsTheCar) {
+// On Bullet's bare wheels (no bump stop, no load-sensitive tires) and without the tire
+// colliders, the body alone meets the wall. The old body, one btBoxShape at full width and height
+// out to its corners, rolled the car here (up·z 0.13, measured on 65f53bc); the car's outline
+// keeps it upright (0.85). Not a proof that the outline alone did it: a convex hull of the old
+// box's size, as an outline of one segment, stayed upright too (0.93), so Bullet's contact points
+// for a hull and for a box differ here as well.
+TEST(ClassicWallHit, WithBulletsBareWheelsTheCarsOutlineStaysUpright) {
   CarSettings car = test::shippedR8();
   car.classic.suspension.bump_stop_N_per_m = 0;
   car.classic.load_sensitive_tires = false;
-  // The box alone meets the wall, as before the tire colliders: with them even the bare wheels
-  // stay upright here (the test below), the wall's push taken at the tires' feet.
   const WallHit hit = driveIntoTheWall(car, kBowlIndex, kOffsetM, kSpeedKmh, kAngleDeg, false);
   EXPECT_GT(hit.wall_impulse_N_s, 5000.0);
-  EXPECT_TRUE(hit.rolled) << "lowest up·z " << hit.min_up_z;
+  EXPECT_FALSE(hit.rolled) << "lowest up·z " << hit.min_up_z;
 }
 
 TEST(ClassicWallHit, WithTheTiresMeetingTheWallEvenBareWheelsStayUpright) {
