@@ -2,6 +2,8 @@
 
 #include "render/passes/effects_emit.h"
 
+#include "effects_test_car.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,14 +13,8 @@ namespace {
 
 // A car at `speed_mps` along +y, its four wheels on the road with slip ratio κ and slip angle α.
 VehicleState car(double speed_mps, double kappa, double alpha_rad, double y_m = 0) {
-  VehicleState s;
-  s.velocity = {0, speed_mps, 0};
-  s.position = {0, y_m, 0.5};
-  for (std::size_t w = 0; w < 4; ++w) {
-    WheelState& wheel = s.wheels[w];
-    wheel.in_contact = true;
-    wheel.visual_radius_m = 0.33;
-    wheel.visual_centre = {w % 2 == 0 ? -0.8 : 0.8, y_m + (w < 2 ? 1.3 : -1.3), 0.33};
+  VehicleState s = effects_test::carOnTheRoad(speed_mps, y_m);
+  for (WheelState& wheel : s.wheels) {
     wheel.slip_ratio = kappa;
     wheel.slip_angle_rad = alpha_rad;
   }

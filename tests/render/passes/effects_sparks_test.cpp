@@ -3,6 +3,8 @@
 
 #include "render/passes/effects_sparks.h"
 
+#include "effects_test_car.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,15 +17,7 @@ namespace {
 // A car at `speed_mps` along +y on its four wheels (road at z = 0), its right side scraping a
 // wall at x = 1 with the normal force `force_N` (an impulse of force·dt at 240 Hz).
 VehicleState scraping(double speed_mps, double force_N, double y_m = 0) {
-  VehicleState s;
-  s.velocity = {0, speed_mps, 0};
-  s.position = {0, y_m, 0.5};
-  for (std::size_t w = 0; w < 4; ++w) {
-    WheelState& wheel = s.wheels[w];
-    wheel.in_contact = true;
-    wheel.visual_radius_m = 0.33;
-    wheel.visual_centre = {w % 2 == 0 ? -0.8 : 0.8, y_m + (w < 2 ? 1.3 : -1.3), 0.33};
-  }
+  VehicleState s = effects_test::carOnTheRoad(speed_mps, y_m);
   BodyContact& c = s.body_contact;
   c.touching = force_N > 0;
   c.point = {1.0, y_m + 1.0, 0.4};
