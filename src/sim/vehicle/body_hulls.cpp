@@ -3,6 +3,21 @@
 #include <algorithm>
 
 namespace redline {
+namespace {
+
+// A car's side is not a vertical wall: seen from the front, the body is widest at its shoulder
+// (the R8's door and side blade, a little above the wheel centres), the sill tucks in below it and
+// the door leans in (tumblehome) up to the window line. That is what meets a wall: with vertical
+// sides a flat wall touches the side's bottom or top edge, whichever a fraction of a degree of
+// roll brings nearer, and the impulse (over 20 kN·s at 245 km/h) acts 0.2 m below or 0.5 m above
+// the centre of mass, rolling the car; on the shoulder it acts near the centre of mass.
+// Estimates read off the R8's front and rear views (as the outline is): the shoulder 55 % of the
+// way from the floor to the belt line, the sill 4 cm in, the belt line 6 cm in.
+constexpr double kShoulderFraction = 0.55;
+constexpr double kSillTuckM = 0.04;
+constexpr double kBeltTumblehomeM = 0.06;
+
+}  // namespace
 
 double noseAheadOfCgM(const ChassisSettings& c) { return c.cgToFrontAxleM() + c.outline.front_axle_from_nose_m; }
 
@@ -36,8 +51,16 @@ BodyHulls bodyHulls(const ChassisSettings& c, double com_height_m, double margin
     std::vector<Vec3> piece;
     for (std::size_t k : {i - 1, i}) {
       const BodyStation& s = o.body[k];
-      section(s.from_nose_m, inset(k, o.body.size()), std::max(s.bottom_m, floor_m), s.top_m, s.half_width_m,
-              s.half_width_m, piece);
+      // Two trapezoids meeting at the shoulder: the sill below it, the tumblehome above. Their
+      // corners go into one hull, so the shoulder is the piece's widest line.
+      const double bottom = std::max(s.bottom_m, floor_m);
+      const double shoulder = bottom + kShoulderFraction * (s.top_m - bottom);
+      const double tuck = std::min(kSillTuckM, 0.25 * s.half_width_m);
+      const double home = std::min(kBeltTumblehomeM, 0.25 * s.half_width_m);
+      section(s.from_nose_m, inset(k, o.body.size()), bottom, shoulder, s.half_width_m - tuck, s.half_width_m,
+              piece);
+      section(s.from_nose_m, inset(k, o.body.size()), shoulder, s.top_m, s.half_width_m, s.half_width_m - home,
+              piece);
     }
     h.pieces.push_back(std::move(piece));
   }

@@ -167,6 +167,44 @@ TEST(ChassisBody, TheOverhangsCornersAreLowerAndRoundedBeyondTheWheels) {
   EXPECT_LT(tail_hw, 0.6 * half_w);
 }
 
+// A flat wall meets the side at its shoulder, not at the sill's or the belt line's edge, while the
+// car is rolled a few degrees either way: that is where the impulse of a hit acts (soak sequence
+// 725 rolled over a wall at 245 km/h when vertical sides put it 0.2 m below the centre of mass).
+// The shoulder is the widest line, so a hull's support point square to the side lies on it.
+TEST(ChassisBody, AWallMeetsTheSideAtItsShoulderWhileTheCarRollsAFewDegrees) {
+  const ChassisSettings& c = test::shippedR8().chassis;
+  const double com = 0.47;
+  BuiltBody built(c, com);
+  const auto& shape = static_cast<const btCompoundShape&>(*built.body.body().getCollisionShape());
+  const BodyOutline& o = c.outline;
+  const double floor = c.ground_clearance_m + kFloorMarginM;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i + 1 < o.body.size(); ++i) {
+    const BodyStation &a = o.body[i], &b = o.body[i + 1];
+    // The sides from the front wheel arch to the rear's: the nose and tail taper in plan (rounded ends).
+    if (a.bottom_m > floor || b.bottom_m > floor || a.half_width_m < 0.9 || b.half_width_m < 0.9) continue;
+    // The shoulder's height at either station (the outline's stations), the band between them.
+    const auto shoulder = [&](const BodyStation& s) { return floor + 0.55 * (s.top_m - floor); };
+    const double lo = std::min(shoulder(a), shoulder(b)), hi = std::max(shoulder(a), shoulder(b));
+    const auto& hull = static_cast<const btConvexShape&>(*shape.getChildShape(static_cast<int>(i)));
+    for (double roll_deg : {-3.0, -1.0, -0.25, 0.25, 1.0, 3.0}) {
+      const double r = roll_deg * std::numbers::pi / 180;
+      for (double side : {-1.0, 1.0}) {
+        const btVector3 d(static_cast<btScalar>(side * std::cos(r)), 0, static_cast<btScalar>(std::sin(r)));
+        const double z = hull.localGetSupportingVertex(d).z() + com;
+        SCOPED_TRACE(testing::Message() << "piece " << i << " roll " << roll_deg << " side " << side);
+        EXPECT_GE(z, lo - 2 * kBodyHullMarginM);
+        EXPECT_LE(z, hi + 2 * kBodyHullMarginM);
+        // Well clear of the sill's bottom and the belt line's top, the two edges a vertical side has.
+        EXPECT_GT(z, floor + 0.1);
+        EXPECT_LT(z, std::min(a.top_m, b.top_m) - 0.1);
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 5u);
+}
+
 // The car's mass, inertia and centre of mass come from the car file, not from the shape: a body
 // of another outline (the R8's stretched to half its size) has the same ones, and they are those
 // of the solid box of the car's length, width and height.
