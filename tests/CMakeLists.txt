@@ -148,6 +148,8 @@ redline_cli_test(play_stop_signal_tests)
 # player's units; the race session's start (the AI held, a player's jump start) and finish.
 redline_test(game_race_tests LINKS redline_app SOURCES app/game/sector_clock_test.cpp ui/hud_distance_test.cpp
   app/game/race_session_test.cpp app/game/main_menu_test.cpp)
+# The main menu driven by a virtual pad through Dear ImGui's SDL backend, as the game window reads it.
+redline_test(main_menu_pad_tests LINKS redline_app redline_imgui_backends SOURCES app/game/main_menu_pad_test.cpp)
 # The player's records: lap store, replay files, ghosts and driver names. SQLite directly too, to
 # make the files the store must refuse.
 redline_test(records_tests LINKS redline_assets SQLite::SQLite3 SOURCES assets/records/lap_store_test.cpp
