@@ -97,7 +97,7 @@ TEST_F(MainMenuPadTest, APressedOnTheOpenMenuStartsARace) {
 }
 
 // The d-pad moves down the buttons: twice down and A is Practice. (A third down from Practice
-// lands on the options column's Laps slider, which starts level with Practice's lower edge,
+// lands on an item of the options column that starts level with Practice's lower edge,
 // before a fourth reaches Replays: Dear ImGui 1.86's nearest-item scoring; seen in this test.)
 TEST_F(MainMenuPadTest, TheDpadMovesDownTheButtonsAndAPicksOne) {
   MainMenu m = menu();
