@@ -63,7 +63,7 @@ redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
   sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp
-  sim/world/body_contacts_test.cpp
+  sim/world/body_contacts_test.cpp sim/world/long_edge_split_test.cpp
   sim/world/surface_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.

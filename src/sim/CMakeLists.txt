@@ -34,6 +34,7 @@ add_library(redline_sim STATIC
   vehicle/car_state_snapshot.cpp
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp
+  world/long_edge_split.cpp
   world/wall_only_contacts.cpp
   world/body_contacts.cpp
   world/internal_edges.cpp

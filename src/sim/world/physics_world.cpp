@@ -13,6 +13,7 @@
 #include "sim/world/bvh_leaves.h"
 #include "sim/world/heightfield.h"
 #include "sim/world/internal_edges.h"
+#include "sim/world/long_edge_split.h"
 #include "sim/world/region_cached_mesh_shape.h"
 #include "sim/world/triangle_mesh.h"
 #include "sim/world/wall_only_contacts.h"
@@ -105,7 +106,10 @@ btRigidBody& PhysicsWorld::addStatic(std::unique_ptr<btCollisionShape> shape,
   return *static_bodies_.back();
 }
 
-btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& mesh, double friction) {
+btRigidBody& PhysicsWorld::addStaticMesh(const TriangleMesh& given, double friction) {
+  // No edge so long that a body's contact with it comes out wrong (long_edge_split.h); the
+  // raycasts and the surfaces read the same split triangles.
+  const TriangleMesh mesh = splitLongEdges(given, kMaxContactEdgeM);
   auto data = std::make_unique<MeshData>();
   for (const Vec3& v : mesh.vertices) {
     data->vertices.push_back(static_cast<btScalar>(v.x));

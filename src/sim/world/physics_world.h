@@ -52,7 +52,8 @@ class PhysicsWorld {
                          double friction);
 
   /// Adds a static triangle mesh (a btBvhTriangleMeshShape that caches its box queries:
-  /// region_cached_mesh_shape.h), copying its data.
+  /// region_cached_mesh_shape.h), copying its data, its edges split to kMaxContactEdgeM
+  /// (long_edge_split.h: Bullet's contacts with longer triangles come out wrong).
   btRigidBody& addStaticMesh(const TriangleMesh& mesh, double friction);
 
   /// Adds a static terrain (btHeightfieldTerrainShape), copying its heights.

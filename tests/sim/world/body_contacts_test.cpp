@@ -13,6 +13,7 @@
 
 #include "sim/scenarios/proving_ground_rig.h"
 #include "sim/world/physics_world.h"
+#include "sim/world/triangle_mesh.h"
 #include "test_car.h"
 
 namespace redline {
@@ -26,16 +27,20 @@ TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) 
   // (which the wall's friction turns further in and spins off).
   ProvingGroundRig rig(test::shippedR8(), ScenarioOptions{.model = VehicleModel::Sim},
                        Pose{{kWallX - 0.5 * test::shippedR8().chassis.body_width_m - 0.15, 0, 0}, 0, 0});
-  // A concrete wall 1 m thick and 1.5 m high along +y, its face at x = kWallX.
-  btTransform at = btTransform::getIdentity();
-  at.setOrigin(btVector3(static_cast<btScalar>(kWallX + 0.5), 500, 0.75f));
-  rig.simulation().world().addStatic(std::make_unique<btBoxShape>(btVector3(0.5f, 600, 0.75f)), at, 0.5);
+  // A concrete wall 1.5 m high along +y, its face at x = kWallX, as the tracks' walls are: a
+  // triangle mesh, here one 1200 m panel. PhysicsWorld splits it (long_edge_split.h); whole,
+  // Bullet's contact normals with it came out tens of degrees wrong and stopped the car dead.
+  TriangleMesh wall;
+  wall.vertices = {{kWallX, -100, 0}, {kWallX, 1100, 0}, {kWallX, 1100, 1.5}, {kWallX, -100, 1.5}};
+  wall.triangles = {{0, 2, 1}, {0, 3, 2}};  // Counter-clockwise seen from the road (-x).
+  rig.simulation().world().addStaticMesh(wall, 0.5);
   rig.settle();
   rig.simulation().vehicle(0).setForwardSpeed(25.0);
   rig.step(DriverInput{});
   // On its wheels on open road, the body touches nothing.
   EXPECT_FALSE(rig.state().body_contact.touching);
-  int touching = 0;
+  int touching = 0, pushed = 0;
+  double first_touch_mps = 0;
   double worst_point_m = 0, worst_normal = 0, worst_speed_share = 0, impulse_Ns = 0;
   for (int tick = 0; tick < 3 * 240; ++tick) {
     // Steered to hold its course a quarter of a degree into the wall (x right, y ahead; positive
@@ -48,8 +53,11 @@ TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) 
     rig.step(in);
     const VehicleState& s = rig.state();
     const BodyContact& c = s.body_contact;
-    if (!c.touching || c.normal_impulse_Ns <= 0) continue;
-    ++touching;
+    if (!c.touching) continue;
+    if (touching++ == 0) first_touch_mps = s.velocity.y;
+    // Brushing it within the contacts' margin pushes on some ticks and not on others.
+    if (c.normal_impulse_Ns <= 0) continue;
+    ++pushed;
     impulse_Ns += c.normal_impulse_Ns;
     worst_point_m = std::max(worst_point_m, std::abs(c.point.x - kWallX));
     worst_normal = std::max(worst_normal, std::abs(c.normal.x + 1));
@@ -60,7 +68,11 @@ TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) 
     worst_speed_share = std::max(worst_speed_share, std::abs(c.sliding_speed_mps - along_mps) / allowance);
     EXPECT_NEAR(c.normal_force_N, c.normal_impulse_Ns / rig.dt(), 1e-6 * c.normal_force_N);
   }
-  EXPECT_GT(touching, 240);  // At least a second along the wall.
+  EXPECT_GT(touching, 240);  // At least a second along the wall,
+  EXPECT_GT(pushed, 24);     // pushed off it for a tenth of that,
+  // and sliding along it: no snag. Bullet's contacts with a wall triangle 1200 m long stopped the
+  // car from 26.6 m/s within 36 ticks (long_edge_split.h).
+  EXPECT_GT(rig.state().velocity.y, 0.95 * first_touch_mps);
   EXPECT_LT(worst_point_m, 0.02);
   EXPECT_LT(worst_normal, 0.02);
   EXPECT_LE(worst_speed_share, 1.0);
@@ -69,3 +81,4 @@ TEST(BodyContacts, ACarScrapingAWallReportsThePointOnTheWallAndItsSlidingSpeed) 
 
 }  // namespace
 }  // namespace redline
+
