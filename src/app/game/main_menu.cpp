@@ -17,6 +17,13 @@ namespace redline {
 
 namespace {
 constexpr float kButtonW = 260;
+// Every row of both columns is this tall (px), the buttons and the options alike. Dear ImGui
+// 1.86 moves a pad's or the arrows' "down" to the nearest item below, and counts an item in the
+// other column as barely further away sideways than one straight below: with the options' rows
+// 19 px and the buttons' 38, an option starting level with a button's lower edge came before the
+// next button (a third down from Race went right, not to Replays). Rows of one height line up,
+// so "down" stays in its column and "right" crosses.
+constexpr float kRowH = 38;
 
 constexpr int kMaxLaps = 50;
 }  // namespace
@@ -102,7 +109,7 @@ MainMenuAction MainMenu::draw() {
   MainMenuAction action = MainMenuAction::None;
   ImGui::BeginGroup();
   const auto start = [&](const char* label, GameMode mode) {
-    if (menuButton(label, {kButtonW, 38})) {
+    if (menuButton(label, {kButtonW, kRowH})) {
       setup_.mode = mode;
       action = MainMenuAction::Start;
     }
@@ -111,7 +118,7 @@ MainMenuAction MainMenu::draw() {
   start("Race", GameMode::Race);
   start("Time trial (against the ghost)", GameMode::Trial);
   start("Practice", GameMode::Practice);
-  if (menuButton("Replays", {kButtonW, 38})) {
+  if (menuButton("Replays", {kButtonW, kRowH})) {
     replay_files_ = savedReplays();
     replay_labels_.clear();
     for (const std::filesystem::path& p : replay_files_) {
@@ -125,12 +132,14 @@ MainMenuAction MainMenu::draw() {
     replays_open_ = true;
     focus_ = true;
   }
-  if (menuButton("Settings", {kButtonW, 38})) action = MainMenuAction::Settings;
-  if (menuButton("Quit", {kButtonW, 38})) action = MainMenuAction::Quit;
+  if (menuButton("Settings", {kButtonW, kRowH})) action = MainMenuAction::Settings;
+  if (menuButton("Quit", {kButtonW, kRowH})) action = MainMenuAction::Quit;
   ImGui::EndGroup();
   ImGui::SameLine(0, 24);
   ImGui::BeginGroup();
   ImGui::PushItemWidth(240);
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding,
+                      {ImGui::GetStyle().FramePadding.x, 0.5f * (kRowH - ImGui::GetFontSize())});
   const auto combo = [](const char* label, int& index, const std::vector<std::string>& names) {
     if (ImGui::BeginCombo(label, names[static_cast<std::size_t>(index)].c_str())) {
       for (std::size_t i = 0; i < names.size(); ++i) {
@@ -141,8 +150,6 @@ MainMenuAction MainMenu::draw() {
   };
   combo("Track", track_, track_labels_);
   combo("Car", car_, cars_);
-  ImGui::Separator();
-  ImGui::TextUnformatted("Race");
   ImGui::SliderInt("Laps", &setup_.laps, 1, kMaxLaps);
   ImGui::SliderInt("Opponents", &setup_.opponents, 0, kMaxOpponents);
   // More than one: a split-screen race (keyboard halves, then a pad each; README, "Split screen").
@@ -153,6 +160,7 @@ MainMenuAction MainMenu::draw() {
   int level = static_cast<int>(setup_.difficulty);
   const char* levels[] = {"Novice", "Amateur", "Pro", "Alien"};
   if (ImGui::Combo("Difficulty", &level, levels, 4)) setup_.difficulty = static_cast<Difficulty>(level);
+  ImGui::PopStyleVar();
   ImGui::PopItemWidth();
   ImGui::Spacing();
   ImGui::TextDisabled("Arrows / d-pad to move, Enter / A to pick");

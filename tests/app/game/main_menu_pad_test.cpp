@@ -91,9 +91,7 @@ TEST_F(MainMenuPadTest, APressedOnTheOpenMenuStartsARace) {
   EXPECT_EQ(m.setup().mode, GameMode::Race);
 }
 
-// The d-pad moves down the buttons: twice down and A is Practice. (A third down from Practice
-// lands on an item of the options column that starts level with Practice's lower edge,
-// before a fourth reaches Replays: Dear ImGui 1.86's nearest-item scoring; seen in this test.)
+// The d-pad moves down the buttons: twice down and A is Practice.
 TEST_F(MainMenuPadTest, TheDpadMovesDownTheButtonsAndAPicksOne) {
   MainMenu m = menu();
   for (int k = 0; k < 3; ++k) frame(m);
@@ -101,6 +99,28 @@ TEST_F(MainMenuPadTest, TheDpadMovesDownTheButtonsAndAPicksOne) {
   EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_DPAD_DOWN), MainMenuAction::None);
   EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_A), MainMenuAction::Start);
   EXPECT_EQ(m.setup().mode, GameMode::Practice);
+}
+
+// Down stays in the buttons' column all the way: four downs from Race are Settings. (With the
+// options' rows shorter than the buttons', the third went to an option level with Practice's
+// lower edge: Dear ImGui 1.86's nearest-item scoring; main_menu.cpp's kRowH.)
+TEST_F(MainMenuPadTest, DownStaysInTheButtonsColumn) {
+  MainMenu m = menu();
+  for (int k = 0; k < 3; ++k) frame(m);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_DPAD_DOWN), MainMenuAction::None) << k;
+  EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_A), MainMenuAction::Settings);
+}
+
+// Right crosses to the options and left comes back to the button it left: right, left, down, A
+// from Race is the time trial.
+TEST_F(MainMenuPadTest, RightCrossesToTheOptionsAndLeftComesBack) {
+  MainMenu m = menu();
+  for (int k = 0; k < 3; ++k) frame(m);
+  EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_DPAD_RIGHT), MainMenuAction::None);
+  EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_DPAD_LEFT), MainMenuAction::None);
+  EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_DPAD_DOWN), MainMenuAction::None);
+  EXPECT_EQ(press(m, SDL_CONTROLLER_BUTTON_A), MainMenuAction::Start);
+  EXPECT_EQ(m.setup().mode, GameMode::Trial);
 }
 
 }  // namespace
