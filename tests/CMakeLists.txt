@@ -70,7 +70,7 @@ redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/track/crossing_progress_test.cpp
   sim/race/race_test.cpp sim/race/crossing_race_test.cpp
-  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp)
+  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp sim/race/wrong_way_reset_test.cpp)
 # The competition's pure parts: the lap delta, the lap buffer (ghost, delta, telemetry), race
 # control's state machine on a made-up field and the stuck hint.
 redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp

@@ -315,6 +315,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   const std::uint64_t sent_before = host_->totalSentData;
   std::vector<DriverInput> inputs(field.cars());
   stats_.starved_ai_ticks.assign(field.cars(), 0);
+  stats_.trace.assign(field.cars(), {});
   double cpu_total_s = 0;
   std::int64_t tick = 0;
   const double give_up_s = kGiveUpSPerLap * settings_.laps;
@@ -354,6 +355,17 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     }
     field.step(inputs);
     ++stats_.ticks;
+    if (field.sim().clock().count() % 240 == 0) {
+      for (std::size_t i = 0; i < field.cars(); ++i) {
+        const VehicleState& v = field.state(i);
+        const TrackProgress& p = field.progress(i);
+        const Vec3& tangent = track_->centerline[p.index()].tangent;
+        const Vec3 forward = forwardAxis(v);
+        stats_.trace[i].push_back({field.sim().clock().seconds(), field.control()->standing(static_cast<int>(i)).distance_m,
+                                   p.distanceTravelledM(), groundSpeedMps(v), forward.x * tangent.x + forward.y * tangent.y,
+                                   p.wrongWay(), v.gear});
+      }
+    }
     ++tick;
     if (field.sim().clock().count() % settings_.snapshot_every_ticks == 0) {
       Snapshot snap;

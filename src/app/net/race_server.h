@@ -83,6 +83,19 @@ struct ServerStats {
   /// did not finish, read after run().
   std::vector<CarRaceResult> cars;
   std::vector<std::int64_t> starved_ai_ticks;
+  /// Each car once a second of the race, by grid slot: where a car that did not finish went
+  /// (the wrong way, stuck, round in circles), read after run().
+  struct CarTraceSample {
+    double t_s = 0;            ///< Since the race started (s).
+    double race_m = 0;         ///< Race control's distance (m): laps·length + lap distance.
+    double odometer_m = 0;     ///< Distance driven (m).
+    double speed_mps = 0;
+    /// The car's heading against the road's there: cos of the angle (1 along it, −1 the wrong way).
+    double along_road = 0;
+    bool wrong_way = false;    ///< TrackProgress's Wrong Way.
+    int gear = 0;
+  };
+  std::vector<std::vector<CarTraceSample>> trace;
   /// Grid slots whose client had not confirmed the results (by ENet's acknowledgement, then its
   /// leaving) when the server left.
   std::vector<int> results_unconfirmed;

@@ -229,9 +229,9 @@ const std::vector<std::optional<LapRecord>>& RaceField::step(const std::vector<D
     e.touching_wall = on_wall;
     if (touching_cars_[i] && !e.touching_car) ++e.result.car_contacts;
     e.touching_car = touching_cars_[i];
-    // Stuck against something, or upset: back onto the road where it is, facing the right way.
-    // Standing still on the grid is not being stuck.
-    if ((!control_ || control_->mayDrive()) && e.stuck.update(s, now, dt)) {
+    // Stuck against something, going the wrong way, or upset: back onto the road where it is,
+    // facing the right way. Standing still on the grid is not being stuck.
+    if ((!control_ || control_->mayDrive()) && e.stuck.update(s, e.progress->wrongWay(), now, dt)) {
       putBack(i);
       ++e.result.resets;
     }

@@ -9,8 +9,10 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <random>
 #include <thread>
@@ -91,12 +93,22 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
   for (const ClassifiedCar& c : run.server.cars) {
     const auto g = static_cast<std::size_t>(c.car);
     const CarRaceResult* r = g < run.stats.cars.size() ? &run.stats.cars[g] : nullptr;
-    std::printf("  P%d %s (grid %d): %s, %d laps, %.3f s; resets %d (off road %d), walls %d, contacts %d, %.0f m; "
-                "AI for want of inputs %lld ticks\n",
+    std::printf("  P%d %s (grid %d): %s, %d laps, %.3f s; resets %d (off road %d), walls %d, contacts %d, %.0f m, "
+                "wrong way %d times; AI for want of inputs %lld ticks\n",
                 c.position, c.name.c_str(), c.car, carRaceStatusName(c.status), c.laps, c.time_s.value_or(-1),
                 r ? r->resets : -1, r ? r->off_road_resets : -1, r ? r->wall_hits : -1, r ? r->car_contacts : -1,
-                r ? r->distance_m : -1.0,
+                r ? r->distance_m : -1.0, r ? r->wrong_way_events : -1,
                 static_cast<long long>(g < run.stats.starved_ai_ticks.size() ? run.stats.starved_ai_ticks[g] : -1));
+  }
+  // Where each car that did not finish went, second by second.
+  for (const ClassifiedCar& c : run.server.cars) {
+    const auto g = static_cast<std::size_t>(c.car);
+    if (c.status == CarRaceStatus::Finished || g >= run.stats.trace.size()) continue;
+    std::printf("  grid %d, every second: race m, odometer m, speed m/s, heading along the road (cos), wrong way, gear\n", c.car);
+    for (const net::ServerStats::CarTraceSample& t : run.stats.trace[g]) {
+      std::printf("    %5.0f s %7.1f m %7.1f m %5.1f m/s %+5.2f %s g%d\n", t.t_s, t.race_m, t.odometer_m, t.speed_mps, t.along_road,
+                  t.wrong_way ? "WRONG WAY" : "-", t.gear);
+    }
   }
   for (const Result<net::ClientOutcome>& o : run.clients) {
     if (o.ok()) {
@@ -143,12 +155,16 @@ TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassificati
   std::unique_ptr<test::LossyRelay> relay;
   // 3 laps, as the issue asks (issue 20's Must show): a race long enough for the bots' driving
   // through 300 ms of round trip, and the results' delivery at its end, to be what is tested.
-  const LanRun run = race(8, 3, [&relay](std::uint16_t server_port) {
+  // REDLINE_LAN_LOSSY_LAPS races fewer (scripts/lan-lossy's third argument): the start, where
+  // the field is tangled, comes round more often per minute.
+  const char* laps_env = std::getenv("REDLINE_LAN_LOSSY_LAPS");
+  const int laps = laps_env ? std::clamp(std::atoi(laps_env), 1, 3) : 3;
+  const LanRun run = race(8, laps, [&relay](std::uint16_t server_port) {
     relay = std::make_unique<test::LossyRelay>(server_port, 0.10, 0.150, 20);
     return relay->port();
   });
   std::printf("relay: %.1f s of CPU over the race's %.1f s\n", relay->cpuS(), run.stats.race_wall_s);
-  expectEveryClientHasTheServersClassification(run, 8, 3);
+  expectEveryClientHasTheServersClassification(run, 8, laps);
   EXPECT_TRUE(run.stats.results_unconfirmed.empty()) << run.stats.results_unconfirmed.size() << " clients never confirmed the results";
   // The relay did lose about a tenth of what it carried, so the run above was a lossy one.
   const double lost = static_cast<double>(relay->dropped()) / static_cast<double>(relay->dropped() + relay->delivered());
