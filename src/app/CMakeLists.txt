@@ -15,7 +15,7 @@ add_library(redline_app STATIC cli/car_selection.cpp cli/result_json.cpp cli/tes
   cli/server_command.cpp cli/server_json.cpp cli/drive_connect.cpp cli/server_bench.cpp
   net/message_codec.cpp net/enet_host.cpp net/race_server.cpp net/car_snapshot_of.cpp net/race_client.cpp net/dead_reckoning.cpp
   net/own_car_prediction.cpp net/remote_cars.cpp net/window_link.cpp net/race_car.cpp net/net_window.cpp
-  net/net_window_input.cpp net/net_window_ticks.cpp net/net_window_thread.cpp)
+  net/net_window_input.cpp net/net_window_ticks.cpp net/net_window_thread.cpp net/put_back_watch.cpp)
 # The SCR protocol's text and what a client's actuators mean to the sim (no sockets, no SDL): a
 # library of its own, so the fuzzer and the unit tests link it alone.
 add_library(redline_scr_wire STATIC scr/scr_wire.cpp scr/scr_driver_input.cpp scr/scr_simple_driver.cpp)

@@ -348,7 +348,8 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
     j["thread"] = {{"ticks_run", t.ticks_run},     {"ticks_skipped", t.ticks_skipped}, {"input_messages", t.input_messages},
                    {"late_ticks", t.late_ticks},   {"max_late_ms", t.max_late_s * 1000}, {"wakes", t.wakes},
                    {"server_held_ticks", t.server_held_ticks}, {"server_dropped_ticks", t.server_dropped_ticks},
-                   {"near_snapshots", t.near_snapshots}, {"near_corrections", t.near_corrections}};
+                   {"near_snapshots", t.near_snapshots}, {"near_corrections", t.near_corrections},
+                   {"rejoins", t.rejoins}, {"put_back_in_neutral", t.put_back_in_neutral}};
     if (stopped) j["stopped_by"] = stopSignalName(stopSignal());
     if (view.results) j["race"] = raceClassificationJson(*view.results);
     std::cout << jsonLine(j) << '\n';

@@ -10,7 +10,7 @@
 #include "app/net/message_codec.h"
 #include "app/net/net_window_ticks.h"
 #include "app/net/race_car.h"
-#include "app/net/server_reset.h"
+#include "app/net/put_back_watch.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
 #include "sim/ai/difficulty.h"
@@ -35,6 +35,8 @@ struct Autopilot {
   std::unique_ptr<AiDriver> driver;
   std::unique_ptr<TrackProgress> progress;
   std::vector<TrafficCar> traffic;
+  /// The server putting our car back on the road: the AI rejoins its line (put_back_watch.h).
+  std::unique_ptr<PutBackWatch> put_back;
 };
 
 }  // namespace
@@ -146,6 +148,7 @@ void NetWindowThread::run() {
                                                              : shortestPathLine(c, o.pilot->ai.edge_margin_m);
           fillSpeedProfile(o.pilot->line, carLimits(*o.car, VehicleModel::Sim, o.pilot->ai.grip_margin));
           o.pilot->driver = std::make_unique<AiDriver>(c, o.pilot->line, *o.car, o.pilot->ai);
+          o.pilot->put_back = std::make_unique<PutBackWatch>(*o.track, 1.0 / link.welcome()->tick_hz);
         }
       }
     }
@@ -183,10 +186,13 @@ void NetWindowThread::run() {
             near = near || (j != slot && std::hypot(c.x_m - mine.x_m, c.y_m - mine.y_m, c.z_m - mine.z_m) < NetThreadStats::kNearM);
           }
           const std::int64_t corrections = o.prediction->stats().corrections;
-          const Vec3 was = o.prediction->state().position;
           o.prediction->reconcile(snap.input_ack, mine);
-          const Vec3& is = o.prediction->state().position;
-          if (o.pilot && std::hypot(is.x - was.x, is.y - was.y) > kServerResetJumpM) o.pilot->driver->rejoin();
+          // Put back on the road in neutral (put_back_watch.h's second sign): the prediction too.
+          if (o.pilot) {
+            if (std::optional<Pose> road = o.pilot->put_back->onSnapshot(snap.tick, snap.phase, mine, o.prediction->state().gear)) {
+              o.prediction->placeAt(*road);
+            }
+          }
           if (near) {
             ++o.stats.near_snapshots;
             o.stats.near_corrections += o.prediction->stats().corrections - corrections;
@@ -247,6 +253,7 @@ void NetWindowThread::run() {
             if (!o.pilot->progress) {
               o.pilot->progress = std::make_unique<TrackProgress>(o.track->centerline, ProgressSettings{}, s.position, 0.0);
             }
+            if (o.pilot->put_back->rejoinNow(s.position)) o.pilot->driver->rejoin();
             o.pilot->progress->update(s.position, s.velocity, static_cast<double>(*tick) * dt, dt);
             in = o.pilot->driver->drive(s, o.pilot->progress->index(), o.pilot->progress->lapDistanceM(), o.pilot->traffic, dt);
           }
@@ -303,6 +310,10 @@ void NetWindowThread::publish() {
   }
   if (o.ticks) tick_due_s_ = o.ticks->dueS(o.ticks->tick());
   v.thread = o.stats;
+  if (o.pilot) {
+    v.thread.rejoins = o.pilot->put_back->rejoins();
+    v.thread.put_back_in_neutral = o.pilot->put_back->putBackInNeutral();
+  }
   if (o.latest_new) {
     v.latest = o.latest;
     o.latest_new = false;

@@ -58,6 +58,10 @@ struct NetThreadStats {
   /// may be a touch rather than an input the server held or dropped.
   std::int64_t near_snapshots = 0;
   std::int64_t near_corrections = 0;
+  /// The autopilot's: times it rejoined its line after the server put the car back, and of
+  /// those, times the prediction was put back in neutral with it (put_back_watch.h).
+  int rejoins = 0;
+  int put_back_in_neutral = 0;
   static constexpr double kNearM = 5;
 };
 

@@ -14,7 +14,7 @@
 #include "app/net/message_codec.h"
 #include "app/net/own_car_prediction.h"
 #include "app/net/race_car.h"
-#include "app/net/server_reset.h"
+#include "app/net/put_back_watch.h"
 #include "app/net/tick_wait.h"
 #include "sim/ai/ai_driver.h"
 #include "sim/ai/car_limits.h"
@@ -34,13 +34,6 @@ constexpr double kPingEveryS = 0.5;
 // A client this far behind its tick clock (its thread starved of CPU) starts again from now
 // rather than run the backlog through (s), as the server does (race_server.cpp).
 constexpr double kCatchUpS = 0.25;
-// The server's car moved between two snapshots this much farther than its speed in either
-// allows (m): it was put back on the road (stuck, upset, off it). A car stuck against a wall is
-// put on the road's centre a few metres away, at rest, under kServerResetJumpM; the field's own AI
-// rejoins its line there (RaceField::putBack), and ours must too, or it steers on from where it
-// was (its line offset and steering state) and back into the wall. A metre is well above a
-// snapshot's rounding (millimetres) and the speed's change over a snapshot's 33 ms.
-constexpr double kResetSlackM = 1;
 
 Error netError(const std::string& expected, const std::string& got) { return Error{"", 0, "--connect", expected, got}; }
 
@@ -65,12 +58,8 @@ struct Driver {
   std::unique_ptr<AiDriver> driver;
   std::unique_ptr<OwnCarPrediction> own;
   std::unique_ptr<TrackProgress> progress;
-  std::optional<Vec3> last_position;
-  std::optional<std::pair<std::uint32_t, CarSnapshot>> last_own;  ///< Our car in the last snapshot, at its tick.
-  bool put_back = false;  ///< A snapshot showed our car put back on the road; rejoin at the next tick.
-  /// Until a snapshot shows the server's car in gear (our Up reached it), its neutral is not a
-  /// reset: off the grid (it starts there), or after the prediction was put back with it.
-  bool awaiting_gear = true;
+  /// The server putting our car back on the road: the AI rejoins its line (put_back_watch.h).
+  std::unique_ptr<PutBackWatch> put_back;
   /// Every other car as the last snapshot had it, and as the AI sees it this tick: carried
   /// forward along the road by the horizon its own car is (predictState), so that all the cars
   /// it judges gaps between are at the same instant. Left at the snapshot's instant, a car
@@ -124,32 +113,8 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       const CarSnapshot& mine = s->cars[static_cast<std::size_t>(start->your_slot)];
       if (d && d->own && s->input_ack > 0) d->own->reconcile(s->input_ack, mine);
       if (d) {
-        if (d->last_own) {
-          const CarSnapshot& was = d->last_own->second;
-          const double dt_s = static_cast<double>(s->tick - d->last_own->first) * kTickS;
-          const double moved_m = std::hypot(mine.x_m - was.x_m, mine.y_m - was.y_m);
-          const double could_m = std::max(std::hypot(was.vx_mps, was.vy_mps), std::hypot(mine.vx_mps, mine.vy_mps)) * dt_s;
-          if (moved_m > could_m + kResetSlackM) d->put_back = true;
-        }
-        d->last_own = std::make_pair(s->tick, mine);
-        // Put back on the road, the server's car is in neutral (SimVehicle::resetTo resets the
-        // gearbox; a manual box starts there, as on the grid), at rest on the road's pose there
-        // (RaceField::putBack). The prediction takes the server's body at a correction but keeps
-        // its own gearbox: still in gear, its AI (which picks its own gears) asked for none, the
-        // server's car sat in neutral with its engine revving, was put back every 4 s for
-        // standing still, and was retired 30 s on, its followers queued behind it (7 of 8 cars
-        // retired in one lossy run). For a bot the server's neutral mid-race means only that:
-        // our car is put back the same way, in neutral, and the AI asks for first.
-        const bool racing_now = s->phase != RacePhase::Grid && s->phase != RacePhase::Lights;
-        if (mine.gear != 0) {
-          d->awaiting_gear = false;
-        } else if (racing_now && d->own && !d->awaiting_gear && d->own->state().gear != 0) {
-          const Vec3 p{mine.x_m, mine.y_m, mine.z_m};
-          d->own->placeAt(d->track.roadPose(d->track.centerline.nearest(p)));
-          d->awaiting_gear = true;
-          d->put_back = true;
-          ++out.put_back_in_neutral;
-        }
+        // Put back on the road in neutral (put_back_watch.h's second sign): the prediction too.
+        if (std::optional<Pose> at = d->put_back->onSnapshot(s->tick, s->phase, mine, d->own->state().gear)) d->own->placeAt(*at);
       }
       if (d && d->progress) {
         // Every other car as the AI's traffic rules see it, once per snapshot.
@@ -221,6 +186,7 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       // The car as the server makes it for a bot (race_car.h), on our lobby slot's grid place.
       d->own = std::make_unique<OwnCarPrediction>(d->track, raceCarFor(d->car, false, d->ai), d->track.gridPose(welcome->slot),
                                                   welcome->tick_hz);
+      d->put_back = std::make_unique<PutBackWatch>(d->track, 1.0 / welcome->tick_hz);
       out.track = d->track.name;
       sendBytes(server, kControlChannel, encodeMessage(Ready{true}), true);
       said_ready = true;
@@ -264,17 +230,7 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       // Our car after the last input we sent: as the server will have it when this one arrives.
       const VehicleState& s = d->own->state();
       if (!d->progress) d->progress = std::make_unique<TrackProgress>(d->track.centerline, ProgressSettings{}, s.position, 0.0);
-      bool jumped = false;
-      if (d->last_position) {
-        const double dx = s.position.x - d->last_position->x, dy = s.position.y - d->last_position->y;
-        jumped = std::hypot(dx, dy) > kServerResetJumpM;
-      }
-      if (jumped || d->put_back) {
-        d->driver->rejoin();
-        d->put_back = false;
-        ++out.rejoins;
-      }
-      d->last_position = s.position;
+      if (d->put_back->rejoinNow(s.position)) d->driver->rejoin();
       d->progress->update(s.position, s.velocity, static_cast<double>(tick) * kTickS, kTickS);
       // The others carried forward to that instant: the snapshot left the server half a round
       // trip before it arrived, and this input reaches it half a trip from now. By their speeds
@@ -317,6 +273,8 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
   }
   out.race = *result;
   out.prediction = d->own->stats();
+  out.rejoins = d->put_back->rejoins();
+  out.put_back_in_neutral = d->put_back->putBackInNeutral();
   if (!pings_ms.empty()) {
     std::vector<double> sorted = pings_ms;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
