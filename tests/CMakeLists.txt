@@ -252,7 +252,7 @@ add_subdirectory(fuzz)
 # clients for 3 laps, 8 through a lossy relay (10 % loss, 150 ms each way) for 3 too, a client
 # process killed mid-race, a hostile client. Apart, so that `ctest -R LanRace` runs the races.
 redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp
-  app/net/put_back_watch_test.cpp)
+  app/net/put_back_watch_test.cpp app/net/input_batcher_test.cpp app/net/race_server_input_test.cpp)
 redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp)
 redline_test(net_thread_tests LINKS redline_app SOURCES app/net/net_window_thread_test.cpp)
 redline_cli_test(net_thread_tests)

@@ -11,6 +11,7 @@
 
 #include "app/cli/car_selection.h"
 #include "app/net/enet_host.h"
+#include "app/net/input_batcher.h"
 #include "app/net/message_codec.h"
 #include "app/net/own_car_prediction.h"
 #include "app/net/race_car.h"
@@ -28,8 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kTickS = 1.0 / 240;
-constexpr int kSendEveryTicks = 4;   // 60 messages a second...
-constexpr std::size_t kInputsPerSend = 8;  // ...each with the last 8 ticks: every tick sent twice.
 constexpr double kPingEveryS = 0.5;
 // A client this far behind its tick clock (its thread starved of CPU) starts again from now
 // rather than run the backlog through (s), as the server does (race_server.cpp).
@@ -200,7 +199,7 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
 
   // The race: a tick of our own every 1/240 s from the start's arrival.
   const double race_t0 = nowS();
-  std::deque<DriverInput> sent;
+  InputBatcher batcher;  // Every tick sent twice (input_batcher.h).
   std::uint32_t tick = 0;
   double next_ping_s = race_t0;
   while (!result && !failure && server && !stopped()) {
@@ -247,13 +246,8 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       in = d->driver->drive(s, d->progress->index(), d->progress->lapDistanceM(), d->traffic, kTickS);
     }
     d->own->step(tick, in);
-    sent.push_back(in);
-    while (sent.size() > kInputsPerSend) sent.pop_front();
-    if (tick % kSendEveryTicks == 0) {
-      InputBatch batch;
-      batch.last_tick = tick;
-      batch.inputs.assign(sent.begin(), sent.end());
-      sendBytes(server, kRaceChannel, encodeMessage(batch), false);
+    if (const std::optional<InputBatch> batch = batcher.add(tick, in)) {
+      sendBytes(server, kRaceChannel, encodeMessage(*batch), false);
       ++out.inputs_sent;
     }
     if (now >= next_ping_s) {

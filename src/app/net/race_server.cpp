@@ -80,6 +80,20 @@ void RaceServer::queueInputs(Client& client, const InputBatch& batch) {
   }
 }
 
+std::optional<DriverInput> RaceServer::takeInput(Client& client) {
+  if (!client.inputs.empty()) {
+    client.held = client.inputs.front();
+    client.inputs.pop_front();
+    client.applied_tick = client.input_ticks.front();
+    client.input_ticks.pop_front();
+    client.starved_ticks = 0;
+    return client.held;
+  }
+  if (!client.last_input_tick) return RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
+  if (++client.starved_ticks > kStarvedTicks) return std::nullopt;
+  return client.held;
+}
+
 void RaceServer::broadcastLobby(double now_s) {
   Lobby lobby;
   lobby.opponents = static_cast<std::uint8_t>(settings_.opponents);
@@ -337,20 +351,11 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
       Client* c = impl_->by_grid[i];
       if (!c || c->gone) {
         inputs[i] = field.aiInput(i);
-      } else if (!c->inputs.empty()) {
-        c->held = c->inputs.front();
-        c->inputs.pop_front();
-        c->applied_tick = c->input_ticks.front();
-        c->input_ticks.pop_front();
-        c->starved_ticks = 0;
-        inputs[i] = c->held;
-      } else if (!c->last_input_tick) {
-        inputs[i] = RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
-      } else if (++c->starved_ticks > kStarvedTicks) {
+      } else if (const std::optional<DriverInput> in = takeInput(*c)) {
+        inputs[i] = *in;
+      } else {
         inputs[i] = field.aiInput(i);
         ++stats_.starved_ai_ticks[i];
-      } else {
-        inputs[i] = c->held;
       }
     }
     field.step(inputs);

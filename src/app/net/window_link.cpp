@@ -7,8 +7,6 @@
 
 namespace redline::net {
 namespace {
-constexpr int kSendEveryTicks = 4;         // As race_client.cpp: 60 messages a second...
-constexpr std::size_t kInputsPerSend = 8;  // ...each with the last 8 ticks.
 // The server silent this long (no message at all) in the lobby or the race: it is gone (s).
 constexpr double kSilenceS = 15;
 }  // namespace
@@ -116,13 +114,9 @@ void WindowLink::setReady(bool ready) {
 }
 
 void WindowLink::sendInput(std::uint32_t tick, const DriverInput& input) {
-  sent_.push_back(input);
-  while (sent_.size() > kInputsPerSend) sent_.pop_front();
-  if (tick % kSendEveryTicks != 0) return;
-  InputBatch batch;
-  batch.last_tick = tick;
-  batch.inputs.assign(sent_.begin(), sent_.end());
-  send(kRaceChannel, encodeMessage(batch), false);
+  const std::optional<InputBatch> batch = batcher_.add(tick, input);
+  if (!batch) return;
+  send(kRaceChannel, encodeMessage(*batch), false);
   ++input_messages_;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/net/enet_host.h"
+#include "app/net/input_batcher.h"
 #include "app/net/race_messages.h"
 
 namespace redline::net {
@@ -84,7 +85,7 @@ class WindowLink {
   double started_at_s_ = 0, last_heard_s_ = 0;
   std::uint32_t newest_snapshot_ = 0;
   std::vector<std::pair<Snapshot, double>> snapshots_;
-  std::deque<DriverInput> sent_;
+  InputBatcher batcher_;
   double ping_ms_ = 0;
   std::vector<double> pings_ms_;
   std::uint64_t version_ = 0;
