@@ -220,7 +220,12 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
     now = nowS();
     if (!server || result) break;
     if (now - last_heard_s > settings_.silence_timeout_s) {
-      failure = netError("snapshots from the server", "none for " + std::to_string(static_cast<int>(settings_.silence_timeout_s)) + " s");
+      // With when it went quiet, for the log of a lossy race: the client's own clock, or the server.
+      failure = netError("snapshots from the server",
+                         "none for " + std::to_string(static_cast<int>(settings_.silence_timeout_s)) + " s (at " +
+                             std::to_string(static_cast<int>(now - race_t0)) + " s of the race, after " + std::to_string(out.snapshots) +
+                             " snapshots, the last of server tick " + std::to_string(latest ? latest->tick : 0) + ", at client tick " +
+                             std::to_string(tick) + ")");
       break;
     }
     ++tick;

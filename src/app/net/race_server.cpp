@@ -258,7 +258,10 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   auto dropped = [this, &race_over](Client& c) {
     if (c.gone && c.grid < 0) return;
     c.gone = true;
-    if (racing_ && !race_over && c.grid >= 0) stats_.handed_to_ai.push_back(c.grid);
+    if (racing_ && !race_over && c.grid >= 0) {
+      stats_.handed_to_ai.push_back(c.grid);
+      stats_.handed_to_ai_tick.push_back(impl_->field ? impl_->field->sim().clock().count() : 0);
+    }
   };
   // Every event due now; waits up to `wait_ms` for the first.
   auto service = [&](std::uint32_t wait_ms) {

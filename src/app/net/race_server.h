@@ -71,6 +71,7 @@ struct ServerStats {
   std::size_t snapshot_bytes = 0;    ///< The last snapshot's payload (bytes).
   int clients_at_start = 0;
   std::vector<int> handed_to_ai;     ///< Grid slots whose client dropped mid-race.
+  std::vector<std::int64_t> handed_to_ai_tick;  ///< The race tick at which each of those dropped.
   std::int64_t malformed = 0;        ///< Messages refused by the decoder.
   std::int64_t rate_limited = 0;     ///< Messages over a client's rate.
   std::int64_t out_of_turn = 0;      ///< Well-formed but not the client's to send now.

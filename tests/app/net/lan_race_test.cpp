@@ -132,7 +132,8 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
   }
   // A client the server dropped as silent would fail below as "no snapshots"; say so first.
   EXPECT_TRUE(run.stats.handed_to_ai.empty()) << run.stats.handed_to_ai.size() << " dropped, the first at grid slot "
-                                              << (run.stats.handed_to_ai.empty() ? -1 : run.stats.handed_to_ai[0]);
+                                              << (run.stats.handed_to_ai.empty() ? -1 : run.stats.handed_to_ai[0]) << " at race tick "
+                                              << (run.stats.handed_to_ai_tick.empty() ? -1 : run.stats.handed_to_ai_tick[0]);
   std::vector<bool> grid_seen(static_cast<std::size_t>(clients), false);
   for (const Result<net::ClientOutcome>& o : run.clients) {
     ASSERT_TRUE(o.ok()) << o.error().message();
