@@ -70,7 +70,7 @@ redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/track/crossing_progress_test.cpp
   sim/race/race_test.cpp sim/race/crossing_race_test.cpp
-  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp)
+  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp sim/race/wrong_way_reset_test.cpp)
 # The competition's pure parts: the lap delta, the lap buffer (ghost, delta, telemetry), race
 # control's state machine on a made-up field and the stuck hint.
 redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp
@@ -251,7 +251,8 @@ add_subdirectory(fuzz)
 # reckoning; then races on loopback, in real time (a lap of the short loop is about 30 s): 8
 # clients for 3 laps, 8 through a lossy relay (10 % loss, 150 ms each way) for 3 too, a client
 # process killed mid-race, a hostile client. Apart, so that `ctest -R LanRace` runs the races.
-redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp)
+redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp
+  app/net/put_back_watch_test.cpp app/net/input_batcher_test.cpp app/net/race_server_input_test.cpp)
 redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp)
 redline_test(net_thread_tests LINKS redline_app SOURCES app/net/net_window_thread_test.cpp)
 redline_cli_test(net_thread_tests)

@@ -80,6 +80,20 @@ void RaceServer::queueInputs(Client& client, const InputBatch& batch) {
   }
 }
 
+std::optional<DriverInput> RaceServer::takeInput(Client& client) {
+  if (!client.inputs.empty()) {
+    client.held = client.inputs.front();
+    client.inputs.pop_front();
+    client.applied_tick = client.input_ticks.front();
+    client.input_ticks.pop_front();
+    client.starved_ticks = 0;
+    return client.held;
+  }
+  if (!client.last_input_tick) return RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
+  if (++client.starved_ticks > kStarvedTicks) return std::nullopt;
+  return client.held;
+}
+
 void RaceServer::broadcastLobby(double now_s) {
   Lobby lobby;
   lobby.opponents = static_cast<std::uint8_t>(settings_.opponents);
@@ -244,7 +258,10 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   auto dropped = [this, &race_over](Client& c) {
     if (c.gone && c.grid < 0) return;
     c.gone = true;
-    if (racing_ && !race_over && c.grid >= 0) stats_.handed_to_ai.push_back(c.grid);
+    if (racing_ && !race_over && c.grid >= 0) {
+      stats_.handed_to_ai.push_back(c.grid);
+      stats_.handed_to_ai_tick.push_back(impl_->field ? impl_->field->sim().clock().count() : 0);
+    }
   };
   // Every event due now; waits up to `wait_ms` for the first.
   auto service = [&](std::uint32_t wait_ms) {
@@ -315,6 +332,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   const std::uint64_t sent_before = host_->totalSentData;
   std::vector<DriverInput> inputs(field.cars());
   stats_.starved_ai_ticks.assign(field.cars(), 0);
+  stats_.trace.assign(field.cars(), {});
   double cpu_total_s = 0;
   std::int64_t tick = 0;
   const double give_up_s = kGiveUpSPerLap * settings_.laps;
@@ -336,24 +354,26 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
       Client* c = impl_->by_grid[i];
       if (!c || c->gone) {
         inputs[i] = field.aiInput(i);
-      } else if (!c->inputs.empty()) {
-        c->held = c->inputs.front();
-        c->inputs.pop_front();
-        c->applied_tick = c->input_ticks.front();
-        c->input_ticks.pop_front();
-        c->starved_ticks = 0;
-        inputs[i] = c->held;
-      } else if (!c->last_input_tick) {
-        inputs[i] = RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
-      } else if (++c->starved_ticks > kStarvedTicks) {
+      } else if (const std::optional<DriverInput> in = takeInput(*c)) {
+        inputs[i] = *in;
+      } else {
         inputs[i] = field.aiInput(i);
         ++stats_.starved_ai_ticks[i];
-      } else {
-        inputs[i] = c->held;
       }
     }
     field.step(inputs);
     ++stats_.ticks;
+    if (field.sim().clock().count() % 240 == 0) {
+      for (std::size_t i = 0; i < field.cars(); ++i) {
+        const VehicleState& v = field.state(i);
+        const TrackProgress& p = field.progress(i);
+        const Vec3& tangent = track_->centerline[p.index()].tangent;
+        const Vec3 forward = forwardAxis(v);
+        stats_.trace[i].push_back({field.sim().clock().seconds(), field.control()->standing(static_cast<int>(i)).distance_m,
+                                   p.distanceTravelledM(), groundSpeedMps(v), forward.x * tangent.x + forward.y * tangent.y,
+                                   p.wrongWay(), v.gear});
+      }
+    }
     ++tick;
     if (field.sim().clock().count() % settings_.snapshot_every_ticks == 0) {
       Snapshot snap;
