@@ -60,6 +60,7 @@ LapTimeCar lapTimeCarFor(const CarSettings& car, VehicleModel model) {
   c.gear_ratios = car.gearbox.forward_ratios;
   c.final_drive = car.gearbox.final_drive;
   c.driveline_efficiency = car.gearbox.efficiency;
+  c.shift_time_s = model == VehicleModel::Sim ? car.gearbox.shift_time_s : car.classic.shift_time_s;
   switch (car.drivetrain.layout) {
     case DriveLayout::RearWheel: c.front_drive_share = 0; break;
     case DriveLayout::FrontWheel: c.front_drive_share = 1; break;
@@ -175,6 +176,7 @@ Result<bool> checkLapTimeCar(const LapTimeCar& car) {
                                                          {"brake_torque_Nm", car.brake_torque_Nm},
                                                          {"drag_area_m2", car.drag_area_m2},
                                                          {"engine_inertia_kg_m2", car.engine_inertia_kg_m2},
+                                                         {"shift_time_s", car.shift_time_s},
                                                          {"wheels_equivalent_mass_kg", car.wheels_equivalent_mass_kg},
                                                          {"lift_area_m2", car.lift_area_m2},
                                                          {"front_tire.load_sensitivity", car.front_tire.load_sensitivity},

@@ -52,6 +52,12 @@ struct LapTimeCar {
   /// rolling_radius_m for the sim model; 0 for the classic model (btRaycastVehicle's wheels have
   /// no spin inertia).
   double wheels_equivalent_mass_kg = 0;
+  /// Time with no drive while the box changes up a gear (s): gearbox.shift_time_s for the sim
+  /// model, classic.shift_time_s for the classic model. The car coasts meanwhile, slowed by its
+  /// drag and rolling: measured on the sim car at full throttle with the AI's gear choice, each
+  /// upshift leaves it 0.08-0.09 s of drive behind an instant change (tests/sim/ai/
+  /// plan_acceleration_test.cpp). 0: changes are instant.
+  double shift_time_s = 0;
   /// Each axle's differential (sim model): in a corner the outer wheel turns faster, so a
   /// limited-slip unit moves torque to the inner one, (preload + lock·|T_axle|) of difference
   /// between the two wheels at most (sim/driveline/differential.h). Open (all 0) for the classic

@@ -72,15 +72,48 @@ double brakeBack(const LapTimeCar& car, const LapPath& path, std::size_t i, doub
   return std::sqrt(std::max(0.0, v_next * v_next + 2 * d * path.step_m[i]));
 }
 
+// One step from point i at speed v while the box changes gear: no drive, so the car coasts,
+// slowed by what resists it, the wheels' spin slowing with it (the engine is declutched):
+//   a = (−R + m·g_s) / (m + m_wheels)
+double coast(const LapTimeCar& car, const LapPath& path, std::size_t i, double v) {
+  const PathPoint p = pointAt(path, i);
+  const double resist = car.dragN(v) + rollingResistanceN(car, v) + slipDragN(car, p, v);
+  const double a = (-resist + car.mass_kg * slopeAccel(path, i)) / (car.mass_kg + car.wheels_equivalent_mass_kg);
+  return std::sqrt(std::max(0.0, v * v + 2 * a * path.step_m[i]));
+}
+
+// The forward pass drives the gear that pulls hardest (wheel_drive.h), and each change up to it
+// costs shift_time_s with no drive: the pass coasts for that long, then pulls in the new gear.
+// Only where the engine or the tires limit: a car held to a bend's speed is not at full
+// throttle, and its change costs nothing the bend does not already take; there the pass takes
+// whichever gear pulls hardest, for free, down as well as up (the speed fell: the brakes or the
+// bend set the pace, not the engine). Pulling, it never changes down: the speed the shift's
+// coast takes off puts the car back under the change's speed, and it does not change back.
 Profile forwardPass(const LapTimeCar& car, const LapPath& path, const std::vector<double>& corner,
                     std::size_t start, double start_speed) {
   const std::size_t n = corner.size();
   Profile f{corner, std::vector<SpeedLimit>(n, SpeedLimit::Corner)};
   f.speed_mps[start] = start_speed;
   const std::size_t steps = path.closed ? kLapsPerPass * n : n - 1;
+  int engaged = bestGearDrive(car, start_speed).gear;
+  double shift_left_s = 0;
   for (std::size_t k = 0; k < steps; ++k) {
     const std::size_t i = (start + k) % n, j = (i + 1) % n;
-    const auto [reached, limit] = accelerate(car, path, i, f.speed_mps[i]);
+    const double v = f.speed_mps[i];
+    auto [reached, limit] = accelerate(car, path, i, v);
+    const int best = bestGearDrive(car, v).gear;
+    if (reached >= corner[j] || best == 0 || engaged == 0) {
+      engaged = best;
+      shift_left_s = 0;
+    } else if (best > engaged && car.shift_time_s > 0 && shift_left_s <= 0) {
+      shift_left_s = car.shift_time_s;
+      engaged = best;
+    }
+    if (shift_left_s > 0) {
+      reached = coast(car, path, i, v);
+      limit = SpeedLimit::Power;
+      shift_left_s -= path.step_m[i] / std::max(1e-3, 0.5 * (v + reached));
+    }
     if (reached < corner[j]) {
       f.speed_mps[j] = reached;
       f.limit[j] = limit;

@@ -62,6 +62,28 @@ TEST(LapTimeSolver, StraightGivesTheEnginesAccelerationAndTheDragLimitedTopSpeed
   EXPECT_FALSE(flatTopSpeed(car).rev_limited);
 }
 
+// Two gears, 8000 N in 1st to its limiter at 65.45 m/s, then 4000 N in 2nd; no drag, rolling or
+// spinning mass, so a change up coasts at a constant speed for the shift time. From rest to
+// 600 m (the road ends at 1000 m, braked for): 1st to 65.45 m/s in v²/(2·8) m, the shift's v·t_s m
+// at that speed, the rest in 2nd at 4 m/s², each phase in closed form.
+TEST(LapTimeSolver, AChangeUpCoastsForTheShiftTime) {
+  LapTimeCar car = roundNumberCar();
+  car.gear_ratios = {2.0, 1.0};
+  const double change = 10000 * units::kRpmToRadPerS / 8 * 0.5;
+  const auto closedForm = [&](double shift_s) {
+    const double first_m = change * change / (2 * 8.0), coast_m = change * shift_s;
+    const double end = std::sqrt(change * change + 2 * 4.0 * (600 - first_m - coast_m));
+    return change / 8.0 + shift_s + (end - change) / 4.0;
+  };
+  for (const double shift_s : {0.0, 0.5}) {
+    car.shift_time_s = shift_s;
+    const Result<LapTimeResult> run = simulateLap(straightPath(1000), car);
+    ASSERT_TRUE(run) << run.error().message();
+    EXPECT_NEAR(run.value().elapsed_s[600], closedForm(shift_s), 0.002 * closedForm(shift_s)) << shift_s;
+  }
+  EXPECT_GT(closedForm(0.5) - closedForm(0.0), 0.1);  // The shift costs a time the tolerance sees.
+}
+
 TEST(LapTimeSolver, ARevLimitBelowTheDragLimitCapsTheTopSpeed) {
   LapTimeCar car = roundNumberCar();
   car.drag_area_m2 = 0.8;
