@@ -56,7 +56,7 @@ redline_test(sim_scenario_tests LINKS redline_sim redline_test_fixtures SOURCES 
   sim/scenarios/rollover_scenarios_test.cpp sim/scenarios/in_gear_test.cpp)
 redline_test(sim_ai_tests LINKS redline_sim redline_test_fixtures SOURCES sim/ai/ai_driver_test.cpp
   sim/ai/speed_profile_test.cpp sim/ai/racing_line_test.cpp sim/ai/gear_choice_test.cpp sim/ai/difficulty_test.cpp sim/ai/car_limits_test.cpp
-  sim/ai/pedal_control_test.cpp sim/ai/wide_lift_test.cpp sim/ai/plan_acceleration_test.cpp)
+  sim/ai/pedal_control_test.cpp sim/ai/wide_lift_test.cpp sim/ai/plan_acceleration_test.cpp sim/ai/banked_grip_test.cpp)
 # The quasi-steady-state lap-time simulation: hand-made cars and paths with closed-form answers,
 # and the shipped R8's values read from its file.
 redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES

@@ -47,6 +47,7 @@ add_library(redline_sim STATIC
   ai/racing_line.cpp
   ai/car_limits.cpp
   ai/speed_profile.cpp
+  ai/banked_grip.cpp
   ai/ai_driver.cpp
   ai/line_position.cpp
   ai/line_offset.cpp

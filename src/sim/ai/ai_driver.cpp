@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/units.h"
+#include "sim/ai/banked_grip.h"
 #include "sim/ai/gear_choice.h"
 #include "sim/ai/line_position.h"
 #include "sim/ai/pedal_control.h"
@@ -38,11 +39,14 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   const double target = targetSpeedMps(c, r, settings_, at, speed, offset_.shiftM(), plan.speed_cap_mps);
   PedalDemand pedals;
   pedals.error_mps = target - speed;
-  pedals.drive_share = driveShare(s.lateral_accel_g * units::kGravity, r.limits.lateralAccel(speed));
+  // The tires' share of the measured cornering and their limit, on the road's banking here.
+  const BankedGrip grip = bankedGrip(s.lateral_accel_g * units::kGravity, c[at.index].banking_rad,
+                                     r.limits.lateralAccel(speed));
+  pedals.drive_share = driveShare(grip.lateral_mps2, grip.limit_mps2);
   pedals.planned_decel_mps2 = plannedDecelMps2(c, r, settings_, at, speed);
   pedals.drag_decel_mps2 = r.limits.dragDecel(speed);
   pedals.full_brake_mps2 = r.limits.full_brake_mps2;
-  pedals.grip_decel_mps2 = r.limits.lateralAccel(speed);
+  pedals.grip_decel_mps2 = grip.limit_mps2;
   setPedals(pedals, settings_, in);
   const double lift = wideLiftShare(r, settings_, s, at, speed, me.line_now_m, offset_.shiftM());
   in.throttle = static_cast<float>(in.throttle * (1.0 - lift));

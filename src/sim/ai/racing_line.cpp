@@ -35,6 +35,8 @@ void fillGeometry(const Centerline& line, RacingLine& r) {
     const Vec3& next = r.points[static_cast<std::size_t>(line.wrap(i + 1))];
     r.step_m[static_cast<std::size_t>(i)] = std::hypot(next.x - p.x, next.y - p.y);
   }
+  r.banking_rad.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) r.banking_rad[static_cast<std::size_t>(i)] = line[i].banking_rad;
   r.speed_mps.assign(static_cast<std::size_t>(n), 0.0);
 }
 

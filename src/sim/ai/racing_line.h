@@ -33,6 +33,7 @@ struct RacingLine {
   std::vector<Vec3> points;        ///< The line itself (m).
   std::vector<double> curvature;   ///< Signed, positive left (1/m).
   std::vector<double> step_m;      ///< Distance from point i to point i+1 along the line (m).
+  std::vector<double> banking_rad; ///< The road's cross slope at each point, left edge up (rad).
   std::vector<double> speed_mps;   ///< Target speed at each point, filled by the speed profile.
   double margin_m = 0;             ///< Its closest approach to the road's edge, centre of car (m).
   CarLimits limits;                ///< What the speed profile planned with (fillSpeedProfile).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "sim/ai/banked_grip.h"
 
 namespace redline {
 
@@ -20,7 +21,10 @@ double wideLiftShare(const RacingLine& r, const AiDriverSettings& s, const Vehic
   // aalborg's hairpin at 0.42 g with 0.84 g of cornering kept 0.74 throttle and ran 3.3 m wide;
   // alone, 3 laps of every circuit had 568 wall hits against 605, but a 12-car race on Greeble
   // City 10 wall hits and 8 contacts against 4 and 0: docs/design.md.)
-  if (std::abs(state.lateral_accel_g * units::kGravity) < s.wide_lift_grip_share * r.limits.lateralAccel(speed_mps)) {
+  // On a banked road, the tires' share of it and their limit there (banked_grip.h).
+  const double banking = at.here < r.banking_rad.size() ? r.banking_rad[at.here] : 0.0;
+  const BankedGrip grip = bankedGrip(state.lateral_accel_g * units::kGravity, banking, r.limits.lateralAccel(speed_mps));
+  if (std::abs(grip.lateral_mps2) < s.wide_lift_grip_share * grip.limit_mps2) {
     return 0;
   }
   const double wide_m = (kappa_here > 0 ? -1.0 : 1.0) * (at.lateral_m - line_now_m - shift_m);
