@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--record", play.record, "Save the session as a replay file here on quitting");
   play_cmd->add_option("--replay", play.replay, "Watch a replay file (pause, seek, speed, camera)");
   play_cmd->add_option("--quality", play.quality, "auto|low|medium|high|ultra (default: settings.toml's display.quality)");
+  play_cmd->add_option("--render-scale", play.render_scale,
+                       "0.25..1: the scene drawn at this fraction of the window's width and height, then scaled up "
+                       "(default: settings.toml's display.render_scale, else the preset's)");
   play_cmd->add_option("--time-of-day", play.time_of_day,
                        "morning|noon|evening (default: settings.toml's display.time_of_day; a replay: noon)");
   play_cmd->add_option("--mode", play.mode, "race|trial|practice: AI opponents, the ghost, or alone")->capture_default_str();
@@ -170,6 +173,12 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--quality", render.quality,
                          "auto|low|medium|high|ultra (auto: low on a software rasteriser, high on a GPU)");
   render_cmd->add_option("--time-of-day", render.time_of_day, "morning|noon|evening: where the sun stands (default noon)");
+  render_cmd->add_option("--render-scale", render.render_scale,
+                         "0.25..1: the scene drawn at this fraction of the window's width and height, then scaled up "
+                         "(default: the preset's)");
+  render_cmd->add_option("--upscale-sharpness", render.upscale_sharpness,
+                         "0..1: the upscale's contrast-adaptive sharpening (0: bilinear alone; default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
 
   std::string test_name;
   CLI::App* test_cmd = app.add_subcommand("test", "Proving-ground road tests (headless)");

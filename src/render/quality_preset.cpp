@@ -52,9 +52,12 @@ RenderSettings renderSettingsFor(QualityPreset resolved) {
   if (resolved == QualityPreset::Auto) {
     throw std::invalid_argument("renderSettingsFor: QualityPreset::Auto must be resolved first (resolveQuality)");
   }
-  RenderSettings s;  // RenderSettings' defaults are the low preset.
+  RenderSettings s;  // RenderSettings' defaults are the low preset, but for its render scale.
   s.quality = resolved;
-  if (resolved == QualityPreset::Low) return s;
+  if (resolved == QualityPreset::Low) {
+    s.render_scale = kLowRenderScale;
+    return s;
+  }
   s.lighting = Lighting::PerFragment;
   s.scenery_density = 1.0f;
   s.scenery_distance_m = 1500;

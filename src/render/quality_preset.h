@@ -21,6 +21,11 @@
 
 namespace redline {
 
+/// The low preset's render scale (render_scale.h): its scene drawn at this fraction of the
+/// window's width and height and scaled up. Chosen by the pictures and the frame times of
+/// docs/measurements/2026-12-21-low-render-scale.md. The other presets draw at 1.
+inline constexpr float kLowRenderScale = 0.75f;
+
 /// "auto", "low", "medium", "high", "ultra"; nullopt for anything else.
 std::optional<QualityPreset> parseQualityPreset(std::string_view name);
 const char* qualityPresetName(QualityPreset preset);

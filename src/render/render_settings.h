@@ -82,6 +82,13 @@ struct RenderSettings {
   bool contact_shadow = false;
   /// Where the sun stands (time_of_day.h): settings.toml's display.time_of_day, --time-of-day.
   TimeOfDay time_of_day = TimeOfDay::Noon;
+  /// The 3-D scene drawn at this fraction of the viewport's width and of its height, then scaled
+  /// up to it by passes/upscale_pass.h with the HUD drawn after at the window's own pixels
+  /// (render/render_scale.h: from 0.25 to 1; 1, no offscreen target and no upscale). The low
+  /// preset's is below 1 (quality_preset.cpp says why); the others' 1.
+  float render_scale = 1.0f;
+  /// The upscale's contrast-adaptive sharpening, 0 (bilinear alone) to 1 (data/shaders/upscale.frag).
+  float upscale_sharpness = 0.5f;
   /// Where in the target the frame goes (split screen, app/game/split_layout.h): the frame is
   /// drawn at the viewport's size and aspect, every pass as for a window that size; empty: the
   /// whole target.
@@ -115,6 +122,9 @@ struct FrameStats {
   int gl_errors = 0;                 ///< glGetError's queue at the frame's end (gl/debug_output.h).
   std::size_t triangles_shadow = 0;  ///< The shadow pass's share of triangles_drawn (every map).
   std::size_t car_triangles_shadow = 0;  ///< The cars' share of triangles_shadow (car_lights.h's carShadowLevel).
+  /// The size the frame's passes drew at (render_scale.h): the viewport's at render scale 1; with
+  /// measuring on (Renderer::setMeasuring), read back from the scene target's texture.
+  int scene_width_px = 0, scene_height_px = 0;
 };
 
 }  // namespace redline

@@ -12,6 +12,7 @@
 #include "render/gl/scene_vertex_attributes.h"
 #include "render/passes/shadow_map.h"
 #include "render/passes/sky_pass.h"
+#include "render/render_scale.h"
 #include "render/renderer_materials.h"
 #include "render/smooth_normals.h"
 #include "render/surface_detail.h"
@@ -447,14 +448,18 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // A viewport short of the whole target (split screen): every pass below runs as for a window
   // the viewport's size, into viewport_target_ where they would write the window, and the
   // result is copied into the viewport's rectangle at the end.
+  // A render scale below 1 (render_scale.h) draws the same way into viewport_target_ at the
+  // scaled size, and the upscale pass (passes/upscale_pass.h) stretches it over the rectangle.
   const ViewportPx port = s.viewport.w > 0 && s.viewport.h > 0 ? s.viewport : ViewportPx{0, 0, target_width, target_height};
   const bool part = port.x != 0 || port.y != 0 || port.w != target_width || port.h != target_height;
-  const int width = port.w, height = port.h;
-  if (part && (viewport_w_ != width || viewport_h_ != height)) {
-    viewport_target_.make(width, height, GL_RGBA8, GL_NEAREST, true);
+  const int width = scaledSidePx(port.w, s.render_scale), height = scaledSidePx(port.h, s.render_scale);
+  const bool scaled = width != port.w || height != port.h;
+  if ((part || scaled) && (viewport_w_ != width || viewport_h_ != height)) {
+    // Linear: the upscale's taps fall between the target's texels (a same-size blit reads none).
+    viewport_target_.make(width, height, GL_RGBA8, GL_LINEAR, true);
     viewport_w_ = width, viewport_h_ = height;
   }
-  const GLuint window = part ? viewport_target_.framebuffer() : 0;
+  const GLuint window = part || scaled ? viewport_target_.framebuffer() : 0;
   const bool hdr = s.lighting == Lighting::PerFragment;
   // The software rasteriser's own work (render/software/): only for the low preset there.
   const bool software_low = software_ && !hdr;
@@ -493,7 +498,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   const bool msaa = hdr && s.antialias && s.msaa_samples > 0;
   const bool hdr_blend = hdr && s.antialias && !msaa;
   if (hdr) hdr_.ensure(width, height, msaa ? s.msaa_samples : 0, hdr_blend);
-  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+  // The viewport's own aspect: the scaled sides are rounded each to a whole pixel.
+  const float aspect = static_cast<float>(port.w) / static_cast<float>(std::max(port.h, 1));
   CameraView cam = cameraView(mode, car, car_, aspect);
   if (s.view_distance_m > 0) {
     const double b = headingRad(car) + std::numbers::pi + s.view_bearing_deg * std::numbers::pi / 180;
@@ -771,7 +777,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     if (cpu_smooth) {
       const std::uint32_t sky = 0xff000000u | toUnorm8(low_sky_.x) | (std::uint32_t{toUnorm8(low_sky_.y)} << 8) |
                                 (std::uint32_t{toUnorm8(low_sky_.z)} << 16);
-      stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky, window);
+      // Below render scale 1 the frame stays in memory for the upscale (on the CPU too, below).
+      stats.draw_calls += cpu_smoothing_->run(skyline_, width, height, sky, window, !scaled);
       stats.smoothed_on_cpu = true;
     } else {
       smoothByShader(scene_target_.texture(), width, height, sky_clear, stats);
@@ -779,12 +786,33 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     glEnable(GL_DEPTH_TEST);
   }
   timer_->end();
-  if (part) {
+  if (scaled) {
+    // Upscale pass. Input: the scene target at the render scale's size. Output: the viewport's
+    // rectangle of the window (GL counts rows from the bottom), where the HUD draws next.
+    timer_->begin(GpuPass::Upscale);
+    const ViewportPx to{port.x, target_height - port.y - port.h, port.w, port.h};
+    // After the smoothing pass on the CPU, the frame is in memory already: scaled up there
+    // (software/bilinear_upscale.h: on llvmpipe a window-sized pass costs by the pixel).
+    stats.draw_calls += cpu_smooth ? cpu_smoothing_->upscale(0, to)
+                                   : upscale_.run(window, viewport_target_.texture(), width, height, 0, to,
+                                                  s.upscale_sharpness, empty_vao_);
+    timer_->end();
+    glViewport(0, 0, target_width, target_height);
+    glEnable(GL_DEPTH_TEST);
+  } else if (part) {
     // Into the viewport's rectangle; GL counts rows from the bottom.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, window);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     const int y0 = target_height - port.y - height;
     glBlitFramebuffer(0, 0, width, height, port.x, y0, port.x + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  stats.scene_width_px = width, stats.scene_height_px = height;
+  if (measuring_ && (part || scaled)) {
+    // What GL holds, not what was asked: the test of the render scale reads this (render_test.cpp).
+    glBindTexture(GL_TEXTURE_2D, viewport_target_.texture());
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &stats.scene_width_px);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &stats.scene_height_px);
+    glBindTexture(GL_TEXTURE_2D, 0);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindVertexArray(0);

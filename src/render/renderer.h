@@ -15,7 +15,10 @@
 //   5. post: low: the edge blend below the skyline (skyline.h), by a shader or, on a software
 //      rasteriser, on the CPU (software/cpu_smoothing_pass.h); per-fragment: MSAA resolve, tone
 //      map (passes/hdr_targets.h), and on medium the edge blend after it;
-//   6. UI: the HUD, drawn by the caller into the window afterwards (ui/).
+//   6. upscale (passes/upscale_pass.h), below render scale 1 (render_scale.h): every pass above
+//      drew into a target that fraction of the viewport's sides; it is stretched and sharpened
+//      over the viewport;
+//   7. UI: the HUD, drawn by the caller into the window afterwards (ui/), at the window's pixels.
 // Each pass is timed by a GPU timer query (gl/gpu_timer.h) where the driver has them.
 // Needs a current OpenGL 3.3 core context for its whole life.
 
@@ -43,6 +46,7 @@
 #include "render/passes/hdr_targets.h"
 #include "render/passes/scenery_pass.h"
 #include "render/passes/shadow_map.h"
+#include "render/passes/upscale_pass.h"
 #include "render/quality_preset.h"
 #include "render/render_settings.h"
 #include "render/skyline.h"
@@ -173,6 +177,7 @@ class Renderer {
   GLuint empty_vao_ = 0;
   GLuint detail_tex_ = 0;  ///< surface_detail.h's texture (per-fragment presets).
   HdrTargets hdr_;
+  UpscalePass upscale_;  ///< The scene target to the window below render scale 1 (render_scale.h).
   bool software_ = false;
   /// Null unless GL_RENDERER names a software rasteriser.
   std::unique_ptr<CpuSmoothingPass> cpu_smoothing_;

@@ -12,6 +12,7 @@
 #include "app/cli/replay_command.h"
 #include "app/game/replay_window.h"
 #include "app/cli/quality_option.h"
+#include "app/cli/render_scale_option.h"
 #include "app/cli/time_of_day_option.h"
 #include "app/game/split_window.h"
 #include "app/settings/settings_file.h"
@@ -23,6 +24,7 @@ namespace redline {
 int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
   if (!play.quality.empty() && !parseQualityOption(play.quality)) return kExitBadInput;
   if (!play.time_of_day.empty() && !parseTimeOfDayOption(play.time_of_day)) return kExitBadInput;
+  if (!play.render_scale.empty() && !parseRenderScaleOption(play.render_scale)) return kExitBadInput;
   const std::optional<GameMode> mode = parseGameMode(play.mode);
   if (!mode) {
     std::cerr << "redline: " << Error{"", 0, "--mode", "race, trial or practice", "'" + play.mode + "'"}.message() << '\n';
@@ -47,6 +49,7 @@ int runPlayCommand(const PlayOptions& play, const CommonOptions& options) {
   GameWindowOptions game;
   game.quality = play.quality;
   game.time_of_day = play.time_of_day;
+  game.render_scale = play.render_scale;
   game.race = {*mode, play.opponents, play.laps, *difficulty, play.grid};
   game.autopilot = play.autopilot;
   game.menu = play.menu;

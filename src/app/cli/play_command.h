@@ -18,6 +18,7 @@ struct PlayOptions {
   std::string replay;  ///< --replay F: watch a replay instead of driving.
   std::string quality; ///< --quality auto|low|medium|high|ultra; empty: settings.toml's.
   std::string time_of_day;  ///< --time-of-day morning|noon|evening; empty: settings.toml's.
+  std::string render_scale;  ///< --render-scale 0.25..1 (render/render_scale.h); empty: settings.toml's.
   std::string mode = "trial";          ///< --mode race|trial|practice.
   int opponents = 11;                  ///< --opponents K (0..23), in a race.
   int laps = 3;                        ///< --laps N, in a race.

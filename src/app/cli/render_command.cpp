@@ -13,6 +13,7 @@
 #include "app/game/game_session.h"
 #include "app/game/gl_window.h"
 #include "app/cli/quality_option.h"
+#include "app/cli/render_scale_option.h"
 #include "app/cli/time_of_day_option.h"
 #include "app/cli/result_json.h"
 #include "app/game/screenshot.h"
@@ -71,6 +72,11 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   if (!quality) return kExitBadInput;
   const std::optional<TimeOfDay> time_of_day = parseTimeOfDayOption(r.time_of_day);
   if (!time_of_day) return kExitBadInput;
+  std::optional<float> render_scale;
+  if (!r.render_scale.empty()) {
+    render_scale = parseRenderScaleOption(r.render_scale);
+    if (!render_scale) return kExitBadInput;
+  }
   const Result<SessionSelection> selection = loadSessionSelection(options);
   if (!selection) {
     std::cerr << "redline: " << selection.error().message() << '\n';
@@ -116,6 +122,9 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   settings.cpu_smoothing = !r.shader_smoothing;
   settings.view_distance_m = static_cast<float>(r.view_distance_m);
   settings.view_bearing_deg = static_cast<float>(r.view_bearing_deg);
+  if (render_scale) settings.render_scale = *render_scale;
+  if (r.upscale_sharpness >= 0) settings.upscale_sharpness = static_cast<float>(r.upscale_sharpness);
+  int scene_width = width, scene_height = height;
   bool smoothed_on_cpu = false;
   std::vector<double> frame_ms, cpu_ms, cpu_main_ms;
   std::vector<double> triangles, triangles_shadow, car_triangles_shadow, hidden, draw_calls, gpu_ms;
@@ -161,6 +170,7 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
     gl_errors += stats.gl_errors;
     takeGpuFrames(renderer.gpuTimer(), gpu_ms, pass_ms);
     smoothed_on_cpu = stats.smoothed_on_cpu;
+    scene_width = stats.scene_width_px, scene_height = stats.scene_height_px;
   }
   // The frames still in flight, each read once: a run of three frames has three figures.
   renderer.gpuTimer().finish();
@@ -195,6 +205,12 @@ int runRenderCommand(const RenderOptions& r, const CommonOptions& options) {
   j["smoothing_on_cpu"] = smoothed_on_cpu;
   j["quality"] = qualityPresetName(resolved);
   j["time_of_day"] = timeOfDayName(*time_of_day);
+  // The scene's fraction of the window per axis (render/render_scale.h) and the target it drew
+  // into, as GL holds it; the HUD is at width×height.
+  j["render_scale"] = settings.render_scale;
+  j["upscale_sharpness"] = settings.upscale_sharpness;
+  j["internal_width"] = scene_width;
+  j["internal_height"] = scene_height;
   j["draw_calls_median"] = percentile(draw_calls, 0.5);
   // Timer queries (render/gl/gpu_timer.h): null where the driver has none or none arrived.
   j["gpu_ms_median"] = gpu_ms.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(percentile(gpu_ms, 0.5));

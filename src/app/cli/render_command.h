@@ -25,6 +25,9 @@ struct RenderOptions {
   int submit_parts = RenderSettings{}.submit_parts;  ///< --submit-parts: RenderSettings::submit_parts.
   bool shader_smoothing = false;  ///< --shader-smoothing: RenderSettings::cpu_smoothing off.
   std::string quality = "auto";   ///< --quality auto|low|medium|high|ultra (render/quality_preset.h).
+  /// --render-scale 0.25..1 (render/render_scale.h); empty: the preset's.
+  std::string render_scale;
+  double upscale_sharpness = -1;  ///< --upscale-sharpness 0..1: RenderSettings::upscale_sharpness; < 0: its default.
   std::string time_of_day = "noon";  ///< --time-of-day morning|noon|evening (render/time_of_day.h).
   double view_distance_m = 0;     ///< --view-distance-m: RenderSettings::view_distance_m.
   double view_bearing_deg = 90;   ///< --view-bearing-deg: RenderSettings::view_bearing_deg.

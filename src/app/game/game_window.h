@@ -23,6 +23,8 @@ struct GameWindowOptions {
   CompetitionOptions competition;  ///< --name, --db, --record.
   std::string quality;   ///< --quality (checked); empty: settings.toml's display.quality.
   std::string time_of_day;  ///< --time-of-day (checked); empty: settings.toml's display.time_of_day.
+  /// --render-scale (checked); empty: settings.toml's display.render_scale, else the preset's.
+  std::string render_scale;
   RaceSetup race;        ///< --mode, --opponents, --laps, --difficulty.
   /// --autopilot: the AI drives the player's car, the menus are skipped, and the game quits by
   /// itself once the race (or, out of a race, --frames) is over and its results have been shown.

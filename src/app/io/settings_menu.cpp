@@ -59,6 +59,31 @@ void displayTab(DisplaySettings& d, SettingsMenuResult& r) {
     }
     ImGui::EndCombo();
   }
+  // The render scale (render/render_scale.h): the scene's share of the window's width and height,
+  // in steps; 0 is the quality preset's own. A value from settings.toml off the steps shows as is.
+  {
+    constexpr double kScales[] = {0, 1.0, 0.85, 0.75, 0.67, 0.6, 0.5};
+    const auto label = [](double v, char* out, std::size_t n) {
+      if (v <= 0) {
+        std::snprintf(out, n, "the preset's");
+      } else {
+        std::snprintf(out, n, "%.0f %%", v * 100);
+      }
+    };
+    char shown[32];
+    label(d.render_scale, shown, sizeof shown);
+    if (ImGui::BeginCombo("Render scale", shown)) {
+      for (const double v : kScales) {
+        char item[32];
+        label(v, item, sizeof item);
+        if (ImGui::Selectable(item, v == d.render_scale)) {
+          d.render_scale = v;
+          r.display = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+  }
   if (ImGui::BeginCombo("Time of day", timeOfDayName(d.time_of_day))) {  // render/time_of_day.h
     for (const TimeOfDay t : {TimeOfDay::Morning, TimeOfDay::Noon, TimeOfDay::Evening}) {
       if (ImGui::Selectable(timeOfDayName(t), d.time_of_day == t)) {

@@ -26,6 +26,9 @@ struct DisplaySettings {
   QualityPreset quality = QualityPreset::Auto;
   /// Where the sun stands (render/time_of_day.h): morning, noon or evening.
   TimeOfDay time_of_day = TimeOfDay::Noon;
+  /// The scene's fraction of the window's width and height (render/render_scale.h), 0.25 to 1;
+  /// 0: the quality preset's.
+  double render_scale = 0;
 };
 
 /// Bindings, axis shaping and keyboard ramps: exactly what the control mapper runs on.

@@ -46,13 +46,14 @@ class Reader {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  void number(std::string_view key, Bounds bounds, std::string_view unit, double& field) {
+  void number(std::string_view key, Bounds bounds, std::string_view unit, double& field,
+              std::optional<double> also = std::nullopt) {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     std::optional<double> v;
     if (node->is_floating_point()) v = node->as_floating_point()->get();
     if (node->is_integer()) v = static_cast<double>(node->as_integer()->get());
-    if (v && bounds.contains(*v)) {
+    if (v && (bounds.contains(*v) || (also && *v == *also))) {
       field = *v;
     } else {
       bad(*node, key, bounds.describe(unit));
@@ -171,7 +172,7 @@ void readKey(Reader& r, const SettingKey& key, Settings& s) {
       [&](const auto& type) {
         using Type = std::decay_t<decltype(type)>;
         if constexpr (std::is_same_v<Type, NumberKey>) {
-          r.number(name, type.bounds(s), type.unit, type.field(s));
+          r.number(name, type.bounds(s), type.unit, type.field(s), type.also);
         } else if constexpr (std::is_same_v<Type, IntegerKey>) {
           r.integer(name, type.min, type.max, type.field(s));
         } else if constexpr (std::is_same_v<Type, BooleanKey>) {

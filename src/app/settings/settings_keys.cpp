@@ -4,6 +4,7 @@
 
 #include "assets/records/driver_name.h"
 #include "render/quality_preset.h"
+#include "render/render_scale.h"
 #include "render/time_of_day.h"
 
 namespace redline {
@@ -64,6 +65,11 @@ std::vector<SettingKey> makeKeys() {
                          return q.has_value();
                        },
                        [](const Settings& s) { return std::string(qualityPresetName(s.display.quality)); }, false}});
+  // render/render_scale.h's limits, and 0 for the preset's own.
+  k.push_back({"display", "render_scale",
+               NumberKey{[](const Settings&) { return Bounds::closed(kRenderScaleMin, kRenderScaleMax); },
+                         "the fraction of the window's width and height the scene is drawn at; or 0, the quality preset's",
+                         [](Settings& s) -> double& { return s.display.render_scale; }, 0.0}});
   k.push_back({"display", "time_of_day",
                TextKey{"morning, noon or evening",
                        [](const std::string& v, Settings& s) {

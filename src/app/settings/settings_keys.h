@@ -5,6 +5,7 @@
 // and not on writing.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -20,6 +21,9 @@ struct NumberKey {
   std::function<Bounds(const Settings&)> bounds;
   std::string unit;  ///< For the warning: "a number in [0, 0.9] (fraction of travel)".
   std::function<double&(Settings&)> field;
+  /// One value taken besides the bounds (display.render_scale's 0, "the preset's"); the unit's
+  /// text says what it means.
+  std::optional<double> also = std::nullopt;
 };
 
 struct IntegerKey {

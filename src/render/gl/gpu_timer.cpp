@@ -12,6 +12,7 @@ const char* gpuPassName(GpuPass pass) {
     case GpuPass::Transparent: return "transparent";
     case GpuPass::Post: return "post";
     case GpuPass::Effects: return "effects";
+    case GpuPass::Upscale: return "upscale";
     case GpuPass::Count: break;
   }
   return "?";

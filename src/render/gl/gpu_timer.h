@@ -26,10 +26,10 @@
 
 namespace redline {
 
-enum class GpuPass { Shadow, Opaque, Sky, Transparent, Post, Effects, Count };
+enum class GpuPass { Shadow, Opaque, Sky, Transparent, Post, Effects, Upscale, Count };
 inline constexpr std::size_t kGpuPasses = static_cast<std::size_t>(GpuPass::Count);
 
-/// "shadow", "opaque", "sky", "transparent", "post", "effects".
+/// "shadow", "opaque", "sky", "transparent", "post", "effects", "upscale".
 const char* gpuPassName(GpuPass pass);
 
 /// One frame's GPU times (ms): in all, and per pass (negative: not drawn that frame).

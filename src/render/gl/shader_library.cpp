@@ -38,6 +38,7 @@ const std::array<ProgramRecipe, static_cast<std::size_t>(ProgramId::Count)>& rec
        {"version.glsl", "model_instanced.glsl", "colour.glsl", "pbr.vert"},
        {"version.glsl", "sky_common.glsl", "pbr.frag"}},
       {"shadow_instanced", {"version.glsl", "model_instanced.glsl", "shadow.vert"}, {"version.glsl", "shadow.frag"}},
+      {"upscale", {"version.glsl", "fullscreen.vert"}, {"version.glsl", "upscale.frag"}},
   }};
   return r;
 }

@@ -37,6 +37,7 @@ enum class ProgramId {
   LitPerVertexInstanced,   ///< Low: the scenery's instanced props, unshadowed.
   PbrInstanced,            ///< Medium and up: the same, lit per fragment.
   ShadowInstanced,         ///< The props' depth from the sun.
+  Upscale,                 ///< The scene target scaled up to the window, sharpened (passes/upscale_pass.h).
   Count
 };
 

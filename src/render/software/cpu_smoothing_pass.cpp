@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "render/software/allowed_cpus.h"
+#include "render/software/bilinear_upscale.h"
 
 namespace redline {
 
@@ -27,7 +28,8 @@ CpuSmoothingPass::~CpuSmoothingPass() {
   glDeleteTextures(1, &smoothed_tex_);
 }
 
-int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::uint32_t sky, GLuint framebuffer) {
+int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::uint32_t sky, GLuint framebuffer,
+                          bool copy_back) {
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const int spans = SmoothingFilter::changedSpans(width);
   read_back_.resize(pixels);
@@ -36,6 +38,7 @@ int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::ui
   bands_.clear();
   for (int b = 0; b < skyline.bands(); ++b) bands_.push_back({skyline.bandX0(b), skyline.bandX1(b), skyline.top(b)});
   const int top = SmoothingFilter::rowsWritten(bands_, width, height);
+  run_w_ = width, run_h_ = height, run_top_ = top, run_sky_ = sky;
   if (top == 0) return 0;
   // The rows the filter reads (those below the highest skyline, and one more for its taps), read
   // back in pieces while the filter's other threads smooth those already in: the read-back
@@ -51,6 +54,7 @@ int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::ui
     return to;
   });
 
+  if (!copy_back) return 0;
   // What changed, in blocks of kBlockRows rows by a flag's span, each row of blocks in runs: on a
   // software rasteriser the copy costs by the pixel, and at the default view about 5 % of the
   // pixels change, in 28 % of such blocks (against 70 % of the screen below the skyline).
@@ -98,6 +102,30 @@ int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::ui
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(copy_rects_.size() * sizeof(float)), copy_rects_.data(),
                GL_STREAM_DRAW);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(copy_rects_.size() / 2));
+  return 1;
+}
+
+int CpuSmoothingPass::upscale(GLuint window, ViewportPx to) {
+  if (run_w_ <= 0 || run_h_ <= 0 || to.w <= 0 || to.h <= 0) return 0;
+  upscaled_.resize(static_cast<std::size_t>(to.w) * static_cast<std::size_t>(to.h));
+  const ImageView in{smoothed_.data(), run_w_, run_h_};
+  // Two halves of the rows, the upper on a thread of its own: the filter's threads are idle now.
+  const int half = to.h / 2;
+  std::thread upper([&] { upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, half, to.h, scratch_b_); });
+  upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, 0, half, scratch_a_);
+  upper.join();
+  if (upscaled_w_ != to.w || upscaled_h_ != to.h) {
+    upscaled_target_.make(to.w, to.h, GL_RGBA8, GL_NEAREST, false);
+    upscaled_w_ = to.w, upscaled_h_ = to.h;
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, upscaled_target_.texture());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, to.w, to.h, GL_RGBA, GL_UNSIGNED_BYTE, upscaled_.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, upscaled_target_.framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, window);
+  glBlitFramebuffer(0, 0, to.w, to.h, to.x, to.y, to.x + to.w, to.y + to.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, window);
   return 1;
 }
 

@@ -1,0 +1,73 @@
+#include "render/software/bilinear_upscale.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace redline {
+
+namespace {
+
+constexpr std::uint32_t kLanes = 0x00ff00ffu;  // Two 8-bit channels, each in a 16-bit lane.
+
+// a + (b − a)·w/256 per channel, w in [0, 256]: each lane's a·(256 − w) + b·w is at most
+// 255·256 = 65,280, inside its 16 bits.
+inline std::uint32_t lerp(std::uint32_t a, std::uint32_t b, std::uint32_t w) {
+  const std::uint32_t v = 256 - w;
+  const std::uint32_t rb = (((a & kLanes) * v + (b & kLanes) * w) >> 8) & kLanes;
+  const std::uint32_t ga = ((((a >> 8) & kLanes) * v + ((b >> 8) & kLanes) * w) >> 8) & kLanes;
+  return rb | (ga << 8);
+}
+
+// The first input texel and the weight of the next for output pixel o of n, from m inputs.
+struct Tap {
+  int i0 = 0, i1 = 0;
+  std::uint32_t w = 0;
+};
+Tap tapFor(int o, int n, int m) {
+  const double s = (o + 0.5) * static_cast<double>(m) / static_cast<double>(n) - 0.5;
+  if (s <= 0) return {0, 0, 0};
+  const int i0 = static_cast<int>(std::floor(s));
+  if (i0 >= m - 1) return {m - 1, m - 1, 0};
+  const auto w = static_cast<std::uint32_t>(std::lround((s - i0) * 256.0));
+  return {i0, i0 + 1, std::min<std::uint32_t>(w, 256)};
+}
+
+}  // namespace
+
+void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int out_w, int out_h,
+                         int row0, int row1, std::vector<std::uint32_t>& row_scratch) {
+  if (in.width <= 0 || in.height <= 0 || out_w <= 0 || out_h <= 0) return;
+  // The horizontal taps, the same for every row.
+  thread_local std::vector<Tap> x_taps;
+  x_taps.resize(static_cast<std::size_t>(out_w));
+  for (int x = 0; x < out_w; ++x) x_taps[static_cast<std::size_t>(x)] = tapFor(x, out_w, in.width);
+  row_scratch.resize(static_cast<std::size_t>(in.width));
+  const auto row = [&](int y) -> const std::uint32_t* {
+    return y < in_rows ? in.pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(in.width) : nullptr;
+  };
+  for (int y = row0; y < row1; ++y) {
+    const Tap ty = tapFor(y, out_h, in.height);
+    const std::uint32_t* a = row(ty.i0);
+    const std::uint32_t* b = row(ty.i1);
+    std::uint32_t* dst = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w);
+    if (a == nullptr && b == nullptr) {
+      std::fill(dst, dst + out_w, sky);
+      continue;
+    }
+    // Vertical: the two input rows blended once per input pixel (or one row as it is).
+    const std::uint32_t* blended = a;
+    if (ty.w != 0 || a == nullptr) {
+      std::uint32_t* s = row_scratch.data();
+      for (int x = 0; x < in.width; ++x) {
+        s[x] = lerp(a != nullptr ? a[x] : sky, b != nullptr ? b[x] : sky, ty.w);
+      }
+      blended = s;
+    }
+    for (int x = 0; x < out_w; ++x) {
+      const Tap& t = x_taps[static_cast<std::size_t>(x)];
+      dst[x] = lerp(blended[t.i0], blended[t.i1], t.w);
+    }
+  }
+}
+
+}  // namespace redline
