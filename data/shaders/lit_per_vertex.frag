@@ -7,6 +7,9 @@ in vec3 v_light_car;
 // already in the left half.
 uniform sampler2DShadow u_shadow;
 uniform float u_car_cascade;
+// The car's square drawn into this share of the right half's side, from its bottom-left corner:
+// the render scale's (RenderSettings::render_scale), so that its texels keep to the pixels'.
+uniform float u_car_extent;
 uniform float u_alpha;
 out vec4 o_colour;
 void main() {
@@ -14,7 +17,7 @@ void main() {
   // the coordinates (a second sampler behind a branch cost llvmpipe both taps).
   vec2 d = abs(v_light_car.xy - 0.5);
   bool in_car = u_car_cascade > 0.5 && max(d.x, d.y) < 0.5;
-  vec3 at = in_car ? vec3(0.5 + 0.5 * v_light_car.x, v_light_car.yz) : v_light;
+  vec3 at = in_car ? vec3(0.5 + 0.5 * u_car_extent * v_light_car.x, u_car_extent * v_light_car.y, v_light_car.z) : v_light;
   float lit = texture(u_shadow, at);
   // Past the near map's side the tap would land in the car's half: lit there, as the border is.
   if (!in_car && u_car_cascade > 0.5 && (v_light.x < 0.0 || v_light.x > 0.5)) lit = 1.0;

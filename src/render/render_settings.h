@@ -75,6 +75,8 @@ struct RenderSettings {
   /// 7.8 mm, about a pixel 6 m away at 1280×720 (2·6·tan 30° / 1280 = 5.4 mm), which the edge blend
   /// then smooths. 4 m: the car's half length (2.2 m) and its roof's shadow thrown 0.7 m per metre
   /// of height by this sun, with room over.
+  /// Below render scale 1 the square has that share of shadow_map_px a side, its texels as
+  /// coarse as the scene's pixels (renderer.cpp).
   float car_shadow_half_size_m = 4;
   /// Tyre smoke and skid marks (passes/effects_emit.h, effects_pass.h).
   bool effects = true;

@@ -532,6 +532,11 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
   // Low's car cascade (RenderSettings::car_shadow_half_size_m): drawn last, so cascade 2.
   const bool car_cascade = !hdr && s.car_shadow_half_size_m > 0;
   const SunView sun_car = sunView(sun_dir_, toF(car.position), headingRad(car), car_shadow_half_m, s.shadow_map_px, 0.0f);
+  // The car's square in texels: its side in the window's pixels at render scale 1
+  // (RenderSettings::car_shadow_half_size_m), scaled with the scene's pixels below it: a texel
+  // finer than the pixel it lands on is drawn and read for nothing. Its corner of the atlas's
+  // right half (lit_per_vertex.frag's u_car_extent).
+  const int car_square_px = std::clamp(scaledSidePx(s.shadow_map_px, s.render_scale), 1, s.shadow_map_px);
   // No scene program in the shadow pass: drawCar's material uniforms are not the shadow program's.
   active_ = nullptr;
   if (s.shadows) {
@@ -542,7 +547,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
       const SunView& view = cascade == 0 ? sun : cascade == 1 ? sun_far : sun_car;
       // The car's square is the right half of the near map's texture, cleared with it.
       glBindFramebuffer(GL_FRAMEBUFFER, (cascade == 1 ? shadow_map_far_ : shadow_map_).framebuffer());
-      glViewport(cascade == 2 ? s.shadow_map_px : 0, 0, s.shadow_map_px, s.shadow_map_px);
+      const int side = cascade == 2 ? car_square_px : s.shadow_map_px;
+      glViewport(cascade == 2 ? s.shadow_map_px : 0, 0, side, side);
       if (cascade != 2) glClear(GL_DEPTH_BUFFER_BIT);
       glEnable(GL_DEPTH_TEST);
       glEnable(GL_POLYGON_OFFSET_FILL);
@@ -606,6 +612,8 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     lit_.use();
     glUniformMatrix4fv(lit_.uniform("u_light_car"), 1, GL_FALSE, sun_car.to_map.m.data());
     glUniform1f(lit_.uniform("u_car_cascade"), car_cascade ? 1.0f : 0.0f);
+    glUniform1f(lit_.uniform("u_car_extent"),
+                static_cast<float>(car_square_px) / static_cast<float>(std::max(s.shadow_map_px, 1)));
   }
   if (hdr) {
     // Only pbr.frag filters its shadow taps, has a far cascade and the surface detail: the
@@ -793,7 +801,7 @@ FrameStats Renderer::draw(const VehicleState& car, CameraMode mode, const Render
     const ViewportPx to{port.x, target_height - port.y - port.h, port.w, port.h};
     // After the smoothing pass on the CPU, the frame is in memory already: scaled up there
     // (software/bilinear_upscale.h: on llvmpipe a window-sized pass costs by the pixel).
-    stats.draw_calls += cpu_smooth ? cpu_smoothing_->upscale(0, to)
+    stats.draw_calls += cpu_smooth ? cpu_smoothing_->upscale(0, to, s.upscale_sharpness)
                                    : upscale_.run(window, viewport_target_.texture(), width, height, 0, to,
                                                   s.upscale_sharpness, empty_vao_);
     timer_->end();

@@ -70,4 +70,46 @@ void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint
   }
 }
 
+namespace {
+
+inline int channel(std::uint32_t p, int shift) { return static_cast<int>((p >> shift) & 0xffu); }
+inline int luma(std::uint32_t p) { return (channel(p, 0) + 2 * channel(p, 8) + channel(p, 16)) >> 2; }
+
+}  // namespace
+
+void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int row0, int row1, float peak) {
+  const int w = in.width;
+  const auto at = [&](int x, int y) -> std::uint32_t {
+    if (y >= in_rows) return sky;
+    x = std::clamp(x, 0, w - 1);
+    y = std::clamp(y, 0, in.height - 1);
+    return in.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+  };
+  for (int y = row0; y < std::min(row1, in_rows); ++y) {
+    std::uint32_t* dst = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t c = at(x, y), n = at(x, y + 1), s = at(x, y - 1), e = at(x + 1, y), o = at(x - 1, y);
+      const int lc = luma(c), ln = luma(n), ls = luma(s), le = luma(e), lo = luma(o);
+      const int mn = std::min({lc, ln, ls, le, lo}), mx = std::max({lc, ln, ls, le, lo});
+      if (mx - mn <= 2) {
+        dst[x] = c;
+        continue;
+      }
+      // upscale.frag's amplitude, in 0..255 levels: sqrt(clamp(min(mn, 255 − mx) / mx, 0, 1)).
+      const float amp = std::sqrt(std::clamp(static_cast<float>(std::min(mn, 255 - mx)) / static_cast<float>(std::max(mx, 1)),
+                                             0.0f, 1.0f));
+      const float lobe = amp * peak;
+      const float inv = 1.0f / (1.0f + 4.0f * lobe);
+      std::uint32_t px = c & 0xff000000u;
+      for (const int shift : {0, 8, 16}) {
+        const float v = (static_cast<float>(channel(c, shift)) +
+                         lobe * static_cast<float>(channel(n, shift) + channel(s, shift) + channel(e, shift) + channel(o, shift))) *
+                        inv;
+        px |= static_cast<std::uint32_t>(std::clamp(static_cast<int>(v + 0.5f), 0, 255)) << shift;
+      }
+      dst[x] = px;
+    }
+  }
+}
+
 }  // namespace redline

@@ -23,4 +23,12 @@ namespace redline {
 void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int out_w, int out_h,
                          int row0, int row1, std::vector<std::uint32_t>& row_scratch);
 
+/// Rows [row0, row1) of `out` (in's size) as `in` sharpened by upscale.frag's contrast-adaptive
+/// sharpening, its lobe's amplitude from the five taps' luma ((r + 2g + b)/4) rather than per
+/// channel: one square root and one division a pixel instead of three. `peak`: −1/mix(8, 5,
+/// sharpness). A pixel whose taps' luma range is 2/255 or less is copied: the lobe would move it by
+/// less than a level. Input rows at and above `in_rows` read as `sky`; `out`'s rows there are not
+/// written.
+void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int row0, int row1, float peak);
+
 }  // namespace redline

@@ -105,10 +105,20 @@ int CpuSmoothingPass::run(const Skyline& skyline, int width, int height, std::ui
   return 1;
 }
 
-int CpuSmoothingPass::upscale(GLuint window, ViewportPx to) {
+int CpuSmoothingPass::upscale(GLuint window, ViewportPx to, float sharpness) {
   if (run_w_ <= 0 || run_h_ <= 0 || to.w <= 0 || to.h <= 0) return 0;
   upscaled_.resize(static_cast<std::size_t>(to.w) * static_cast<std::size_t>(to.h));
-  const ImageView in{smoothed_.data(), run_w_, run_h_};
+  ImageView in{smoothed_.data(), run_w_, run_h_};
+  if (sharpness > 0 && run_top_ > 0) {
+    // upscale.frag's lobe: −1/8 at sharpness 0 to −1/5 at 1.
+    const float peak = -1.0f / (8.0f - 3.0f * std::min(sharpness, 1.0f));
+    sharpened_.resize(smoothed_.size());
+    const int mid = run_top_ / 2;
+    std::thread upper([&] { sharpenRows(in, run_top_, run_sky_, sharpened_.data(), mid, run_top_, peak); });
+    sharpenRows(in, run_top_, run_sky_, sharpened_.data(), 0, mid, peak);
+    upper.join();
+    in.pixels = sharpened_.data();
+  }
   // Two halves of the rows, the upper on a thread of its own: the filter's threads are idle now.
   const int half = to.h / 2;
   std::thread upper([&] { upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, half, to.h, scratch_b_); });

@@ -38,7 +38,9 @@ class CpuSmoothingPass {
   /// bilinear_upscale.h on this thread and one more, uploaded and copied into the rectangle `to`
   /// of `window` (GL's rows: `to.y` counted from the bottom). Returns the draw calls made (the
   /// copy, a same-size blit, counts one). The render scale below 1 on a software rasteriser.
-  int upscale(GLuint window, ViewportPx to);
+  /// `sharpness` 0: bilinear alone; up to 1, the frame sharpened first (bilinear_upscale.h's
+  /// sharpenRows, at the frame's own size, a fraction of the window's pixels).
+  int upscale(GLuint window, ViewportPx to, float sharpness);
 
  private:
   std::unique_ptr<SmoothingFilter> filter_;
@@ -52,6 +54,7 @@ class CpuSmoothingPass {
   int run_w_ = 0, run_h_ = 0, run_top_ = 0;  ///< The last run's frame and the rows it smoothed.
   std::uint32_t run_sky_ = 0;
   std::vector<std::uint32_t> upscaled_;            ///< upscale()'s output, the rectangle's size.
+  std::vector<std::uint32_t> sharpened_;           ///< The last run's frame sharpened (run's size).
   std::vector<std::uint32_t> scratch_a_, scratch_b_;  ///< A blended input row per thread.
   ColourTarget upscaled_target_;                   ///< upscaled_ uploaded, blitted to the window.
   int upscaled_w_ = 0, upscaled_h_ = 0;
