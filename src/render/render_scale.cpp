@@ -8,7 +8,8 @@
 namespace redline {
 
 std::optional<float> parseRenderScale(std::string_view text) {
-  if (text.empty() || text.size() > 32) return std::nullopt;
+  // A plain decimal: strtod alone would take leading spaces, exponents and hex too.
+  if (text.empty() || text.size() > 32 || text.find_first_not_of("0123456789.") != std::string_view::npos) return std::nullopt;
   const std::string s(text);
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);

@@ -18,8 +18,8 @@ namespace redline {
 inline constexpr float kRenderScaleMin = 0.25f;
 inline constexpr float kRenderScaleMax = 1.0f;
 
-/// A number from kRenderScaleMin to kRenderScaleMax (a decimal such as "0.75"); nullopt for
-/// anything else (text, a trailing unit, out of range, NaN).
+/// A number from kRenderScaleMin to kRenderScaleMax written as a plain decimal ("0.75", "1");
+/// nullopt for anything else (text, spaces, a sign, an exponent, a unit, out of range).
 std::optional<float> parseRenderScale(std::string_view text);
 
 /// The scene target's side for a window side of `window_px` at `scale` (clamped to the limits):

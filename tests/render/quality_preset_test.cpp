@@ -1,4 +1,5 @@
 #include "render/quality_preset.h"
+#include "render/render_scale.h"
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,16 @@ TEST(QualityPreset, EachStepUpAddsToTheOneBelow) {
   EXPECT_GE(ultra.shadow_map_px, high.shadow_map_px);
   EXPECT_GE(high.shadow_map_px, low.shadow_map_px);
   EXPECT_EQ(ultra.quality, QualityPreset::Ultra);
+}
+
+// render_scale.h: low draws its scene below the window's pixels; a GPU's presets at them.
+TEST(QualityPreset, OnlyLowDrawsItsSceneBelowTheWindowsPixels) {
+  EXPECT_LT(renderSettingsFor(QualityPreset::Low).render_scale, 1.0f);
+  EXPECT_GE(renderSettingsFor(QualityPreset::Low).render_scale, kRenderScaleMin);
+  for (const QualityPreset q : {QualityPreset::Medium, QualityPreset::High, QualityPreset::Ultra}) {
+    EXPECT_EQ(renderSettingsFor(q).render_scale, 1.0f) << qualityPresetName(q);
+  }
+  EXPECT_EQ(renderSettingsFor(resolveQualityFor(QualityPreset::Auto, false)).render_scale, 1.0f);
 }
 
 }  // namespace

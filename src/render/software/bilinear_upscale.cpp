@@ -59,13 +59,15 @@ void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint
     if (ty.w != 0 || a == nullptr) {
       std::uint32_t* s = row_scratch.data();
       for (int x = 0; x < in.width; ++x) {
-        s[x] = lerp(a != nullptr ? a[x] : sky, b != nullptr ? b[x] : sky, ty.w);
+        const std::uint32_t p = a != nullptr ? a[x] : sky, q = b != nullptr ? b[x] : sky;
+        s[x] = p == q ? p : lerp(p, q, ty.w);  // Most of a flat-shaded frame is runs of one colour.
       }
       blended = s;
     }
     for (int x = 0; x < out_w; ++x) {
       const Tap& t = x_taps[static_cast<std::size_t>(x)];
-      dst[x] = lerp(blended[t.i0], blended[t.i1], t.w);
+      const std::uint32_t p = blended[t.i0], q = blended[t.i1];
+      dst[x] = p == q ? p : lerp(p, q, t.w);
     }
   }
 }
@@ -79,22 +81,48 @@ inline int luma(std::uint32_t p) { return (channel(p, 0) + 2 * channel(p, 8) + c
 
 void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int row0, int row1, float peak) {
   const int w = in.width;
-  const auto at = [&](int x, int y) -> std::uint32_t {
-    if (y >= in_rows) return sky;
-    x = std::clamp(x, 0, w - 1);
+  if (w <= 0) return;
+  const auto rowAt = [&](int y) -> const std::uint32_t* {
     y = std::clamp(y, 0, in.height - 1);
-    return in.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+    return y < in_rows ? in.pixels + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) : nullptr;
   };
-  for (int y = row0; y < std::min(row1, in_rows); ++y) {
+  // Three rows of luma (below, this, above), the sky's where a row is above in_rows.
+  thread_local std::vector<int> luma_rows;
+  luma_rows.resize(3 * static_cast<std::size_t>(w));
+  const int sky_luma = luma(sky);
+  const auto fill = [&](int* l, const std::uint32_t* r) {
+    if (r == nullptr) {
+      std::fill(l, l + w, sky_luma);
+    } else {
+      for (int x = 0; x < w; ++x) l[x] = luma(r[x]);
+    }
+  };
+  int* lb = luma_rows.data();
+  int* lc = lb + w;
+  int* la = lc + w;
+  const int last = std::min(row1, in_rows);
+  if (row0 < last) {
+    fill(lb, rowAt(row0 - 1));
+    fill(lc, rowAt(row0));
+  }
+  for (int y = row0; y < last; ++y) {
+    const std::uint32_t* below = rowAt(y - 1);
+    const std::uint32_t* here = rowAt(y);
+    const std::uint32_t* above = rowAt(y + 1);
+    fill(la, above);
     std::uint32_t* dst = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
     for (int x = 0; x < w; ++x) {
-      const std::uint32_t c = at(x, y), n = at(x, y + 1), s = at(x, y - 1), e = at(x + 1, y), o = at(x - 1, y);
-      const int lc = luma(c), ln = luma(n), ls = luma(s), le = luma(e), lo = luma(o);
-      const int mn = std::min({lc, ln, ls, le, lo}), mx = std::max({lc, ln, ls, le, lo});
+      const int xl = x > 0 ? x - 1 : 0, xr = x + 1 < w ? x + 1 : w - 1;
+      const int c_l = lc[x], n_l = la[x], s_l = lb[x], e_l = lc[xr], o_l = lc[xl];
+      const int mn = std::min(std::min(std::min(c_l, n_l), std::min(s_l, e_l)), o_l);
+      const int mx = std::max(std::max(std::max(c_l, n_l), std::max(s_l, e_l)), o_l);
+      const std::uint32_t c = here[x];
       if (mx - mn <= 2) {
         dst[x] = c;
         continue;
       }
+      const std::uint32_t n = above != nullptr ? above[x] : sky, s = below != nullptr ? below[x] : sky;
+      const std::uint32_t e = here[xr], o = here[xl];
       // upscale.frag's amplitude, in 0..255 levels: sqrt(clamp(min(mn, 255 − mx) / mx, 0, 1)).
       const float amp = std::sqrt(std::clamp(static_cast<float>(std::min(mn, 255 - mx)) / static_cast<float>(std::max(mx, 1)),
                                              0.0f, 1.0f));
@@ -109,6 +137,8 @@ void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* ou
       }
       dst[x] = px;
     }
+    std::swap(lb, lc);  // This row becomes the one below, the one above this.
+    std::swap(lc, la);
   }
 }
 

@@ -413,6 +413,70 @@ TEST(RenderOffscreen, BadTimeOfDayIsBadInputInOneLine) {
   }
 }
 
+// The set of near-white pixels (the HUD's text) in a rectangle, as indices.
+std::vector<std::size_t> whitePixels(const Image& img, int x0, int y0, int x1, int y1) {
+  std::vector<std::size_t> out;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (p[0] > 235 && p[1] > 235 && p[2] > 235) out.push_back(static_cast<std::size_t>(y * img.width + x));
+    }
+  }
+  return out;
+}
+
+TEST(RenderOffscreen, RenderScaleDrawsTheSceneSmallerAndTheHudAtTheWindowsPixels) {
+  // render/render_scale.h: at 0.5 the passes draw into a 240×135 target (as GL holds it), and
+  // the frame written is the window's 480×270, on both paths: low's upscale on the CPU (on a
+  // software rasteriser) and the sharpening shader (high). The HUD is drawn after, into the
+  // window: its text's pixels are where they are at scale 1, not a 240×135 HUD stretched.
+  for (const char* q : {"low", "high"}) {
+    std::string why, json_full, json_half;
+    const std::optional<Image> full =
+        render(tempPng((std::string("scale_full_") + q).c_str()), std::string("--render-scale 1 --quality ") + q, why, &json_full);
+    if (!full && why.find("cannot render") != std::string::npos) GTEST_SKIP() << why;
+    ASSERT_TRUE(full) << why;
+    const std::optional<Image> half = render(tempPng((std::string("scale_half_") + q).c_str()),
+                                             std::string("--render-scale 0.5 --quality ") + q, why, &json_half,
+                                             "REDLINE_GL_DEBUG=1");
+    ASSERT_TRUE(half) << q << ": " << why;
+    EXPECT_EQ(jsonNumber(json_full, "internal_width"), 480.0) << json_full;
+    EXPECT_EQ(jsonNumber(json_full, "internal_height"), 270.0) << json_full;
+    EXPECT_EQ(jsonNumber(json_half, "render_scale"), 0.5) << json_half;
+    EXPECT_EQ(jsonNumber(json_half, "internal_width"), 240.0) << json_half;
+    EXPECT_EQ(jsonNumber(json_half, "internal_height"), 135.0) << json_half;
+    EXPECT_EQ(jsonNumber(json_half, "gl_errors"), 0.0) << json_half;
+    ASSERT_EQ(half->width, 480);
+    ASSERT_EQ(half->height, 270);
+    // The scene is there, scaled up: the middle of the frame near the full-size one's.
+    EXPECT_LT(meanDiff(*full, *half, 120, 100, 360, 260), 20.0) << q;
+    // The HUD's lap panel, top left: its white text on the same pixels at both scales.
+    const std::vector<std::size_t> a = whitePixels(*full, 0, 0, 160, 60), b = whitePixels(*half, 0, 0, 160, 60);
+    ASSERT_GT(a.size(), 20u) << q << ": no HUD text found top left";
+    std::vector<std::size_t> both;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+    const double jaccard = static_cast<double>(both.size()) / static_cast<double>(a.size() + b.size() - both.size());
+    EXPECT_GT(jaccard, 0.9) << q << ": " << a.size() << " and " << b.size() << " white pixels, " << both.size() << " shared";
+  }
+}
+
+TEST(RenderOffscreen, BadRenderScaleIsBadInputInOneLine) {
+  // render/render_scale.h: a plain decimal from 0.25 to 1; anything else names the flag, exit 2.
+  for (const char* command : {" render --out /dev/null --render-scale 2", " render --out /dev/null --render-scale 0.1",
+                              " render --out /dev/null --render-scale half", " play --render-scale 1.5x"}) {
+    const std::string log = tempPng("bad_render_scale") + ".log";
+    const std::string cmd = std::string(REDLINE_BINARY) + command + " > /dev/null 2> " + log;
+    const int rc = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(rc));
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << command;
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("--render-scale"), std::string::npos) << text;
+    EXPECT_NE(text.find("0.25 to 1"), std::string::npos) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  }
+}
+
 TEST(RenderOffscreen, BadCameraIsBadInput) {
   const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --camera sideways > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());

@@ -173,6 +173,25 @@ TEST(SettingsFile, BadValuesWarnWithFileLineKeyAndExpectedAndKeepTheirDefault) {
   }
 }
 
+// display.render_scale (render/render_scale.h): 0.25 to 1, or 0 for the quality preset's own;
+// anything else warns with the file, line and what was expected, and keeps the preset's.
+TEST(SettingsFile, TheRenderScaleIsAFractionOrThePresetsAndBadValuesWarn) {
+  EXPECT_EQ(Settings{}.display.render_scale, 0.0);
+  EXPECT_EQ(parseSettings("[display]\nrender_scale = 0.6\n", "s.toml").settings.display.render_scale, 0.6);
+  EXPECT_EQ(parseSettings("[display]\nrender_scale = 1\n", "s.toml").settings.display.render_scale, 1.0);
+  const LoadedSettings zero = parseSettings("[display]\nrender_scale = 0\n", "s.toml");
+  EXPECT_TRUE(zero.warnings.empty());
+  EXPECT_EQ(zero.settings.display.render_scale, 0.0);
+  for (const char* bad : {"0.1", "1.5", "-1", "\"half\"", "true"}) {
+    const LoadedSettings l = parseSettings(std::string("[display]\nrender_scale = ") + bad + "\n", "s.toml");
+    ASSERT_EQ(l.warnings.size(), 1u) << bad;
+    EXPECT_EQ(l.warnings[0].rfind("s.toml:2: key 'display.render_scale': expected a number in [0.25, 1]", 0), 0u)
+        << l.warnings[0];
+    EXPECT_NE(l.warnings[0].find("0, the quality preset's"), std::string::npos) << l.warnings[0];
+    EXPECT_EQ(l.settings.display.render_scale, 0.0) << bad;
+  }
+}
+
 TEST(SettingsFile, DefaultPathFollowsXdgThenHome) {
   const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
   const std::string saved = old_xdg ? old_xdg : "";
