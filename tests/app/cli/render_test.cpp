@@ -263,8 +263,10 @@ TEST(RenderOffscreen, TheSmoothingPassOnTheCpuGivesTheShadersFrame) {
   // framebuffer (its rows lie the other way up in memory) or float rounding tips a threshold:
   // 0.1 % of the bytes at most in these views. A frame copied back upside down, shifted, or
   // with red and blue swapped would differ in most of them.
+  // At render scale 1: below it the two paths also scale up differently (the CPU's sharpening
+  // takes its lobe from luma, the shader's per channel; render/software/bilinear_upscale.h).
   for (const char* view : {"--warmup-s 3", "--warmup-s 80 --camera inside --mirror", "--camera bumper --smooth-sky"}) {
-    const std::string flags = std::string("--no-hud ") + view;
+    const std::string flags = std::string("--no-hud --render-scale 1 ") + view;
     const RenderedPair r = renderPair("smooth_cpu", flags, flags + " --shader-smoothing");
     if (r.skipped) GTEST_SKIP() << r.why;
     ASSERT_TRUE(r.a && r.b) << r.why;
