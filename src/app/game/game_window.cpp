@@ -25,9 +25,9 @@
 #include "app/game/window_loop_timing.h"
 #include "app/game/opponents.h"
 #include "app/game/race_view.h"
+#include "app/game/render_scale_choice.h"
 #include "app/io/game_io.h"
 #include "render/interpolate.h"
-#include "render/render_scale.h"
 #include "render/renderer.h"
 #include "ui/hud.h"
 #include "ui/imgui_layer.h"
@@ -313,10 +313,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
                                                     : parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);
     // The render scale (render/render_scale.h): --render-scale, else the settings' (the menu's
     // change applies at once), else the preset's (0 in the settings).
-    const double chosen_scale = io.settings().display.render_scale;
-    settings.render_scale = !game.render_scale.empty() ? parseRenderScale(game.render_scale).value_or(1.0f)
-                            : chosen_scale > 0          ? static_cast<float>(chosen_scale)
-                                                        : renderSettingsFor(settings.quality).render_scale;
+    settings.render_scale = chosenRenderScale(game.render_scale, io.settings().display.render_scale, settings.quality);
     const double shown_s = session.timeS() + accumulator;
     stage->renderer->advanceEffects(std::max(0.0, shown_s - effects_shown_s));
     effects_shown_s = shown_s;

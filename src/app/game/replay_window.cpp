@@ -12,6 +12,7 @@
 #include "app/game/field_view.h"
 #include "app/game/gl_window.h"
 #include "app/game/race_view.h"
+#include "app/game/render_scale_choice.h"
 #include "app/game/replay_viewer.h"
 #include "app/game/window_loop_timing.h"
 #include "assets/car_model.h"
@@ -84,6 +85,7 @@ std::optional<int> runReplayWindow(const std::string& path, const GameWindowOpti
   RenderSettings settings = renderSettingsFor(
       resolveQualityFor(parseQualityPreset(game.quality).value_or(QualityPreset::Auto), renderer.softwareRasteriser()));
   settings.time_of_day = parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);  // --time-of-day.
+  settings.render_scale = chosenRenderScale(game.render_scale, 0, settings.quality);  // --render-scale.
   const Minimap minimap(scene.value().track.centerline);
   std::vector<FieldCar> others;
   bool quit = false;

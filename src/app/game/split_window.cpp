@@ -19,6 +19,7 @@
 #include "app/game/opponents.h"
 #include "app/game/process_clock.h"
 #include "app/game/race_view.h"
+#include "app/game/render_scale_choice.h"
 #include "app/game/split_layout.h"
 #include "app/game/stop_signal.h"
 #include "app/game/window_loop_timing.h"
@@ -158,6 +159,7 @@ std::optional<int> runSplitWindow(const GameWindowOptions& game, const CommonOpt
       resolveQualityFor(game.quality.empty() ? io.quality() : parseQualityPreset(game.quality).value_or(QualityPreset::Auto),
                         renderer->softwareRasteriser());
   RenderSettings settings = renderSettingsFor(quality);
+  settings.render_scale = chosenRenderScale(game.render_scale, io.settings().display.render_scale, quality);
   // The time of day as the one-player game's: --time-of-day, else the settings'.
   settings.time_of_day = game.time_of_day.empty() ? io.settings().display.time_of_day
                                                   : parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);
