@@ -10,8 +10,8 @@
 // plus the downforce) scales by n/g. On the Proving Ground's 10° turns at 210 km/h the car
 // measures 1.0 g: the tires give 0.83 g of about a 1.16 g limit, where the flat road's sum said
 // 1.0 of 1.0 and held the throttle at 0.40-0.65 (the cruise share and a little), 211 km/h where
-// the plan asked 215. (The plan now corners there with the banking's gain as the bound's grip
-// model gives it: speed_profile.cpp.)
+// the plan asked 215. (The plan itself corners there as on a flat road: it does not yet know the
+// slip drag that holding speed on the banking costs, which keeps the bound to 239 km/h.)
 // On a flat road (φ = 0) f_y = a_y and the limit is a_lat, exactly.
 
 namespace redline {

@@ -80,13 +80,6 @@ double CarLimits::brakeDecel(double v) const {
 CarLimits carLimits(const CarSettings& car, VehicleModel model, double margin) {
   CarLimits l;
   l.mass_kg = car.chassis.totalMassKg();
-  l.planning_car = lapTimeCarFor(car, model);
-  for (TireSettings* tire : {&l.planning_car.front_tire, &l.planning_car.rear_tire}) {
-    tire->peak_mu *= margin;  // What the driver trusts the tires with.
-    tire->slide_mu *= margin;
-  }
-  l.planning_car.mu *= margin;
-  l.planning_car.lateral_accel_cap_mps2 *= margin;  // +∞ stays +∞ for the sim model.
   const ClassicSettings& c = car.classic;
   const double grip = model == VehicleModel::Classic
                           ? std::min({c.friction_front.grip_mu, c.friction_rear.grip_mu,

@@ -7,7 +7,6 @@
 
 #include "sim/aero/aero_settings.h"
 #include "sim/engine/engine_settings.h"
-#include "sim/laptime/laptime_car.h"
 #include "sim/vehicle/car_settings.h"
 #include "sim/vehicle/vehicle_model.h"
 
@@ -51,11 +50,6 @@ struct CarLimits {
   /// of grip first).
   double front_weight_fraction = 0.5;  ///< Static front axle load / total (-).
   double downforce_front_share = 0.5;  ///< Front axle's share of the downforce (-).
-
-  /// The lap-time bound's car (sim/laptime) with its tires at the driver's margin of their μ:
-  /// where the road is banked the plan takes the banking's gain from the bound's grip model,
-  /// which pays the load on each wheel and the slip drag of holding the speed (speed_profile.cpp).
-  LapTimeCar planning_car;
 
   [[nodiscard]] double lateralAccel(double speed_mps) const;
   /// μ_eff above at this speed, before the driver's margin (-).

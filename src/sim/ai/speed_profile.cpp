@@ -6,7 +6,6 @@
 #include "core/units.h"
 #include "sim/aero/aero.h"
 #include "sim/engine/torque_curve.h"
-#include "sim/laptime/grip_limits.h"
 
 namespace redline {
 
@@ -38,36 +37,12 @@ void fillSpeedProfile(RacingLine& line, const CarLimits& limits) {
         speed = std::min(limits.top_speed_mps, std::sqrt(limits.lateralAccel(speed) * grip(i, speed) / k));
       }
     }
-    // Banked: the banking's gain on this bend as the bound's grip model reckons it, the
-    // cornering speed banked over flat, applied to the plan's own flat speed. (The flat limit
-    // scaled by the normal load alone, v²κ(cos θ − A·sin θ) ≤ a_lat·cos θ + g·sin θ, planned
-    // 260 km/h on the Proving Ground's 10° turns where the bound, paying the slip drag that
-    // holding the speed costs, allows 239: the car ran wide into the wall.)
-    const double banking = i < line.banking_rad.size() ? line.banking_rad[i] : 0.0;
-    if (banking != 0 && k > 1e-6) {
-      PathPoint p;
-      p.curvature = line.curvature[i];
-      p.vertical_curvature = vertical[i];
-      const double flat = corneringSpeedMps(limits.planning_car, p);
-      p.banking_rad = banking;
-      const double banked = corneringSpeedMps(limits.planning_car, p);
-      if (flat > 0) speed = std::min(limits.top_speed_mps, speed * banked / flat);
-    }
     v[i] = speed;
   }
-  // The friction circle's share left for the long way. Banked θ towards the bend's outside, the
-  // tires give f_y = a·cos θ − g_v·sin θ in the road's plane on a normal load (per g)
-  // n = grip·cos θ + a·sin θ/g, and hold a_lat·n of it (banked_grip.h); flat (θ = 0) these are
-  // a and grip, bit for bit.
   auto circle = [&](std::size_t i, double speed) {
-    const double phi = i < line.banking_rad.size() ? line.banking_rad[i] : 0.0;
-    const double theta = line.curvature[i] >= 0 ? -phi : phi;
-    const double c = std::cos(theta), s = std::sin(theta);
     const double ay = speed * speed * std::fabs(line.curvature[i]);
-    const double normal = grip(i, speed) * c + ay * s / units::kGravity;
-    const double lateral = std::fabs(ay * c - units::kGravity * grip(i, speed) * s);
-    const double ratio = std::min(1.0, lateral / (limits.lateralAccel(speed) * normal));
-    return std::sqrt(std::max(0.0, 1.0 - ratio * ratio)) * normal;
+    const double ratio = std::min(1.0, ay / (limits.lateralAccel(speed) * grip(i, speed)));
+    return std::sqrt(std::max(0.0, 1.0 - ratio * ratio)) * grip(i, speed);
   };
   for (int lap = 0; lap < 2; ++lap) {
     for (std::size_t i = 0; i < n; ++i) {  // Forwards: acceleration.
