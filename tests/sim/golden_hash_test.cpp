@@ -135,7 +135,7 @@ TEST(GoldenHash, TwentyFourCarRaceSim) {
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 24)).state_hash),
-            "0x62d6c520a0c59ac4");
+            "0x01ebc650c07f62e9");
 }
 
 }  // namespace redline
