@@ -92,9 +92,17 @@ std::string trackMenuLabel(const std::string& track_id) {
   return spec && !spec.value().name.empty() ? spec.value().name : track_id;
 }
 
+std::string carMenuLabel(const std::string& car_id) {
+  CommonOptions options;
+  options.car = car_id;
+  const Result<CarSettings> car = loadSelectedCar(options);
+  return car && !car.value().spec.name.empty() ? car.value().spec.name : car_id;
+}
+
 MainMenu::MainMenu(std::vector<std::string> tracks, std::vector<std::string> cars, int track, int car, RaceSetup setup)
     : tracks_(std::move(tracks)), cars_(std::move(cars)), track_(track), car_(car), setup_(setup) {
   for (const std::string& id : tracks_) track_labels_.push_back(trackMenuLabel(id));
+  for (const std::string& id : cars_) car_labels_.push_back(carMenuLabel(id));
 }
 
 MainMenuAction MainMenu::draw() {
@@ -149,7 +157,7 @@ MainMenuAction MainMenu::draw() {
     }
   };
   combo("Track", track_, track_labels_);
-  combo("Car", car_, cars_);
+  combo("Car", car_, car_labels_);
   ImGui::SliderInt("Laps", &setup_.laps, 1, kMaxLaps);
   ImGui::SliderInt("Opponents", &setup_.opponents, 0, kMaxOpponents);
   // More than one: a split-screen race (keyboard halves, then a pad each; README, "Split screen").

@@ -37,6 +37,7 @@ class MainMenu {
 
   std::vector<std::string> tracks_, cars_;
   std::vector<std::string> track_labels_;  ///< tracks_ as the list shows them.
+  std::vector<std::string> car_labels_;    ///< cars_ as the list shows them (carMenuLabel).
   int track_ = 0, car_ = 0;
   RaceSetup setup_;
   bool focus_ = true;
@@ -59,5 +60,8 @@ std::string replayDateLabel(const std::filesystem::path& file);
 /// A track as the menu's list shows it: its spec's name ("Greeble City"), or its id where the
 /// spec cannot be read or names none. The id stays what the session and the CLI are given.
 std::string trackMenuLabel(const std::string& track_id);
+/// A car as the menu lists it: its file's `[car] name` ("Audi R8 4.2 FSI quattro (2008)"), or
+/// its id where the file cannot be read.
+std::string carMenuLabel(const std::string& car_id);
 
 }  // namespace redline

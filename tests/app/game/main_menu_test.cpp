@@ -1,5 +1,5 @@
-// The main menu's track list: each track shown by its spec's name, not its id; the id is still
-// what a session and the CLI's --track are given.
+// The main menu's track and car lists: each shown by its file's name, not its id; the id is
+// still what a session and the CLI's --track and --car are given.
 
 #include "app/game/main_menu.h"
 
@@ -27,6 +27,15 @@ TEST(MainMenu, ATrackGivenByItsPathIsShownByItsNameToo) {
 
 TEST(MainMenu, ATrackWhoseSpecCannotBeReadIsShownByItsId) {
   EXPECT_EQ(trackMenuLabel("no_such_track_here"), "no_such_track_here");
+}
+
+TEST(MainMenu, ListsEachShippedCarByItsFilesName) {
+  EXPECT_EQ(carMenuLabel("audi_r8"), "Audi R8 4.2 FSI quattro (2008)");
+  for (const std::string& id : shippedCars()) {
+    EXPECT_FALSE(carMenuLabel(id).empty()) << id;
+    EXPECT_NE(carMenuLabel(id), id) << "shown by its id";
+  }
+  EXPECT_EQ(carMenuLabel("no_such_car_here"), "no_such_car_here");
 }
 
 }  // namespace
