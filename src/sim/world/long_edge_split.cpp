@@ -1,7 +1,7 @@
 #include "sim/world/long_edge_split.h"
 
 #include <cstdint>
-#include <map>
+#include <unordered_map>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -9,9 +9,14 @@
 namespace redline {
 namespace {
 
-using Edge = std::pair<std::uint32_t, std::uint32_t>;  // The lower vertex index first.
+// An edge as its two corners' indices, the lower in the high 32 bits: one key for both windings.
+using Edge = std::uint64_t;
 
-Edge edgeOf(std::uint32_t a, std::uint32_t b) { return a < b ? Edge{a, b} : Edge{b, a}; }
+Edge edgeOf(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
+}
+std::uint32_t lowerOf(Edge e) { return static_cast<std::uint32_t>(e >> 32); }
+std::uint32_t upperOf(Edge e) { return static_cast<std::uint32_t>(e & 0xffffffffu); }
 
 double lengthSquared(const Vec3& a, const Vec3& b) {
   const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
@@ -29,7 +34,7 @@ TriangleMesh splitLongEdges(const TriangleMesh& mesh, double max_edge_m) {
 
   // Every edge and the triangles along it (two on a closed surface, one on its border, more
   // where a mesh is not a surface: all of them are split alike).
-  std::map<Edge, std::vector<std::size_t>> along;
+  std::unordered_map<Edge, std::vector<std::size_t>> along;
   using Queued = std::pair<double, Edge>;  // Length squared (m²), the edge.
   std::priority_queue<Queued> longest;
   const auto note = [&](std::uint32_t a, std::uint32_t b, std::size_t t) {
@@ -67,10 +72,11 @@ TriangleMesh splitLongEdges(const TriangleMesh& mesh, double max_edge_m) {
     const std::vector<std::size_t> triangles = it->second;
     along.erase(it);
     const auto mid = static_cast<std::uint32_t>(out.vertices.size());
-    const Vec3 &a = out.vertices[e.first], &b = out.vertices[e.second];
+    const std::uint32_t ia = lowerOf(e), ib = upperOf(e);
+    const Vec3 a = out.vertices[ia], b = out.vertices[ib];
     out.vertices.push_back({0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)});
     if (colours) {
-      const VertexColour &ca = out.colours[e.first], &cb = out.colours[e.second];
+      const VertexColour ca = out.colours[ia], cb = out.colours[ib];
       out.colours.push_back({0.5f * (ca[0] + cb[0]), 0.5f * (ca[1] + cb[1]), 0.5f * (ca[2] + cb[2])});
     }
     for (const std::size_t t : triangles) {
