@@ -145,7 +145,7 @@ MainMenuAction MainMenu::draw() {
   ImGui::EndGroup();
   ImGui::SameLine(0, 24);
   ImGui::BeginGroup();
-  ImGui::PushItemWidth(240);
+  ImGui::PushItemWidth(300);  // px: the car's whole name ("Audi R8 4.2 FSI quattro (2008)").
   ImGui::PushStyleVar(ImGuiStyleVar_FramePadding,
                       {ImGui::GetStyle().FramePadding.x, 0.5f * (kRowH - ImGui::GetFontSize())});
   const auto combo = [](const char* label, int& index, const std::vector<std::string>& names) {
