@@ -92,9 +92,17 @@ std::string trackMenuLabel(const std::string& track_id) {
   return spec && !spec.value().name.empty() ? spec.value().name : track_id;
 }
 
+std::string carMenuLabel(const std::string& car_id) {
+  CommonOptions options;
+  options.car = car_id;
+  const Result<CarSettings> car = loadSelectedCar(options);
+  return car && !car.value().spec.name.empty() ? car.value().spec.name : car_id;
+}
+
 MainMenu::MainMenu(std::vector<std::string> tracks, std::vector<std::string> cars, int track, int car, RaceSetup setup)
     : tracks_(std::move(tracks)), cars_(std::move(cars)), track_(track), car_(car), setup_(setup) {
   for (const std::string& id : tracks_) track_labels_.push_back(trackMenuLabel(id));
+  for (const std::string& id : cars_) car_labels_.push_back(carMenuLabel(id));
 }
 
 MainMenuAction MainMenu::draw() {
@@ -137,7 +145,7 @@ MainMenuAction MainMenu::draw() {
   ImGui::EndGroup();
   ImGui::SameLine(0, 24);
   ImGui::BeginGroup();
-  ImGui::PushItemWidth(240);
+  ImGui::PushItemWidth(300);  // px: the car's whole name ("Audi R8 4.2 FSI quattro (2008)").
   ImGui::PushStyleVar(ImGuiStyleVar_FramePadding,
                       {ImGui::GetStyle().FramePadding.x, 0.5f * (kRowH - ImGui::GetFontSize())});
   const auto combo = [](const char* label, int& index, const std::vector<std::string>& names) {
@@ -149,7 +157,7 @@ MainMenuAction MainMenu::draw() {
     }
   };
   combo("Track", track_, track_labels_);
-  combo("Car", car_, cars_);
+  combo("Car", car_, car_labels_);
   ImGui::SliderInt("Laps", &setup_.laps, 1, kMaxLaps);
   ImGui::SliderInt("Opponents", &setup_.opponents, 0, kMaxOpponents);
   // More than one: a split-screen race (keyboard halves, then a pad each; README, "Split screen").
