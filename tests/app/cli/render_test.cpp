@@ -388,28 +388,28 @@ TEST(RenderOffscreen, AutoQualityIsLowOnASoftwareRasteriser) {
   EXPECT_NE(json.find(software ? "\"quality\":\"low\"" : "\"quality\":\"high\""), std::string::npos) << json;
 }
 
-TEST(RenderOffscreen, BadQualityIsBadInputInOneLine) {
-  const std::string log = tempPng("bad_quality") + ".log";
-  const std::string cmd = std::string(REDLINE_BINARY) + " render --out /dev/null --quality epic > /dev/null 2> " + log;
+// Runs `redline ARGS`, which must be refused as bad input: exit code 2, with what it printed on
+// stderr returned for the test to read (one line naming the flag, as the CLI contract says).
+std::string refusedWith(const std::string& args, const char* log_name) {
+  const std::string log = tempPng(log_name) + ".log";
+  const std::string cmd = std::string(REDLINE_BINARY) + " " + args + " > /dev/null 2> " + log;
   const int rc = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(rc));
-  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_TRUE(WIFEXITED(rc)) << args;
+  EXPECT_EQ(WEXITSTATUS(rc), 2) << args;
   std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {(std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()};
+}
+
+TEST(RenderOffscreen, BadQualityIsBadInputInOneLine) {
+  const std::string text = refusedWith("render --out /dev/null --quality epic", "bad_quality");
   EXPECT_NE(text.find("--quality"), std::string::npos) << text;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
 }
 
 TEST(RenderOffscreen, BadTimeOfDayIsBadInputInOneLine) {
   // render/time_of_day.h: morning, noon or evening; anything else names the flag, exit 2.
-  for (const char* command : {" render --out /dev/null --time-of-day dusk", " play --time-of-day midnight"}) {
-    const std::string log = tempPng("bad_time_of_day") + ".log";
-    const std::string cmd = std::string(REDLINE_BINARY) + command + " > /dev/null 2> " + log;
-    const int rc = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(rc));
-    EXPECT_EQ(WEXITSTATUS(rc), 2) << command;
-    std::ifstream in(log);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* command : {"render --out /dev/null --time-of-day dusk", "play --time-of-day midnight"}) {
+    const std::string text = refusedWith(command, "bad_time_of_day");
     EXPECT_NE(text.find("--time-of-day"), std::string::npos) << text;
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   }
@@ -464,15 +464,9 @@ TEST(RenderOffscreen, RenderScaleDrawsTheSceneSmallerAndTheHudAtTheWindowsPixels
 
 TEST(RenderOffscreen, BadRenderScaleIsBadInputInOneLine) {
   // render/render_scale.h: a plain decimal from 0.25 to 1; anything else names the flag, exit 2.
-  for (const char* command : {" render --out /dev/null --render-scale 2", " render --out /dev/null --render-scale 0.1",
-                              " render --out /dev/null --render-scale half", " play --render-scale 1.5x"}) {
-    const std::string log = tempPng("bad_render_scale") + ".log";
-    const std::string cmd = std::string(REDLINE_BINARY) + command + " > /dev/null 2> " + log;
-    const int rc = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(rc));
-    EXPECT_EQ(WEXITSTATUS(rc), 2) << command;
-    std::ifstream in(log);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* command : {"render --out /dev/null --render-scale 2", "render --out /dev/null --render-scale 0.1",
+                              "render --out /dev/null --render-scale half", "play --render-scale 1.5x"}) {
+    const std::string text = refusedWith(command, "bad_render_scale");
     EXPECT_NE(text.find("--render-scale"), std::string::npos) << text;
     EXPECT_NE(text.find("0.25 to 1"), std::string::npos) << text;
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
