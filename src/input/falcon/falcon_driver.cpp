@@ -39,9 +39,13 @@ Counts FalconDriver::commandsFor(const Vec3& p_dev, const Vec3& force_game) cons
 
 bool FalconDriver::exchange(const HostPacket& out) {
   const Packet bytes = encode(out);
-  if (port_->write(bytes) != static_cast<int>(bytes.size())) {
-    unplugged_ = true;
-    return false;
+  {
+    const SafeStopWrite marked;
+    if (!marked.allowed()) return false;  // A signal is ending the process: its zero goes last.
+    if (port_->write(bytes) != static_cast<int>(bytes.size())) {
+      unplugged_ = true;
+      return false;
+    }
   }
   using Clock = std::chrono::steady_clock;
   const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s_.reply_timeout_s));

@@ -16,6 +16,17 @@ struct sigaction g_previous[sizeof kSignals / sizeof kSignals[0]];
 // Built before any signal: encoding in the handler would be safe too, but there is no need.
 const Packet g_zero = encode(HostPacket{});
 
+// The writes in flight (SafeStopWrite), all threads' and this thread's own, and whether a
+// handler is ending the process. Sequentially consistent: a writer counts itself in and then
+// reads `g_stopping`, the handler sets it and then reads the count, so either the writer sees
+// the stop and does not write, or the handler sees the write and waits for it.
+std::atomic<bool> g_stopping{false};
+std::atomic<int> g_in_flight{0};
+thread_local int t_in_flight = 0;
+// The wait's bound (spins of one atomic load, some tens of milliseconds): a write to the device
+// takes well under a millisecond, and a crash must never hang here.
+constexpr long kMaxWaitSpins = 50'000'000;
+
 void onSignal(int sig) {
   for (std::atomic<FtdiPort*>& slot : g_ports) {
     if (FtdiPort* port = slot.load()) port->writeFromSignal(g_zero);
@@ -32,13 +43,33 @@ void onSignal(int sig) {
       prev.sa_handler(sig);
       return;
     }
-    sigaction(sig, &prev, nullptr);  // The default: the process ends (or dumps core) as it would have.
+    // The default: the process ends (or dumps core) as it would have. Other threads' writes in
+    // flight finish first (not this thread's own, which this signal interrupted and which cannot
+    // finish before the handler returns), then zero torque again, last.
+    g_stopping.store(true);
+    for (long spin = 0; g_in_flight.load() > t_in_flight && spin < kMaxWaitSpins; ++spin) {
+    }
+    for (std::atomic<FtdiPort*>& slot : g_ports) {
+      if (FtdiPort* port = slot.load()) port->writeFromSignal(g_zero);
+    }
+    sigaction(sig, &prev, nullptr);
     raise(sig);
     return;
   }
 }
 
 }  // namespace
+
+SafeStopWrite::SafeStopWrite() noexcept {
+  ++t_in_flight;
+  g_in_flight.fetch_add(1);
+  allowed_ = !g_stopping.load();
+}
+
+SafeStopWrite::~SafeStopWrite() {
+  g_in_flight.fetch_sub(1);
+  --t_in_flight;
+}
 
 SafeStopGuard::SafeStopGuard(FtdiPort& port) {
   for (int i = 0; i < kSlots; ++i) {

@@ -25,6 +25,24 @@ class SafeStopGuard {
   int slot_ = -1;
 };
 
+/// One normal write to a Falcon, marked for the handler. Where the handler lets a signal end the
+/// process (the default action), it first waits for every other thread's write in flight, then
+/// sends zero torque, so that packet is the last the device gets: without the wait the driver's
+/// thread could send one more force between the handler's zero and the process's end (seen once,
+/// FalconCrash.KilledWithSigterm…, under ASan). Once the handler has begun, `allowed()` is false
+/// and the write must not be made. Lock-free atomics only, as a handler may read them.
+class SafeStopWrite {
+ public:
+  SafeStopWrite() noexcept;
+  ~SafeStopWrite();
+  SafeStopWrite(const SafeStopWrite&) = delete;
+  SafeStopWrite& operator=(const SafeStopWrite&) = delete;
+  [[nodiscard]] bool allowed() const noexcept { return allowed_; }
+
+ private:
+  bool allowed_ = true;
+};
+
 /// Installs the handler for SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGABRT, SIGSEGV, SIGBUS, SIGFPE
 /// and SIGILL where it is not the handler already (each FalconDriver calls it), keeping the
 /// handler it replaces to hand the signal on to.
