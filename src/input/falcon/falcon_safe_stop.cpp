@@ -27,31 +27,56 @@ thread_local int t_in_flight = 0;
 // takes well under a millisecond, and a crash must never hang here.
 constexpr long kMaxWaitSpins = 50'000'000;
 
-void onSignal(int sig) {
+// A crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) ends the process whoever handles it next:
+// a handler before ours (AddressSanitizer's, a crash reporter) prints and exits, and it may
+// take milliseconds to do so, each one a force packet from the driver's thread. So for these
+// the writes stop before the signal is handed on, as for the default action. A quit signal
+// (SIGINT, SIGTERM, SIGHUP, SIGQUIT) handed to the program's own handler does not end it (SDL's
+// posts a quit event and the game stops the driver through its destructor): the writes go on.
+bool isCrash(int sig) {
+  return sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL || sig == SIGABRT;
+}
+
+void sendZeroTorque() {
   for (std::atomic<FtdiPort*>& slot : g_ports) {
     if (FtdiPort* port = slot.load()) port->writeFromSignal(g_zero);
   }
+}
+
+// Other threads' writes in flight finish first (not this thread's own, which this signal
+// interrupted and which cannot finish before the handler returns); none starts after this.
+void stopTheWrites() {
+  g_stopping.store(true);
+  for (long spin = 0; g_in_flight.load() > t_in_flight && spin < kMaxWaitSpins; ++spin) {
+  }
+}
+
+void onSignal(int sig, siginfo_t* info, void* context) {
+  sendZeroTorque();
   for (std::size_t i = 0; i < sizeof kSignals / sizeof kSignals[0]; ++i) {
     if (kSignals[i] != sig) continue;
     const struct sigaction& prev = g_previous[i];
-    if ((prev.sa_flags & SA_SIGINFO) != 0 && prev.sa_sigaction != nullptr) {
-      prev.sa_sigaction(sig, nullptr, nullptr);  // Someone else's (SDL's SIGTERM: a quit event): ours stays.
+    const bool prev_info = (prev.sa_flags & SA_SIGINFO) != 0 && prev.sa_sigaction != nullptr;
+    const bool prev_handler = !prev_info && prev.sa_handler != SIG_DFL && prev.sa_handler != SIG_IGN &&
+                              prev.sa_handler != nullptr;
+    if (!prev_info && prev.sa_handler == SIG_IGN) return;
+    if (prev_info || prev_handler) {
+      if (isCrash(sig)) {
+        stopTheWrites();
+        sendZeroTorque();  // Last: the handler after ours ends the process.
+      }
+      // Someone else's handler, with the signal's own information (a crash reporter reads the
+      // faulting address and the registers from them). Ours stays installed.
+      if (prev_info) {
+        prev.sa_sigaction(sig, info, context);
+      } else {
+        prev.sa_handler(sig);
+      }
       return;
     }
-    if (prev.sa_handler == SIG_IGN) return;
-    if (prev.sa_handler != SIG_DFL && prev.sa_handler != nullptr) {
-      prev.sa_handler(sig);
-      return;
-    }
-    // The default: the process ends (or dumps core) as it would have. Other threads' writes in
-    // flight finish first (not this thread's own, which this signal interrupted and which cannot
-    // finish before the handler returns), then zero torque again, last.
-    g_stopping.store(true);
-    for (long spin = 0; g_in_flight.load() > t_in_flight && spin < kMaxWaitSpins; ++spin) {
-    }
-    for (std::atomic<FtdiPort*>& slot : g_ports) {
-      if (FtdiPort* port = slot.load()) port->writeFromSignal(g_zero);
-    }
+    // The default: the process ends (or dumps core) as it would have, after zero torque, last.
+    stopTheWrites();
+    sendZeroTorque();
     sigaction(sig, &prev, nullptr);
     raise(sig);
     return;
@@ -89,13 +114,13 @@ void installSafeStopHandlers() {
   // Per signal, wherever ours is not the handler now: at the first driver, and again where the
   // program (or a library, SDL at its init) has put its own since; that one is then chained.
   struct sigaction sa {};
-  sa.sa_handler = onSignal;
+  sa.sa_sigaction = onSignal;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;
+  sa.sa_flags = SA_SIGINFO;
   for (std::size_t i = 0; i < sizeof kSignals / sizeof kSignals[0]; ++i) {
     struct sigaction now {};
     if (sigaction(kSignals[i], nullptr, &now) != 0) continue;
-    if ((now.sa_flags & SA_SIGINFO) == 0 && now.sa_handler == onSignal) continue;
+    if ((now.sa_flags & SA_SIGINFO) != 0 && now.sa_sigaction == onSignal) continue;
     g_previous[i] = now;
     sigaction(kSignals[i], &sa, nullptr);
   }

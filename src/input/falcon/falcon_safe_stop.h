@@ -7,7 +7,9 @@
 // The handler only calls FtdiPort::writeFromSignal and then hands the signal on as it was before:
 // to the previous handler where there was one (SDL turns SIGINT and SIGTERM into a quit event;
 // the game then quits through the destructors, and the driver keeps sending until it does), else
-// to the default action, restored and raised again, so a crash still crashes.
+// to the default action, restored and raised again, so a crash still crashes. The handler passes
+// the signal's siginfo and context on, so a crash reporter (or AddressSanitizer) before ours
+// still reads the faulting address and registers.
 
 #include "input/falcon/ftdi_port.h"
 
@@ -25,11 +27,12 @@ class SafeStopGuard {
   int slot_ = -1;
 };
 
-/// One normal write to a Falcon, marked for the handler. Where the handler lets a signal end the
-/// process (the default action), it first waits for every other thread's write in flight, then
-/// sends zero torque, so that packet is the last the device gets: without the wait the driver's
-/// thread could send one more force between the handler's zero and the process's end (seen once,
-/// FalconCrash.KilledWithSigterm…, under ASan). Once the handler has begun, `allowed()` is false
+/// One normal write to a Falcon, marked for the handler. Where a signal ends the process (the
+/// default action, or a crash signal handed to a handler before ours), the handler first waits
+/// for every other thread's write in flight, then sends zero torque, so that packet is the last
+/// the device gets: without the wait the driver's thread could send one more force between the
+/// handler's zero and the process's end (seen once, FalconCrash.KilledWithSigterm…, under ASan;
+/// and once FalconCrash.ASegfault…, where ASan's handler came after ours). Once the handler has begun, `allowed()` is false
 /// and the write must not be made. Lock-free atomics only, as a handler may read them.
 class SafeStopWrite {
  public:

@@ -3,7 +3,9 @@
 // killed. A signal that runs code (SIGTERM, SIGSEGV) goes through the safe-stop handler, which
 // sends zero torque before the process dies; SIGKILL runs nothing, and the device's watchdog
 // is what stops the motors (the simulated one's: docs/validation.md). Under AddressSanitizer the
-// SIGSEGV child prints "AddressSanitizer:DEADLYSIGNAL": ASan's handler, which ours hands on to.
+// SIGSEGV child prints "AddressSanitizer:DEADLYSIGNAL": ASan's handler, which ours hands on to
+// with the signal's siginfo, and which then ends the process with its own exit code, not by the
+// signal. (Handed a null siginfo, ASan's handler faulted in turn and the kernel killed the child.)
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -13,6 +15,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cmath>
+#include <ctime>
 
 #include "input/falcon/falcon_driver.h"
 #include "input/falcon/sim_falcon.h"
@@ -65,6 +68,18 @@ struct Child {
   }
 };
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsanHandlesSegv = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAsanHandlesSegv = true;
+#else
+constexpr bool kAsanHandlesSegv = false;
+#endif
+#else
+constexpr bool kAsanHandlesSegv = false;
+#endif
+
 Vec3 homingSweep(long packets) { return homingHandPath(static_cast<double>(packets) / 1000.0); }
 
 // Serves the simulated Falcon on `fd` until `done` or the other end closes (returns false then).
@@ -92,7 +107,19 @@ bool serve(int fd, SimFalcon& sim, Done&& done) {
 // A handler of the program's own, installed before the driver's (as SDL installs one for SIGTERM).
 void programsOwnHandler(int) { ::_exit(7); }
 
-void crashWith(int sig, bool expect_zero_packet, bool own_handler = false) {
+// A crash reporter installed before the driver (as AddressSanitizer's is): it takes its time, as
+// a stack trace does, while the driver's thread would go on pushing, and it reads the signal's
+// information. It exits 9 where it got the siginfo and the context, 8 where it did not.
+void slowCrashReporter(int, siginfo_t* info, void* context) {
+  const timespec report{0, 40'000'000};  // 40 ms: 40 of the driver's packets.
+  ::nanosleep(&report, nullptr);  // Async-signal-safe.
+  ::_exit(info != nullptr && context != nullptr && info->si_signo == SIGSEGV ? 9 : 8);
+}
+
+enum class Before { Nothing, OwnHandler, CrashReporter };
+
+void crashWith(int sig, bool expect_zero_packet, Before before = Before::Nothing) {
+  const bool own_handler = before == Before::OwnHandler;
   int fds[2];
   ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, fds), 0);
   Child child;
@@ -101,6 +128,13 @@ void crashWith(int sig, bool expect_zero_packet, bool own_handler = false) {
   if (child.pid == 0) {
     ::close(fds[0]);
     if (own_handler) ::signal(sig, programsOwnHandler);
+    if (before == Before::CrashReporter) {
+      struct sigaction sa {};
+      sa.sa_sigaction = slowCrashReporter;
+      sigemptyset(&sa.sa_mask);
+      sa.sa_flags = SA_SIGINFO;
+      ::sigaction(sig, &sa, nullptr);
+    }
     FalconDriver d(std::make_unique<SocketPort>(fds[1]));
     d.setForce({3, 0, 2});  // Sent once homed.
     d.start();
@@ -125,6 +159,12 @@ void crashWith(int sig, bool expect_zero_packet, bool own_handler = false) {
   if (own_handler) {
     ASSERT_TRUE(WIFEXITED(child.status)) << "the program's own handler ran after ours";
     EXPECT_EQ(WEXITSTATUS(child.status), 7);
+  } else if (before == Before::CrashReporter) {
+    ASSERT_TRUE(WIFEXITED(child.status)) << "the crash reporter ran after ours";
+    EXPECT_EQ(WEXITSTATUS(child.status), 9) << "with the signal's siginfo and context";
+  } else if (kAsanHandlesSegv && sig == SIGSEGV) {
+    ASSERT_TRUE(WIFEXITED(child.status)) << "AddressSanitizer's handler, after ours, ends it";
+    EXPECT_NE(WEXITSTATUS(child.status), 0);
   } else {
     ASSERT_TRUE(WIFSIGNALED(child.status)) << "the handler lets the signal take its course";
     EXPECT_EQ(WTERMSIG(child.status), sig);
@@ -146,7 +186,13 @@ void crashWith(int sig, bool expect_zero_packet, bool own_handler = false) {
 
 TEST(FalconCrash, KilledWithSigtermTheHandlerSendsZeroTorque) { crashWith(SIGTERM, true); }
 TEST(FalconCrash, ASegfaultSendsZeroTorqueAndStillCrashes) { crashWith(SIGSEGV, true); }
-TEST(FalconCrash, AProgramsOwnSigtermHandlerStillRunsAfterTheZeroTorque) { crashWith(SIGTERM, true, true); }
+TEST(FalconCrash, AProgramsOwnSigtermHandlerStillRunsAfterTheZeroTorque) {
+  crashWith(SIGTERM, true, Before::OwnHandler);
+}
+// A crash handed to a slow handler before ours: zero torque is still the last packet.
+TEST(FalconCrash, ASegfaultHandedToACrashReporterEndsOnZeroTorque) {
+  crashWith(SIGSEGV, true, Before::CrashReporter);
+}
 TEST(FalconCrash, KilledWithSigkillTheWatchdogStopsTheMotors) { crashWith(SIGKILL, false); }
 
 }  // namespace
