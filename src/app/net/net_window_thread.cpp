@@ -246,6 +246,9 @@ void NetWindowThread::run() {
         o.stats.max_late_s = std::max(o.stats.max_late_s, late_s);
         DriverInput in = mailbox_.take();
         const bool on_grid = !o.latest || o.latest->phase == RacePhase::Grid || o.latest->phase == RacePhase::Lights;
+        // As the server's field holds a person's car on the grid (RaceControl::personOnGrid),
+        // so that the prediction does not roll where the server's car stands.
+        if (on_grid) in = RaceControl::personOnGrid(in);
         if (o.pilot) {
           in = RaceControl::holdOnGrid();
           if (!on_grid) {

@@ -166,6 +166,14 @@ class RaceControl {
     in.brake = 1.0f;
     return in;
   }
+  /// A person's input while they may not drive yet (the grid, the lights): their foot stays on
+  /// the brake until they press the throttle. A car left with no pedal on a sloped grid (Hill
+  /// Circuit's) rolls back metres before the start and shows Wrong Way; a real driver holds it
+  /// on the brake. The throttle is theirs, so a jump start still is too.
+  [[nodiscard]] static DriverInput personOnGrid(DriverInput in) {
+    if (in.throttle <= 0.0f) in.brake = 1.0f;
+    return in;
+  }
 
  private:
   struct Car {

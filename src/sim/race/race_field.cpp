@@ -191,7 +191,15 @@ void RaceField::retire(std::size_t car) {
 const std::vector<std::optional<LapRecord>>& RaceField::step(const std::vector<DriverInput>& inputs,
                                                              TickPhaseTimer* timer) {
   retireDue();
-  sim_.step(inputs, timer);
+  const std::vector<DriverInput>* given = &inputs;
+  if (control_ && !control_->mayDrive()) {
+    held_inputs_ = inputs;
+    for (std::size_t i = 0; i < held_inputs_.size() && i < options_.driven_by_person.size(); ++i) {
+      if (options_.driven_by_person[i]) held_inputs_[i] = RaceControl::personOnGrid(held_inputs_[i]);
+    }
+    given = &held_inputs_;
+  }
+  sim_.step(*given, timer);
   if (timer) timer->enter(TickPhase::Track);
   const double now = sim_.clock().seconds();
   const double dt = sim_.clock().dt();

@@ -138,6 +138,7 @@ class RaceField {
   std::vector<std::optional<LapRecord>> laps_;
   std::optional<RaceControl> control_;
   std::vector<RaceCarSample> samples_;
+  std::vector<DriverInput> held_inputs_;  // This tick's inputs with the people's on the grid held (personOnGrid).
 };
 
 }  // namespace redline

@@ -3,7 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
 
+#include "assets/track_builder.h"
+#include "assets/track_spec.h"
 #include "sim/ai/difficulty.h"
 #include "sim/race/race.h"
 #include "test_car.h"
@@ -100,6 +107,41 @@ TEST(RaceFlow, APersonsCarWaitingOnTheGridIsNotPutBack) {
   ASSERT_EQ(r.cars.size(), 2u);
   EXPECT_EQ(r.cars[0].resets, 0);
   EXPECT_GE(r.cars[1].resets, 1);
+}
+
+// Under the lights on Hill Circuit's sloped grid, a person who has not touched a pedal stands on
+// the brakes (RaceControl::personOnGrid): left in neutral the car rolled back 2 km/h before the
+// start and showed Wrong Way soon after it. Their throttle is still theirs: a jump start.
+TEST(RaceFlow, APersonsCarStandsOnTheGridUntilTheThrottle) {
+  static const Track hill =
+      buildTrack(loadTrackSpec(std::string(REDLINE_DATA_DIR) + "/tracks/hill_circuit.toml").value()).value();
+  auto run = [](float throttle) {
+    RaceOptions options = standingStart(2, 1);
+    options.driven_by_person = {true, false};
+    options.max_ticks = 240 * 9;
+    options.input_source = [throttle](std::int64_t, std::vector<DriverInput>& inputs) {
+      inputs.assign(2, DriverInput{});
+      inputs[0].throttle = throttle;
+      return true;
+    };
+    auto seen = std::make_shared<std::vector<std::pair<double, Vec3>>>();
+    options.on_first_car = [seen](double t_s, const VehicleState& s, bool) { seen->emplace_back(t_s, s.position); };
+    const RaceResult r = runRace(hill, test::shippedR8(), options);
+    double moved_m = 0;  // The farthest along the ground from where it stood, before lights out.
+    const double out_s = r.race && r.race->lights_out_s ? *r.race->lights_out_s : 1e9;
+    for (const auto& [t_s, at] : *seen) {
+      const Vec3& from = seen->front().second;  // z is up: settling on the springs is not rolling.
+      if (t_s <= out_s) moved_m = std::max(moved_m, std::hypot(at.x - from.x, at.y - from.y));
+    }
+    EXPECT_LT(out_s, 9.0) << "the lights went out within the run";
+    return std::make_pair(moved_m, r.race ? r.race->cars[0].jump_start : false);
+  };
+  const auto [held_m, held_jump] = run(0.0f);
+  EXPECT_LT(held_m, 0.10) << "the car rolled on the grid";
+  EXPECT_FALSE(held_jump);
+  const auto [driven_m, driven_jump] = run(0.3f);
+  EXPECT_GT(driven_m, 1.0);
+  EXPECT_TRUE(driven_jump);
 }
 
 // Difficulty scales the grip the AI plans with: a novice laps slower than a pro, with the same
