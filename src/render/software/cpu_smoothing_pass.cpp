@@ -1,7 +1,7 @@
 #include "render/software/cpu_smoothing_pass.h"
 
 #include <algorithm>
-#include <thread>
+#include <thread>  // hardware_concurrency
 
 #include "render/software/allowed_cpus.h"
 #include "render/software/bilinear_upscale.h"
@@ -109,21 +109,28 @@ int CpuSmoothingPass::upscale(GLuint window, ViewportPx to, float sharpness) {
   if (run_w_ <= 0 || run_h_ <= 0 || to.w <= 0 || to.h <= 0) return 0;
   upscaled_.resize(static_cast<std::size_t>(to.w) * static_cast<std::size_t>(to.h));
   ImageView in{smoothed_.data(), run_w_, run_h_};
+  // Both halves of the work in bands of rows, shared among the smoothing filter's threads (idle
+  // between its runs) and this one: each output row depends on the input alone, so any split
+  // gives the same bytes. Bands rather than one half a thread: on a loaded machine one thread
+  // may wait for a core while the other takes the rest.
+  constexpr int kBandRows = 48;
+  const auto bands = [](int rows) { return (rows + kBandRows - 1) / kBandRows; };
   if (sharpness > 0 && run_top_ > 0) {
     // upscale.frag's lobe: −1/8 at sharpness 0 to −1/5 at 1.
     const float peak = -1.0f / (8.0f - 3.0f * std::min(sharpness, 1.0f));
     sharpened_.resize(smoothed_.size());
-    const int mid = run_top_ / 2;
-    std::thread upper([&] { sharpenRows(in, run_top_, run_sky_, sharpened_.data(), mid, run_top_, peak); });
-    sharpenRows(in, run_top_, run_sky_, sharpened_.data(), 0, mid, peak);
-    upper.join();
+    filter_->shareParts(bands(run_top_), [&](int part, int) {
+      const int y0 = part * kBandRows;
+      sharpenRows(in, run_top_, run_sky_, sharpened_.data(), y0, std::min(y0 + kBandRows, run_top_), peak);
+    });
     in.pixels = sharpened_.data();
   }
-  // Two halves of the rows, the upper on a thread of its own: the filter's threads are idle now.
-  const int half = to.h / 2;
-  std::thread upper([&] { upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, half, to.h, scratch_b_); });
-  upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, 0, half, scratch_a_);
-  upper.join();
+  row_scratch_.resize(static_cast<std::size_t>(filter_->threads()));
+  filter_->shareParts(bands(to.h), [&](int part, int thread) {
+    const int y0 = part * kBandRows;
+    upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, y0, std::min(y0 + kBandRows, to.h),
+                        row_scratch_[static_cast<std::size_t>(thread)]);
+  });
   if (upscaled_w_ != to.w || upscaled_h_ != to.h) {
     upscaled_target_.make(to.w, to.h, GL_RGBA8, GL_NEAREST, false);
     upscaled_w_ = to.w, upscaled_h_ = to.h;

@@ -35,7 +35,7 @@ class CpuSmoothingPass {
           bool copy_back = true);
 
   /// After run(..., copy_back = false): its frame, the sky above its skyline, scaled up by
-  /// bilinear_upscale.h on this thread and one more, uploaded and copied into the rectangle `to`
+  /// bilinear_upscale.h on this thread and the filter's, uploaded and copied into the rectangle `to`
   /// of `window` (GL's rows: `to.y` counted from the bottom). Returns the draw calls made (the
   /// copy, a same-size blit, counts one). The render scale below 1 on a software rasteriser.
   /// `sharpness` 0: bilinear alone; up to 1, the frame sharpened first (bilinear_upscale.h's
@@ -55,7 +55,7 @@ class CpuSmoothingPass {
   std::uint32_t run_sky_ = 0;
   std::vector<std::uint32_t> upscaled_;            ///< upscale()'s output, the rectangle's size.
   std::vector<std::uint32_t> sharpened_;           ///< The last run's frame sharpened (run's size).
-  std::vector<std::uint32_t> scratch_a_, scratch_b_;  ///< A blended input row per thread.
+  std::vector<std::vector<std::uint32_t>> row_scratch_;  ///< A blended input row per filter thread.
   ColourTarget upscaled_target_;                   ///< upscaled_ uploaded, blitted to the window.
   int upscaled_w_ = 0, upscaled_h_ = 0;
 };

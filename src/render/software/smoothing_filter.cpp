@@ -227,6 +227,29 @@ void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<
   done_.wait(lock, [this] { return pending_ == 0; });
 }
 
+void SmoothingFilter::shareParts(int parts, const PartTask& task) {
+  if (parts <= 0) return;
+  {
+    const std::lock_guard lock(mutex_);
+    job_ = Job{};
+    job_.task = &task;
+    job_.parts = parts;
+    next_chunk_.store(0);
+    ++generation_;
+    pending_ = static_cast<int>(workers_.size());
+  }
+  start_.notify_all();
+  takeParts(job_, 0);
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [this] { return pending_ == 0; });
+}
+
+void SmoothingFilter::takeParts(const Job& job, std::size_t index) {
+  for (int p = next_chunk_.fetch_add(1); p < job.parts; p = next_chunk_.fetch_add(1)) {
+    (*job.task)(p, static_cast<int>(index));
+  }
+}
+
 void SmoothingFilter::work(std::size_t index) {
   std::uint64_t seen = 0;
   for (;;) {
@@ -238,7 +261,11 @@ void SmoothingFilter::work(std::size_t index) {
       seen = generation_;
       job = job_;
     }
-    share(job, index);
+    if (job.task != nullptr) {
+      takeParts(job, index);
+    } else {
+      share(job, index);
+    }
     const std::lock_guard lock(mutex_);
     if (--pending_ == 0) done_.notify_one();
   }

@@ -68,6 +68,14 @@ class SmoothingFilter {
   void run(ImageView in, std::span<std::uint32_t> out, std::span<const SmoothingBand> bands, std::uint32_t sky,
            std::span<std::uint8_t> changed = {}, const RowSource& source = {});
 
+  /// Runs task(part, thread) for every part in [0, parts), shared among this thread (thread 0)
+  /// and the filter's own (1 .. threads() − 1), each taking the next part when it is free; returns
+  /// when all are done. For other per-frame work on the frame in memory (the CPU upscale): the
+  /// filter's threads are idle between run()s, and starting threads each frame costs more.
+  /// `thread` indexes per-thread scratch. Not while run() or another shareParts() is in progress.
+  using PartTask = std::function<void(int part, int thread)>;
+  void shareParts(int parts, const PartTask& task);
+
   [[nodiscard]] int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// Whether the AVX2 kernel runs (false for Kernel::Scalar or where the CPU lacks it).
   [[nodiscard]] bool vectorised() const { return vectorised_; }
@@ -80,12 +88,16 @@ class SmoothingFilter {
     std::uint32_t sky = 0;
     std::uint8_t* changed = nullptr;  ///< Null: no flags asked for.
     int top = 0;                      ///< rowsWritten().
+    const PartTask* task = nullptr;   ///< Set: a shareParts() job of `parts` parts, not a smoothing.
+    int parts = 0;
   };
   static constexpr int kChunkRows = 16;  ///< Rows a thread takes at a time.
   void rows(const Job& job, int y0, int y1, std::vector<float>& luma) const;
   /// A thread's part of a run: chunks of rows until none is left. `index`: its luma ring.
   void share(const Job& job, std::size_t index);
   void work(std::size_t index);
+  /// A thread's part of a shareParts() job: parts until none is left.
+  void takeParts(const Job& job, std::size_t index);
 
   bool vectorised_ = false;
   std::vector<std::thread> workers_;

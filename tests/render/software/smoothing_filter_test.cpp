@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <random>
@@ -189,6 +190,29 @@ TEST(SmoothingFilter, RunsAgainAndAgainOnItsThreads) {
   for (int k = 0; k < 100; ++k) filter.run(in.view(), out, std::vector<SmoothingBand>{{0, 50, 20}}, kSky);
   EXPECT_EQ(out, first);
   EXPECT_NE(first, in.pixels);  // The line was smoothed.
+}
+
+TEST(SmoothingFilter, SharesPartsOfOtherWorkAmongItsThreadsEachOnce) {
+  // The CPU upscale runs on the filter's threads between its runs: every part once, on a thread
+  // index the caller can give scratch to, and the filter still smooths as before after it.
+  Picture in(50, 20, kBlack);
+  for (int y = 0; y < 20; ++y) in.at(25, y) = kWhite;
+  SmoothingFilter filter(3);
+  std::vector<std::uint32_t> before(in.pixels.size()), after(in.pixels.size());
+  filter.run(in.view(), before, std::vector<SmoothingBand>{{0, 50, 20}}, kSky);
+  for (int round = 0; round < 50; ++round) {
+    std::vector<std::atomic<int>> runs(37);
+    std::atomic<bool> thread_in_range{true};
+    filter.shareParts(37, [&](int part, int thread) {
+      runs[static_cast<std::size_t>(part)].fetch_add(1);
+      if (thread < 0 || thread >= filter.threads()) thread_in_range = false;
+    });
+    for (const std::atomic<int>& n : runs) ASSERT_EQ(n.load(), 1) << "round " << round;
+    ASSERT_TRUE(thread_in_range.load());
+  }
+  filter.shareParts(0, [](int, int) { ADD_FAILURE() << "no parts, no calls"; });
+  filter.run(in.view(), after, std::vector<SmoothingBand>{{0, 50, 20}}, kSky);
+  EXPECT_EQ(after, before);
 }
 
 }  // namespace
