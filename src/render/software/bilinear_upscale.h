@@ -7,6 +7,9 @@
 // row is one blend of two input rows (vertical) and then one blend of two pixels per output pixel
 // (horizontal), two 8-bit channels at a time in one 32-bit word.
 //
+// Both run eight pixels at a time with AVX2 where the CPU has it, to the same bytes as the scalar
+// code (integer sums, and for the sharpening the same float operations in the same order).
+//
 // Sampling is GL_LINEAR's: output pixel o of n from an input of m takes the input at
 // (o + ½)·m/n − ½, clamped to the edge texels. Weights are in 1/256ths.
 
@@ -17,11 +20,15 @@
 
 namespace redline {
 
+/// Best: AVX2 where the CPU has it. Scalar: the reference, for tests.
+enum class UpscaleKernel { Best, Scalar };
+
 /// Rows [row0, row1) of `out` (out_w × out_h, RGBA8 words, row 0 at the bottom) as `in` scaled
 /// up bilinearly to out_w × out_h. Input rows at and above `in_rows` read as `sky` (the smoothing
 /// pass leaves the rows above the skyline as cleared). `row_scratch`: in.width words, reused.
 void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int out_w, int out_h,
-                         int row0, int row1, std::vector<std::uint32_t>& row_scratch);
+                         int row0, int row1, std::vector<std::uint32_t>& row_scratch,
+                         UpscaleKernel kernel = UpscaleKernel::Best);
 
 /// Rows [row0, row1) of `out` (in's size) as `in` sharpened by upscale.frag's contrast-adaptive
 /// sharpening, its lobe's amplitude from the five taps' luma ((r + 2g + b)/4) rather than per
@@ -29,6 +36,7 @@ void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint
 /// sharpness). A pixel whose taps' luma range is 2/255 or less is copied: the lobe would move it by
 /// less than a level. Input rows at and above `in_rows` read as `sky`; `out`'s rows there are not
 /// written.
-void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int row0, int row1, float peak);
+void sharpenRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int row0, int row1, float peak,
+                 UpscaleKernel kernel = UpscaleKernel::Best);
 
 }  // namespace redline

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace redline {
@@ -59,6 +62,39 @@ TEST(BilinearUpscale, SharpeningLeavesFlatPixelsAndSteepensAnEdge) {
   EXPECT_LT(red(out[1 * w + 1]), 60u);
   EXPECT_GT(red(out[1 * w + 3]), 180u);
   EXPECT_EQ(red(out[1 * w + 2]), 120u);  // The middle's neighbours sum to 4 × 120: unchanged.
+}
+
+TEST(BilinearUpscale, TheAvx2KernelsGiveTheScalarCodesBytes) {
+  // Random pixels (runs of one colour too, as a flat-shaded frame has), every render scale the
+  // settings allow and some odd sizes, the top rows sky or not: the vector code (where the CPU has
+  // AVX2) against the scalar reference, byte for byte, in both the stretch and the sharpening.
+  std::mt19937 rng(17);
+  const std::uint32_t sky = 0xffe6bf9eu;
+  for (const auto& [w, h, out_w, out_h] : std::vector<std::array<int, 4>>{
+           {960, 540, 1280, 720}, {320, 180, 1280, 720}, {1279, 719, 1280, 720}, {37, 11, 50, 23}, {3, 3, 9, 7},
+           {640, 360, 1280, 720}, {1, 1, 8, 8}, {17, 9, 17, 9}}) {
+    std::vector<std::uint32_t> in(static_cast<std::size_t>(w * h));
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      in[i] = (i > 0 && rng() % 4 != 0) ? in[i - 1] : static_cast<std::uint32_t>(rng());
+    }
+    for (const int rows : {h, h / 2}) {
+      std::vector<std::uint32_t> best(static_cast<std::size_t>(out_w * out_h), 1), scalar(best.size(), 2), scratch;
+      const ImageView view{in.data(), w, h};
+      upscaleBilinearRows(view, rows, sky, best.data(), out_w, out_h, 0, out_h, scratch, UpscaleKernel::Best);
+      upscaleBilinearRows(view, rows, sky, scalar.data(), out_w, out_h, 0, out_h, scratch, UpscaleKernel::Scalar);
+      ASSERT_EQ(best, scalar) << w << "x" << h << " to " << out_w << "x" << out_h << ", rows " << rows;
+      for (const float peak : {-1.0f / 8.0f, -1.0f / 5.0f}) {
+        std::vector<std::uint32_t> sharp_best(in.size(), 1), sharp_scalar(in.size(), 1);
+        sharpenRows(view, rows, sky, sharp_best.data(), 0, h, peak, UpscaleKernel::Best);
+        sharpenRows(view, rows, sky, sharp_scalar.data(), 0, h, peak, UpscaleKernel::Scalar);
+        ASSERT_EQ(sharp_best, sharp_scalar) << w << "x" << h << ", rows " << rows << ", peak " << peak;
+        // In bands, as the CPU pass shares them among its threads: the same rows.
+        std::vector<std::uint32_t> banded(in.size(), 1);
+        for (int y0 = 0; y0 < h; y0 += 5) sharpenRows(view, rows, sky, banded.data(), y0, std::min(y0 + 5, h), peak);
+        ASSERT_EQ(banded, sharp_scalar) << w << "x" << h << ", rows " << rows;
+      }
+    }
+  }
 }
 
 }  // namespace
