@@ -110,7 +110,8 @@ redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.
   render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/software/smoothing_filter_test.cpp render/smooth_normals_test.cpp render/quality_preset_test.cpp
   render/surface_detail_test.cpp render/gl/gpu_timer_test.cpp render/passes/effects_emit_test.cpp render/passes/effects_sparks_test.cpp
-  render/car_lights_test.cpp render/render_scale_test.cpp render/software/bilinear_upscale_test.cpp)
+  render/car_lights_test.cpp render/render_scale_test.cpp render/software/bilinear_upscale_test.cpp
+  render/shared_vertex_indices_test.cpp)
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
 redline_cli_test(app_tests)

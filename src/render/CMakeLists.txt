@@ -11,7 +11,7 @@ add_custom_command(OUTPUT "${REDLINE_SHADER_INC}"
   COMMENT "Embedding data/shaders")
 
 add_library(redline_render STATIC mat4.cpp frustum.cpp clipped_projection.cpp occlusion_culler.cpp skyline.cpp chunked_mesh.cpp camera.cpp
-  interpolate.cpp renderer.cpp renderer_car.cpp ghost_car.cpp car_lights.cpp quality_preset.cpp render_scale.cpp time_of_day.cpp smooth_normals.cpp surface_detail.cpp
+  interpolate.cpp renderer.cpp renderer_car.cpp ghost_car.cpp car_lights.cpp quality_preset.cpp render_scale.cpp time_of_day.cpp smooth_normals.cpp surface_detail.cpp shared_vertex_indices.cpp
   gl/shader_library.cpp gl/program.cpp gl/debug_output.cpp gl/gpu_timer.cpp gl/scene_vertex_attributes.cpp gl/colour_target.cpp
   passes/sky_pass.cpp passes/hdr_targets.cpp passes/shadow_map.cpp passes/effects_emit.cpp passes/effects_sparks.cpp passes/effects_pass.cpp passes/effects_pass_sparks.cpp passes/scenery_pass.cpp passes/upscale_pass.cpp
   software/allowed_cpus.cpp software/smoothing_filter.cpp software/cpu_smoothing_pass.cpp software/bilinear_upscale.cpp

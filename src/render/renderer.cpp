@@ -14,6 +14,7 @@
 #include "render/passes/sky_pass.h"
 #include "render/render_scale.h"
 #include "render/renderer_materials.h"
+#include "render/shared_vertex_indices.h"
 #include "render/smooth_normals.h"
 #include "render/surface_detail.h"
 #include "render/time_of_day.h"
@@ -99,6 +100,13 @@ Renderer::Renderer(const Track& track, const CarSettings& car, const TriangleMes
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(SceneVertex)),
                scene_.vertices.data(), GL_STATIC_DRAW);
   setSceneVertexAttributes();
+  // The same ranges drawn through indices that name a quad's repeated corners once
+  // (shared_vertex_indices.h): the element buffer is the vertex array object's.
+  const std::vector<std::uint32_t> shared = sharedVertexIndices(scene_.vertices);
+  glGenBuffers(1, &scene_ibo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, scene_ibo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shared.size() * sizeof(std::uint32_t)), shared.data(),
+               GL_STATIC_DRAW);
   glBindVertexArray(0);
 
   if (glDebugOutputWanted() && !installGlDebugOutput()) {
@@ -176,6 +184,7 @@ Renderer::~Renderer() {
   if (detail_tex_ != 0) glDeleteTextures(1, &detail_tex_);
   glDeleteVertexArrays(1, &scene_vao_);
   glDeleteBuffers(1, &scene_vbo_);
+  glDeleteBuffers(1, &scene_ibo_);
   glDeleteVertexArrays(1, &empty_vao_);
 }
 
@@ -383,6 +392,16 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
   // as soon as it is set up: llvmpipe shades nothing of a batch until it is flushed, so with one
   // flush at the end its threads would wait for the whole scene's vertices and binning, and this
   // thread then for them. A run also ends where the unshadowed chunks begin.
+  // Through the shared indices (each range's first index at its first vertex's place), but for
+  // --naive: the baseline draws every vertex of the array as it always has.
+  const bool indexed = lod;
+  static thread_local std::vector<const void*> offsets;
+  offsets.clear();
+  if (indexed) {
+    for (const GLint f : firsts) {
+      offsets.push_back(reinterpret_cast<const void*>(static_cast<std::uintptr_t>(f) * sizeof(std::uint32_t)));
+    }
+  }
   const std::size_t split = std::min(first_unshadowed, counts.size());
   std::size_t total = 0;
   for (const GLsizei n : counts) total += static_cast<std::size_t>(n);
@@ -397,7 +416,12 @@ FrameStats Renderer::drawScene(const Frustum* cull, const OcclusionCuller* occlu
       lit_unshadowed_.use();
       glUniformMatrix4fv(lit_unshadowed_.uniform("u_model"), 1, GL_FALSE, identity.m.data());
     }
-    glMultiDrawArrays(GL_TRIANGLES, firsts.data() + from, counts.data() + from, static_cast<GLsizei>(i + 1 - from));
+    if (indexed) {
+      glMultiDrawElements(GL_TRIANGLES, counts.data() + from, GL_UNSIGNED_INT, offsets.data() + from,
+                          static_cast<GLsizei>(i + 1 - from));
+    } else {
+      glMultiDrawArrays(GL_TRIANGLES, firsts.data() + from, counts.data() + from, static_cast<GLsizei>(i + 1 - from));
+    }
     ++stats.draw_calls;
     if (run_ends) {
       glFlush();

@@ -156,7 +156,7 @@ class Renderer {
   /// Null where the rasteriser is not llvmpipe or the plan does not apply.
   CarMeshes car_meshes_;
   ChunkedMesh scene_;
-  GLuint scene_vao_ = 0, scene_vbo_ = 0;
+  GLuint scene_vao_ = 0, scene_vbo_ = 0, scene_ibo_ = 0;  ///< ibo: shared_vertex_indices.h
   std::array<Mesh, kCarLevels> body_, glass_, wheel_, caliper_;  ///< Per level of detail.
   Mesh dash_, steering_wheel_, needle_;
   QualityPreset car_quality_ = QualityPreset::Low;  ///< This frame's preset (the car's level).
