@@ -251,9 +251,10 @@ Renderer::Mesh Renderer::upload(const TriangleMesh& mesh, const std::vector<CarL
   std::vector<SceneVertex> vertices;
   vertices.reserve(flat_indices.size());
   appendSmooth(indexed, flat_indices, tris, normals, vertices);
-  // Triangle t is vertices 3t..3t+2; the index list is there to be reordered (the glass).
-  std::vector<std::uint32_t> indices(vertices.size());
-  for (std::uint32_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  // Triangle t is vertices 3t..3t+2; each index names the first vertex equal to its own, so that
+  // a corner the smooth triangles around it share is shaded once (shared_vertex_indices.h). The
+  // glass's list is rewritten every frame, back to front (drawGlass).
+  const std::vector<std::uint32_t> indices = sharedVertexIndicesAnywhere(vertices);
   Mesh m;
   glGenVertexArrays(1, &m.vao);
   glBindVertexArray(m.vao);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string_view>
+#include <unordered_map>
 
 namespace redline {
 
@@ -17,6 +19,19 @@ std::vector<std::uint32_t> sharedVertexIndices(std::span<const SceneVertex> vert
         break;
       }
     }
+  }
+  return indices;
+}
+
+std::vector<std::uint32_t> sharedVertexIndicesAnywhere(std::span<const SceneVertex> vertices) {
+  std::vector<std::uint32_t> indices(vertices.size());
+  // Keyed by the vertex's bytes (SceneVertex has no padding: 3 floats and 8 bytes).
+  static_assert(sizeof(SceneVertex) == 20);
+  std::unordered_map<std::string_view, std::uint32_t> first;
+  first.reserve(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const std::string_view bytes(reinterpret_cast<const char*>(&vertices[i]), sizeof(SceneVertex));
+    indices[i] = first.try_emplace(bytes, static_cast<std::uint32_t>(i)).first->second;
   }
   return indices;
 }

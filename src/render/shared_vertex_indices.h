@@ -19,4 +19,9 @@ namespace redline {
 /// vertices each at most `window` before the last (so a run of one corner names its first).
 std::vector<std::uint32_t> sharedVertexIndices(std::span<const SceneVertex> vertices, int window = 6);
 
+/// One index for each of `vertices`: the first vertex anywhere equal to it. For a mesh with smooth
+/// normals (the car's, smooth_normals.h), whose corners each several triangles share, in an order
+/// where those triangles lie near one another.
+std::vector<std::uint32_t> sharedVertexIndicesAnywhere(std::span<const SceneVertex> vertices);
+
 }  // namespace redline

@@ -48,5 +48,17 @@ TEST(SharedVertexIndices, NothingIsSharedPastTheWindow) {
   EXPECT_EQ(sharedVertexIndices(v, 8)[8], 0u);
 }
 
+TEST(SharedVertexIndices, AnywhereNamesTheFirstEqualVertexHoweverFarBack) {
+  const SceneVertex a = corner(0, 0), b = corner(1, 0), c = corner(1, 1);
+  std::vector<SceneVertex> v{a, b, c};
+  for (int k = 0; k < 20; ++k) v.push_back(corner(static_cast<float>(k + 2), 3));
+  v.insert(v.end(), {c, b, corner(1, 0, 7)});  // The last is b in another colour: its own.
+  const std::vector<std::uint32_t> idx = sharedVertexIndicesAnywhere(v);
+  EXPECT_EQ(idx[23], 2u);
+  EXPECT_EQ(idx[24], 1u);
+  EXPECT_EQ(idx[25], 25u);
+  for (std::size_t i = 0; i < v.size(); ++i) ASSERT_EQ(std::memcmp(&v[idx[i]], &v[i], sizeof(SceneVertex)), 0) << i;
+}
+
 }  // namespace
 }  // namespace redline
