@@ -75,12 +75,16 @@ const RowTaps& rowTapsFor(int out_w, int in_w) {
   return t;
 }
 
-// Columns [x0, x1) of one output row from its blended input row.
-void horizontalScalar(const std::uint32_t* blended, const RowTaps& t, std::uint32_t* dst, int x0, int x1) {
+// RGBA to BGRA: the red and blue bytes swapped.
+inline std::uint32_t swapRedBlue(std::uint32_t p) { return (p & 0xff00ff00u) | ((p >> 16) & 0xffu) | ((p & 0xffu) << 16); }
+
+// Columns [x0, x1) of one output row from its blended input row; `bgra`: stored R and B swapped.
+void horizontalScalar(const std::uint32_t* blended, const RowTaps& t, std::uint32_t* dst, int x0, int x1, bool bgra) {
   for (int x = x0; x < x1; ++x) {
     const Tap& tap = t.taps[static_cast<std::size_t>(x)];
     const std::uint32_t p = blended[tap.i0], q = blended[tap.i1];
-    dst[x] = p == q ? p : lerp(p, q, tap.w);
+    const std::uint32_t v = p == q ? p : lerp(p, q, tap.w);
+    dst[x] = bgra ? swapRedBlue(v) : v;
   }
 }
 
@@ -177,7 +181,12 @@ __attribute__((target("avx2"))) void verticalAvx2(const std::uint32_t* a, const 
 }
 
 __attribute__((target("avx2"))) void horizontalAvx2(const std::uint32_t* blended, const RowTaps& t, std::uint32_t* dst,
-                                                    int out_w) {
+                                                    int out_w, bool bgra) {
+  // Each word's bytes 2, 1, 0, 3 (B, G, R, A) where bgra, else as they are.
+  const __m256i order = bgra ? _mm256_setr_epi8(2, 1, 0, 3, 6, 5, 4, 7, 10, 9, 8, 11, 14, 13, 12, 15, 2, 1, 0, 3, 6, 5, 4,
+                                                7, 10, 9, 8, 11, 14, 13, 12, 15)
+                             : _mm256_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3, 4, 5, 6,
+                                                7, 8, 9, 10, 11, 12, 13, 14, 15);
   int x = 0;
   for (std::size_t block = 0; x + 8 <= out_w; x += 8, ++block) {
     __m256i p, q;
@@ -190,9 +199,9 @@ __attribute__((target("avx2"))) void horizontalAvx2(const std::uint32_t* blended
       p = _mm256_i32gather_epi32(reinterpret_cast<const int*>(blended), load8(t.i0.data() + x), 4);
       q = _mm256_i32gather_epi32(reinterpret_cast<const int*>(blended), load8(t.i1.data() + x), 4);
     }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + x), lerp8(p, q, load8(t.w.data() + x)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + x), _mm256_shuffle_epi8(lerp8(p, q, load8(t.w.data() + x)), order));
   }
-  horizontalScalar(blended, t, dst, x, out_w);
+  horizontalScalar(blended, t, dst, x, out_w, bgra);
 }
 
 __attribute__((target("avx2"))) void lumaRowAvx2(const std::uint32_t* p, int* l, int n) {
@@ -263,8 +272,8 @@ void verticalAvx2(const std::uint32_t* a, const std::uint32_t* b, std::uint32_t 
                   int n) {
   verticalScalar(a, b, sky, w, s, 0, n);
 }
-void horizontalAvx2(const std::uint32_t* blended, const RowTaps& t, std::uint32_t* dst, int out_w) {
-  horizontalScalar(blended, t, dst, 0, out_w);
+void horizontalAvx2(const std::uint32_t* blended, const RowTaps& t, std::uint32_t* dst, int out_w, bool bgra) {
+  horizontalScalar(blended, t, dst, 0, out_w, bgra);
 }
 void lumaRowAvx2(const std::uint32_t* p, int* l, int n) { lumaRowScalar(p, l, n); }
 void sharpenAvx2(const SharpenRows& r, const std::uint32_t*, const std::uint32_t*, std::uint32_t* dst, int x0, int x1,
@@ -282,9 +291,12 @@ bool vectorised(UpscaleKernel kernel) {
 }  // namespace
 
 void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int out_w, int out_h,
-                         int row0, int row1, std::vector<std::uint32_t>& row_scratch, UpscaleKernel kernel) {
+                         int row0, int row1, std::vector<std::uint32_t>& row_scratch, UpscaleKernel kernel,
+                         UpscaleLayout layout) {
   if (in.width <= 0 || in.height <= 0 || out_w <= 0 || out_h <= 0) return;
   const bool vector = vectorised(kernel);
+  const bool window = layout == UpscaleLayout::WindowRows;
+  const std::uint32_t sky_out = window ? swapRedBlue(sky) : sky;
   const RowTaps& taps = rowTapsFor(out_w, in.width);
   row_scratch.resize(static_cast<std::size_t>(in.width));
   const auto row = [&](int y) -> const std::uint32_t* {
@@ -294,9 +306,9 @@ void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint
     const Tap ty = tapFor(y, out_h, in.height);
     const std::uint32_t* a = row(ty.i0);
     const std::uint32_t* b = row(ty.i1);
-    std::uint32_t* dst = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w);
+    std::uint32_t* dst = out + static_cast<std::size_t>(window ? out_h - 1 - y : y) * static_cast<std::size_t>(out_w);
     if (a == nullptr && b == nullptr) {
-      std::fill(dst, dst + out_w, sky);
+      std::fill(dst, dst + out_w, sky_out);
       continue;
     }
     // Vertical: the two input rows blended once per input pixel (or one row as it is).
@@ -311,9 +323,9 @@ void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint
       blended = s;
     }
     if (vector) {
-      horizontalAvx2(blended, taps, dst, out_w);
+      horizontalAvx2(blended, taps, dst, out_w, window);
     } else {
-      horizontalScalar(blended, taps, dst, 0, out_w);
+      horizontalScalar(blended, taps, dst, 0, out_w, window);
     }
   }
 }

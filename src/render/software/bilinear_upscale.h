@@ -23,12 +23,21 @@ namespace redline {
 /// Best: AVX2 where the CPU has it. Scalar: the reference, for tests.
 enum class UpscaleKernel { Best, Scalar };
 
-/// Rows [row0, row1) of `out` (out_w × out_h, RGBA8 words, row 0 at the bottom) as `in` scaled
-/// up bilinearly to out_w × out_h. Input rows at and above `in_rows` read as `sky` (the smoothing
-/// pass leaves the rows above the skyline as cleared). `row_scratch`: in.width words, reused.
+/// How upscaleBilinearRows lays out its output. GlRows: RGBA words, row 0 at the bottom, as GL
+/// reads and writes a texture. WindowRows: BGRA words (R and B swapped), row 0 at the top: the
+/// layout of the window's own framebuffer on a software rasteriser (Mesa's are B8G8R8A8 or
+/// B8G8R8X8, stored top row first), so that a blit of it to the window with its rows flipped
+/// back is a straight copy there, not a textured draw over every pixel
+/// (cpu_smoothing_pass.cpp). The pixels are the same either way, only placed and ordered so.
+enum class UpscaleLayout { GlRows, WindowRows };
+
+/// Rows [row0, row1) of the output (out_w × out_h; output row y counted from the bottom, stored
+/// by `layout`) as `in` scaled up bilinearly to out_w × out_h. Input rows at and above `in_rows`
+/// read as `sky` (the smoothing pass leaves the rows above the skyline as cleared).
+/// `row_scratch`: in.width words, reused.
 void upscaleBilinearRows(ImageView in, int in_rows, std::uint32_t sky, std::uint32_t* out, int out_w, int out_h,
                          int row0, int row1, std::vector<std::uint32_t>& row_scratch,
-                         UpscaleKernel kernel = UpscaleKernel::Best);
+                         UpscaleKernel kernel = UpscaleKernel::Best, UpscaleLayout layout = UpscaleLayout::GlRows);
 
 /// Rows [row0, row1) of `out` (in's size) as `in` sharpened by upscale.frag's contrast-adaptive
 /// sharpening, its lobe's amplitude from the five taps' luma ((r + 2g + b)/4) rather than per

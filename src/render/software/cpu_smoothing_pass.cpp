@@ -129,19 +129,26 @@ int CpuSmoothingPass::upscale(GLuint window, ViewportPx to, float sharpness) {
   filter_->shareParts(bands(to.h), [&](int part, int thread) {
     const int y0 = part * kBandRows;
     upscaleBilinearRows(in, run_top_, run_sky_, upscaled_.data(), to.w, to.h, y0, std::min(y0 + kBandRows, to.h),
-                        row_scratch_[static_cast<std::size_t>(thread)]);
+                        row_scratch_[static_cast<std::size_t>(thread)], UpscaleKernel::Best, UpscaleLayout::WindowRows);
   });
+  // The frame in the window's own layout (bilinear_upscale.h's WindowRows: BGRA, top row first),
+  // into a texture whose storage the BGRA upload picks to match: the upload is then a copy, and
+  // the blit below, its rows flipped back, copies it into the window's storage as it is instead
+  // of drawing a textured rectangle over every pixel (on llvmpipe 4-5 ms of its threads' CPU a
+  // frame at 1280x720, measured with the blit left out). On any GL the pixels are the same.
   if (upscaled_w_ != to.w || upscaled_h_ != to.h) {
     upscaled_target_.make(to.w, to.h, GL_RGBA8, GL_NEAREST, false);
+    glBindTexture(GL_TEXTURE_2D, upscaled_target_.texture());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, to.w, to.h, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
     upscaled_w_ = to.w, upscaled_h_ = to.h;
   }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, upscaled_target_.texture());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, to.w, to.h, GL_RGBA, GL_UNSIGNED_BYTE, upscaled_.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, to.w, to.h, GL_BGRA, GL_UNSIGNED_BYTE, upscaled_.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, upscaled_target_.framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, window);
-  glBlitFramebuffer(0, 0, to.w, to.h, to.x, to.y, to.x + to.w, to.y + to.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, to.h, to.w, 0, to.x, to.y, to.x + to.w, to.y + to.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, window);
   return 1;
 }

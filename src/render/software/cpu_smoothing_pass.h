@@ -53,7 +53,7 @@ class CpuSmoothingPass {
   std::vector<float> copy_rects_;  ///< Two triangles a rectangle, device x and y.
   int run_w_ = 0, run_h_ = 0, run_top_ = 0;  ///< The last run's frame and the rows it smoothed.
   std::uint32_t run_sky_ = 0;
-  std::vector<std::uint32_t> upscaled_;            ///< upscale()'s output, the rectangle's size.
+  std::vector<std::uint32_t> upscaled_;  ///< upscale()'s output, the rectangle's size: BGRA, top row first.
   std::vector<std::uint32_t> sharpened_;           ///< The last run's frame sharpened (run's size).
   std::vector<std::vector<std::uint32_t>> row_scratch_;  ///< A blended input row per filter thread.
   ColourTarget upscaled_target_;                   ///< upscaled_ uploaded, blitted to the window.

@@ -97,5 +97,28 @@ TEST(BilinearUpscale, TheAvx2KernelsGiveTheScalarCodesBytes) {
   }
 }
 
+TEST(BilinearUpscale, TheWindowsLayoutIsTheSamePixelsTopRowFirstInBgra) {
+  // The CPU pass uploads the stretch in the window's layout; flipped back and with R and B swapped
+  // back it must be the GL rows' image, sky rows and all, from either kernel.
+  std::mt19937 rng(5);
+  const std::uint32_t sky = 0xffe6bf9eu;
+  const int w = 61, h = 35, out_w = 81, out_h = 47;
+  std::vector<std::uint32_t> in(static_cast<std::size_t>(w * h));
+  for (std::uint32_t& p : in) p = static_cast<std::uint32_t>(rng());
+  for (const UpscaleKernel kernel : {UpscaleKernel::Best, UpscaleKernel::Scalar}) {
+    std::vector<std::uint32_t> gl(static_cast<std::size_t>(out_w * out_h)), window(gl.size()), scratch;
+    const ImageView view{in.data(), w, h};
+    upscaleBilinearRows(view, h - 9, sky, gl.data(), out_w, out_h, 0, out_h, scratch, kernel, UpscaleLayout::GlRows);
+    upscaleBilinearRows(view, h - 9, sky, window.data(), out_w, out_h, 0, out_h, scratch, kernel, UpscaleLayout::WindowRows);
+    for (int y = 0; y < out_h; ++y) {
+      for (int x = 0; x < out_w; ++x) {
+        const std::uint32_t p = window[static_cast<std::size_t>((out_h - 1 - y) * out_w + x)];
+        const std::uint32_t back = (p & 0xff00ff00u) | ((p >> 16) & 0xffu) | ((p & 0xffu) << 16);
+        ASSERT_EQ(back, gl[static_cast<std::size_t>(y * out_w + x)]) << x << ", " << y;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace redline
