@@ -44,7 +44,8 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
                                      r.limits.lateralAccel(speed));
   pedals.drive_share = driveShare(grip.lateral_mps2, grip.limit_mps2);
   pedals.planned_decel_mps2 = plannedDecelMps2(c, r, settings_, at, speed);
-  pedals.drag_decel_mps2 = r.limits.dragDecel(speed);
+  // The closed clutch brakes with the engine too (auto_clutch.cpp): what the brakes need not give.
+  pedals.drag_decel_mps2 = r.limits.dragDecel(speed) + r.limits.engineBrakeDecel(speed);
   pedals.full_brake_mps2 = r.limits.full_brake_mps2;
   pedals.grip_decel_mps2 = grip.limit_mps2;
   setPedals(pedals, settings_, in);

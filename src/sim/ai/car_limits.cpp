@@ -73,6 +73,14 @@ double CarLimits::gripDecel(double v) const {
 
 double CarLimits::dragDecel(double v) const { return dragForceN(aero, v) / mass_kg; }
 
+double CarLimits::engineBrakeDecel(double v) const {
+  if (overall_ratios.empty() || efficiency <= 0) return 0;
+  const double i = overall_ratios[gearAt(*this, v)];
+  const double rpm = std::max(idle_rpm, std::max(0.0, v) / wheel_radius_m * i / units::kRpmToRadPerS);
+  const double friction_Nm = engine_friction_Nm + engine_friction_per_krpm_Nm * rpm / 1000.0;
+  return friction_Nm * i / (efficiency * wheel_radius_m * mass_kg);
+}
+
 double CarLimits::brakeDecel(double v) const {
   return lateralAccel(v) + dragForceN(aero, v) / mass_kg;
 }
@@ -114,6 +122,8 @@ CarLimits carLimits(const CarSettings& car, VehicleModel model, double margin) {
     l.upshift_rpm = car.gearbox.upshift_rpm;
     l.idle_rpm = car.engine.idle_rpm;
     l.torque_curve = car.engine.torque_curve;
+    l.engine_friction_Nm = car.engine.friction_Nm;
+    l.engine_friction_per_krpm_Nm = car.engine.friction_per_krpm_Nm;
     l.load_sensitivity = std::max(car.front_tire.load_sensitivity, car.rear_tire.load_sensitivity);
     l.cg_height_m = car.chassis.cg_height_m;
     l.front_weight_fraction = car.chassis.front_weight_fraction;

@@ -47,6 +47,10 @@ struct CarLimits {
   double engine_inertia_kg_m2 = 0;
   double wheels_inertia_kg_m2 = 0;
   std::vector<TorquePoint> torque_curve;  ///< Full load, the sim model's engine's (N·m by rpm).
+  /// The engine's closed-throttle friction, T_f = friction + per_krpm·rpm/1000 (N·m), which the
+  /// closed clutch feeds back through the gear as engine braking (engine_settings.h).
+  double engine_friction_Nm = 0;
+  double engine_friction_per_krpm_Nm = 0;
   /// How the load sits on the axles (the sim model's; lateralAccel takes the axle that runs out
   /// of grip first).
   double front_weight_fraction = 0.5;  ///< Static front axle load / total (-).
@@ -70,6 +74,10 @@ struct CarLimits {
   [[nodiscard]] double gripDecel(double speed_mps) const;
   /// Drag alone, as a deceleration (m/s²).
   [[nodiscard]] double dragDecel(double speed_mps) const;
+  /// Engine braking with the throttle closed, in the gear the shift map holds (m/s²): the
+  /// friction through the gear, driven backwards through the gearbox, T_f·i/(η·r·m). 0 where
+  /// the plan has no gears (the classic model).
+  [[nodiscard]] double engineBrakeDecel(double speed_mps) const;
 };
 
 /// The car's limits under `model`; `margin` (< 1) is the share of the grip the driver uses. The
