@@ -63,14 +63,14 @@ redline_test(sim_laptime_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/laptime/laptime_solver_test.cpp sim/laptime/grip_limits_test.cpp sim/laptime/wheel_drive_test.cpp
   sim/laptime/laptime_car_test.cpp sim/laptime/lap_path_test.cpp)
 redline_test(sim_world_tests LINKS redline_sim redline_test_fixtures SOURCES sim/world/physics_world_test.cpp
-  sim/world/body_contacts_test.cpp
+  sim/world/body_contacts_test.cpp sim/world/long_edge_split_test.cpp
   sim/world/surface_test.cpp)
 # Races build their track with assets (track_builder), as `redline drive` does. The race hooks:
 # a race fed back its own recorded inputs is the same race.
 redline_test(sim_track_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/track/centerline_test.cpp sim/track/track_progress_test.cpp sim/track/crossing_progress_test.cpp
   sim/race/race_test.cpp sim/race/crossing_race_test.cpp
-  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp)
+  sim/race/race_hooks_test.cpp sim/race/race_flow_test.cpp sim/race/wrong_way_reset_test.cpp)
 # The competition's pure parts: the lap delta, the lap buffer (ghost, delta, telemetry), race
 # control's state machine on a made-up field and the stuck hint.
 redline_test(sim_lap_tests LINKS redline_sim SOURCES sim/race/lap_delta_test.cpp sim/race/lap_trace_test.cpp
@@ -110,7 +110,7 @@ redline_test(render_tests LINKS redline_render SOURCES render/chunked_mesh_test.
   render/occlusion_culler_test.cpp render/skyline_test.cpp
   render/software/smoothing_filter_test.cpp render/smooth_normals_test.cpp render/quality_preset_test.cpp
   render/surface_detail_test.cpp render/gl/gpu_timer_test.cpp render/passes/effects_emit_test.cpp render/passes/effects_sparks_test.cpp
-  render/car_lights_test.cpp)
+  render/car_lights_test.cpp render/render_scale_test.cpp render/software/bilinear_upscale_test.cpp)
 redline_test(app_tests LINKS redline_app SOURCES app/cli/cli_test.cpp app/cli/records_cli_test.cpp
   app/cli/ffb_log_test.cpp app/cli/soak_rollover_test.cpp)
 redline_cli_test(app_tests)
@@ -251,7 +251,8 @@ add_subdirectory(fuzz)
 # reckoning; then races on loopback, in real time (a lap of the short loop is about 30 s): 8
 # clients for 3 laps, 8 through a lossy relay (10 % loss, 150 ms each way) for 3 too, a client
 # process killed mid-race, a hostile client. Apart, so that `ctest -R LanRace` runs the races.
-redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp)
+redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp
+  app/net/put_back_watch_test.cpp app/net/input_batcher_test.cpp app/net/race_server_input_test.cpp)
 redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp)
 redline_test(net_thread_tests LINKS redline_app SOURCES app/net/net_window_thread_test.cpp)
 redline_cli_test(net_thread_tests)

@@ -24,6 +24,8 @@ add_library(redline_sim STATIC
   vehicle/body_motion.cpp
   vehicle/vehicle_factory.cpp
   vehicle/raycast_geometry.cpp
+  vehicle/body_hulls.cpp
+  vehicle/body_outline.cpp
   vehicle/chassis_body.cpp
   vehicle/raycast_chassis.cpp
   vehicle/raycast_bump_stop.cpp
@@ -32,6 +34,7 @@ add_library(redline_sim STATIC
   vehicle/car_state_snapshot.cpp
   vehicle/classic_vehicle.cpp
   world/physics_world.cpp
+  world/long_edge_split.cpp
   world/wall_only_contacts.cpp
   world/body_contacts.cpp
   world/internal_edges.cpp

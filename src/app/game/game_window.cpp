@@ -25,6 +25,7 @@
 #include "app/game/window_loop_timing.h"
 #include "app/game/opponents.h"
 #include "app/game/race_view.h"
+#include "app/game/render_scale_choice.h"
 #include "app/io/game_io.h"
 #include "render/interpolate.h"
 #include "render/renderer.h"
@@ -310,6 +311,9 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     // The time of day: --time-of-day, else the settings' (the menu's change applies at once).
     settings.time_of_day = game.time_of_day.empty() ? io.settings().display.time_of_day
                                                     : parseTimeOfDay(game.time_of_day).value_or(TimeOfDay::Noon);
+    // The render scale (render/render_scale.h): --render-scale, else the settings' (the menu's
+    // change applies at once), else the preset's (0 in the settings).
+    settings.render_scale = chosenRenderScale(game.render_scale, io.settings().display.render_scale, settings.quality);
     const double shown_s = session.timeS() + accumulator;
     stage->renderer->advanceEffects(std::max(0.0, shown_s - effects_shown_s));
     effects_shown_s = shown_s;

@@ -37,6 +37,7 @@ class MainMenu {
 
   std::vector<std::string> tracks_, cars_;
   std::vector<std::string> track_labels_;  ///< tracks_ as the list shows them.
+  std::vector<std::string> car_labels_;    ///< cars_ as the list shows them (carMenuLabel).
   int track_ = 0, car_ = 0;
   RaceSetup setup_;
   bool focus_ = true;
@@ -48,12 +49,19 @@ class MainMenu {
 
 /// The saved replays (the results screen's "Save replay"), newest first.
 std::vector<std::filesystem::path> savedReplays();
-/// A replay as the Replays list describes it, beside its file's name: its track, what was
-/// driven and for how long ("greeble_city: race, 6 cars, 2 laps, 30.2 s, stopped"); played
-/// under Xvfb, the list showed only session-<date>.rlr names.
+/// A replay as the Replays list describes it: its track by name, the player, what was driven,
+/// for how long and the player's best lap ("Greeble City - Anna - race, 6 cars, 2 laps - 3:30.2,
+/// best 1:41.07, stopped"). Played under Xvfb, the list first showed only session-<date>.rlr
+/// names, then began each line with them and the track's id.
 std::string replaySummary(const Replay& replay);
+/// When a saved replay was recorded, from its file's name (session-2026-12-21T09-12-33Z.rlr,
+/// UTC): "21 Dec 2026 09:12 UTC"; empty for a name of another form.
+std::string replayDateLabel(const std::filesystem::path& file);
 /// A track as the menu's list shows it: its spec's name ("Greeble City"), or its id where the
 /// spec cannot be read or names none. The id stays what the session and the CLI are given.
 std::string trackMenuLabel(const std::string& track_id);
+/// A car as the menu lists it: its file's `[car] name` ("Audi R8 4.2 FSI quattro (2008)"), or
+/// its id where the file cannot be read.
+std::string carMenuLabel(const std::string& car_id);
 
 }  // namespace redline

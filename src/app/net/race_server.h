@@ -71,6 +71,7 @@ struct ServerStats {
   std::size_t snapshot_bytes = 0;    ///< The last snapshot's payload (bytes).
   int clients_at_start = 0;
   std::vector<int> handed_to_ai;     ///< Grid slots whose client dropped mid-race.
+  std::vector<std::int64_t> handed_to_ai_tick;  ///< The race tick at which each of those dropped.
   std::int64_t malformed = 0;        ///< Messages refused by the decoder.
   std::int64_t rate_limited = 0;     ///< Messages over a client's rate.
   std::int64_t out_of_turn = 0;      ///< Well-formed but not the client's to send now.
@@ -83,6 +84,19 @@ struct ServerStats {
   /// did not finish, read after run().
   std::vector<CarRaceResult> cars;
   std::vector<std::int64_t> starved_ai_ticks;
+  /// Each car once a second of the race, by grid slot: where a car that did not finish went
+  /// (the wrong way, stuck, round in circles), read after run().
+  struct CarTraceSample {
+    double t_s = 0;            ///< Since the race started (s).
+    double race_m = 0;         ///< Race control's distance (m): laps·length + lap distance.
+    double odometer_m = 0;     ///< Distance driven (m).
+    double speed_mps = 0;
+    /// The car's heading against the road's there: cos of the angle (1 along it, −1 the wrong way).
+    double along_road = 0;
+    bool wrong_way = false;    ///< TrackProgress's Wrong Way.
+    int gear = 0;
+  };
+  std::vector<std::vector<CarTraceSample>> trace;
   /// Grid slots whose client had not confirmed the results (by ENet's acknowledgement, then its
   /// leaving) when the server left.
   std::vector<int> results_unconfirmed;
@@ -144,6 +158,10 @@ class RaceServer {
   /// is 15 messages lost in a row: about 1e-15 a tick.
   static constexpr int kStarvedTicks = 120;
   static void queueInputs(Client& client, const InputBatch& batch);
+  /// What the car of `client` steps with this tick (run()'s rule, apart for its tests): the next
+  /// of its queued inputs; none queued, its last held, for up to kStarvedTicks in a row; past
+  /// that, nullopt: the AI's until its inputs come again. Before its first input, held on the grid.
+  static std::optional<DriverInput> takeInput(Client& client);
 
  private:
   struct Impl;
