@@ -40,6 +40,7 @@ redline_test(sim_unit_tests LINKS redline_sim redline_test_fixtures SOURCES
   sim/tire/tire_slip_test.cpp
   sim/driveline/differential_test.cpp
   sim/driveline/driveline_test.cpp
+  sim/driveline/auto_clutch_test.cpp
   sim/assists/assists_test.cpp
   sim/assists/stability_control_test.cpp
   sim/suspension/suspension_test.cpp

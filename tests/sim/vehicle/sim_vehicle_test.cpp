@@ -9,6 +9,7 @@
 
 #include "core/units.h"
 #include "sim/drivers/path_steering.h"
+#include "sim/gearbox/gearbox.h"
 #include "sim/scenarios/proving_ground_rig.h"
 #include "sim/scenarios/skidpad.h"
 #include "sim/world/physics_world.h"
@@ -274,6 +275,30 @@ TEST(SimVehicle, TheManualGearboxShiftsOnRequest) {
   rig.step(up);
   runFor(rig, 1.0, go);
   EXPECT_EQ(rig.state().gear, 2);
+}
+
+// A change down made braking with the throttle shut (the automatic's, below 1000 rpm × the
+// ratio) leaves the engine rev-matched to the road; the clutch must then close, so that the
+// engine goes on turning with the road and brakes the car. Left open (it re-engaged only with
+// throttle), the engine idled down while the car braked, and the clutch, closing on the throttle
+// at the apex, jerked the car back.
+TEST(SimVehicle, AfterAChangeDownWithTheThrottleShutTheEngineTurnsWithTheRoad) {
+  const CarSettings& car = test::shippedR8();
+  ProvingGroundRig rig(car, kSim);
+  rig.settle();
+  accelerateTo(rig, 20);
+  const int from = rig.state().gear;
+  DriverInput brake;
+  brake.brake = 0.3f;
+  const double give_up = rig.time() + 10;
+  while (rig.state().target_gear == from && rig.time() < give_up) rig.step(brake);
+  ASSERT_LT(rig.state().target_gear, from);
+  runFor(rig, 0.5, DriverInput{});
+  const VehicleState& s = rig.state();
+  ASSERT_EQ(s.gear, s.target_gear);
+  const double road_rpm = Gearbox::roadRpm(car.gearbox, s.gear, s.forward_speed_mps / car.rear_wheel.rolling_radius_m);
+  EXPECT_TRUE(s.clutch_locked);
+  EXPECT_NEAR(s.engine_rpm, road_rpm, 0.05 * road_rpm);
 }
 
 }  // namespace redline
