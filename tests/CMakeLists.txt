@@ -253,7 +253,7 @@ add_subdirectory(fuzz)
 # process killed mid-race, a hostile client. Apart, so that `ctest -R LanRace` runs the races.
 redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp
   app/net/put_back_watch_test.cpp app/net/input_batcher_test.cpp app/net/race_server_input_test.cpp)
-redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp)
+redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp app/net/peer_silence_test.cpp)
 redline_test(net_thread_tests LINKS redline_app SOURCES app/net/net_window_thread_test.cpp)
 redline_cli_test(net_thread_tests)
 redline_cli_test(lan_race_tests)

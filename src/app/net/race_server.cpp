@@ -261,6 +261,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     if (racing_ && !race_over && c.grid >= 0) {
       stats_.handed_to_ai.push_back(c.grid);
       stats_.handed_to_ai_tick.push_back(impl_->field ? impl_->field->sim().clock().count() : 0);
+      stats_.handed_to_ai_silent_s.push_back(nowS() - c.last_heard_s);
     }
   };
   // Every event due now; waits up to `wait_ms` for the first.
@@ -282,9 +283,13 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
         auto c = std::make_unique<Client>();
         c->peer = event.peer;
         c->id = next_id_++;
+        c->last_heard_s = now;
         clients_.push_back(std::move(c));
       } else if (event.type == ENET_EVENT_TYPE_RECEIVE) {
-        if (Client* c = clientOf(event.peer); c && !c->gone) onReceive(*c, *event.packet, event.channelID, now);
+        if (Client* c = clientOf(event.peer); c && !c->gone) {
+          c->last_heard_s = now;
+          onReceive(*c, *event.packet, event.channelID, now);
+        }
         enet_packet_destroy(event.packet);
       } else if (event.type == ENET_EVENT_TYPE_DISCONNECT) {
         if (Client* c = clientOf(event.peer)) {

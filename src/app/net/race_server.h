@@ -72,6 +72,9 @@ struct ServerStats {
   int clients_at_start = 0;
   std::vector<int> handed_to_ai;     ///< Grid slots whose client dropped mid-race.
   std::vector<std::int64_t> handed_to_ai_tick;  ///< The race tick at which each of those dropped.
+  /// For each of those, how long it had been silent (no message of any kind) when dropped (s):
+  /// near 0, the link was carrying its inputs and the drop was ENet's alone.
+  std::vector<double> handed_to_ai_silent_s;
   std::int64_t malformed = 0;        ///< Messages refused by the decoder.
   std::int64_t rate_limited = 0;     ///< Messages over a client's rate.
   std::int64_t out_of_turn = 0;      ///< Well-formed but not the client's to send now.
@@ -137,6 +140,7 @@ class RaceServer {
     int grid = -1;   ///< Grid slot once the race started.
     std::string name;
     bool bot = false, ready = false, gone = false;
+    double last_heard_s = 0;  ///< When a message of any kind last came from it (the server's clock, s).
     std::deque<DriverInput> inputs;
     std::deque<std::uint32_t> input_ticks;  ///< The client's tick of each of `inputs`.
     std::optional<std::uint32_t> last_input_tick;

@@ -133,7 +133,10 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
   // A client the server dropped as silent would fail below as "no snapshots"; say so first.
   EXPECT_TRUE(run.stats.handed_to_ai.empty()) << run.stats.handed_to_ai.size() << " dropped, the first at grid slot "
                                               << (run.stats.handed_to_ai.empty() ? -1 : run.stats.handed_to_ai[0]) << " at race tick "
-                                              << (run.stats.handed_to_ai_tick.empty() ? -1 : run.stats.handed_to_ai_tick[0]);
+                                              << (run.stats.handed_to_ai_tick.empty() ? -1 : run.stats.handed_to_ai_tick[0])
+                                              << ", silent for "
+                                              << (run.stats.handed_to_ai_silent_s.empty() ? -1.0 : run.stats.handed_to_ai_silent_s[0])
+                                              << " s";
   std::vector<bool> grid_seen(static_cast<std::size_t>(clients), false);
   for (const Result<net::ClientOutcome>& o : run.clients) {
     ASSERT_TRUE(o.ok()) << o.error().message();
@@ -160,8 +163,12 @@ TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassificati
   // the field is tangled, comes round more often per minute.
   const char* laps_env = std::getenv("REDLINE_LAN_LOSSY_LAPS");
   const int laps = laps_env ? std::clamp(std::atoi(laps_env), 1, 3) : 3;
-  const LanRun run = race(8, laps, [&relay](std::uint16_t server_port) {
-    relay = std::make_unique<test::LossyRelay>(server_port, 0.10, 0.150, 20);
+  // REDLINE_LAN_LOSSY_LOSS (scripts/lan-lossy's fourth argument) loses more, to make a rare
+  // failure of the link frequent; the loss check below follows it.
+  const char* loss_env = std::getenv("REDLINE_LAN_LOSSY_LOSS");
+  const double loss = loss_env ? std::clamp(std::atof(loss_env), 0.0, 0.5) : 0.10;
+  const LanRun run = race(8, laps, [&relay, loss](std::uint16_t server_port) {
+    relay = std::make_unique<test::LossyRelay>(server_port, loss, 0.150, 20);
     return relay->port();
   });
   std::printf("relay: %.1f s of CPU over the race's %.1f s\n", relay->cpuS(), run.stats.race_wall_s);
@@ -169,8 +176,8 @@ TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassificati
   EXPECT_TRUE(run.stats.results_unconfirmed.empty()) << run.stats.results_unconfirmed.size() << " clients never confirmed the results";
   // The relay did lose about a tenth of what it carried, so the run above was a lossy one.
   const double lost = static_cast<double>(relay->dropped()) / static_cast<double>(relay->dropped() + relay->delivered());
-  EXPECT_GT(lost, 0.08);
-  EXPECT_LT(lost, 0.12);
+  EXPECT_GT(lost, loss - 0.02);
+  EXPECT_LT(lost, loss + 0.02);
   for (const auto& o : run.clients) {
     if (o.ok()) {
       EXPECT_GT(o.value().ping_ms, 290.0);  // 150 ms each way.

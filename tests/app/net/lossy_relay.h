@@ -3,8 +3,13 @@
 // either way, is dropped with probability `loss` (seeded, so a run's pattern of losses is the
 // same every time) or delivered `delay_s` later. One thread; one upstream socket per client, so
 // the server sees each client at an address of its own, as on a real network.
+//
+// Two faults on demand, for the tests of a peer's silence (peer_silence_test.cpp): every datagram
+// carrying an ENet PING dropped (dropEnetPings: what 10 % loss does, rarely, to one ping and all
+// its resends), and everything dropped either way (cut: a client that went away).
 
 #include <arpa/inet.h>
+#include <enet/protocol.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <time.h>
@@ -12,6 +17,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -50,6 +56,50 @@ class LossyRelay {
   [[nodiscard]] std::int64_t delivered() const { return delivered_; }
   /// The relay thread's CPU time so far (s): what it took from the server and clients beside it.
   [[nodiscard]] double cpuS() const { return cpu_s_; }
+  /// From now, every datagram (either way) with an ENet PING command in it is dropped.
+  void dropEnetPings(bool on) { drop_pings_ = on; }
+  /// From now, every datagram is dropped.
+  void cut(bool on) { cut_ = on; }
+  [[nodiscard]] std::int64_t pingsDropped() const { return pings_dropped_; }
+
+  /// Whether an ENet datagram carries a PING command. ENet's wire format (enet/protocol.h): a
+  /// 2-byte peer id and flags, 2 bytes of sent time if its flag is set, then commands, each a
+  /// fixed-size part (its header's low 4 bits say which) and, for the sends, its data's length.
+  static bool carriesEnetPing(const unsigned char* d, std::size_t n) {
+    if (n < 2) return false;
+    const unsigned flags = (static_cast<unsigned>(d[0]) << 8 | d[1]);
+    if (flags & ENET_PROTOCOL_HEADER_FLAG_COMPRESSED) return false;  // Not used by the race.
+    std::size_t at = (flags & ENET_PROTOCOL_HEADER_FLAG_SENT_TIME) ? sizeof(ENetProtocolHeader) : sizeof(enet_uint16);
+    auto be16 = [&](std::size_t i) { return static_cast<std::size_t>(d[i]) << 8 | d[i + 1]; };
+    while (at + sizeof(ENetProtocolCommandHeader) <= n) {
+      const unsigned command = d[at] & ENET_PROTOCOL_COMMAND_MASK;
+      std::size_t size = 0, data = 0;
+      switch (command) {
+        case ENET_PROTOCOL_COMMAND_ACKNOWLEDGE: size = sizeof(ENetProtocolAcknowledge); break;
+        case ENET_PROTOCOL_COMMAND_CONNECT: size = sizeof(ENetProtocolConnect); break;
+        case ENET_PROTOCOL_COMMAND_VERIFY_CONNECT: size = sizeof(ENetProtocolVerifyConnect); break;
+        case ENET_PROTOCOL_COMMAND_DISCONNECT: size = sizeof(ENetProtocolDisconnect); break;
+        case ENET_PROTOCOL_COMMAND_PING: return true;
+        case ENET_PROTOCOL_COMMAND_SEND_RELIABLE: size = sizeof(ENetProtocolSendReliable); break;
+        case ENET_PROTOCOL_COMMAND_SEND_UNRELIABLE: size = sizeof(ENetProtocolSendUnreliable); break;
+        case ENET_PROTOCOL_COMMAND_SEND_UNSEQUENCED: size = sizeof(ENetProtocolSendUnsequenced); break;
+        case ENET_PROTOCOL_COMMAND_SEND_FRAGMENT:
+        case ENET_PROTOCOL_COMMAND_SEND_UNRELIABLE_FRAGMENT: size = sizeof(ENetProtocolSendFragment); break;
+        case ENET_PROTOCOL_COMMAND_BANDWIDTH_LIMIT: size = sizeof(ENetProtocolBandwidthLimit); break;
+        case ENET_PROTOCOL_COMMAND_THROTTLE_CONFIGURE: size = sizeof(ENetProtocolThrottleConfigure); break;
+        default: return false;
+      }
+      if (at + size > n) return false;
+      if (command == ENET_PROTOCOL_COMMAND_SEND_RELIABLE) data = be16(at + offsetof(ENetProtocolSendReliable, dataLength));
+      if (command == ENET_PROTOCOL_COMMAND_SEND_UNRELIABLE) data = be16(at + offsetof(ENetProtocolSendUnreliable, dataLength));
+      if (command == ENET_PROTOCOL_COMMAND_SEND_UNSEQUENCED) data = be16(at + offsetof(ENetProtocolSendUnsequenced, dataLength));
+      if (command == ENET_PROTOCOL_COMMAND_SEND_FRAGMENT || command == ENET_PROTOCOL_COMMAND_SEND_UNRELIABLE_FRAGMENT) {
+        data = be16(at + offsetof(ENetProtocolSendFragment, dataLength));
+      }
+      at += size + data;
+    }
+    return false;
+  }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -72,6 +122,14 @@ class LossyRelay {
   }
 
   void schedule(int from_fd, const sockaddr_in& to, const char* data, ssize_t n) {
+    if (cut_) {
+      ++dropped_;
+      return;
+    }
+    if (drop_pings_ && carriesEnetPing(reinterpret_cast<const unsigned char*>(data), static_cast<std::size_t>(n))) {
+      ++pings_dropped_;
+      return;
+    }
     if (std::uniform_real_distribution<double>(0, 1)(rng_) < loss_) {
       ++dropped_;
       return;
@@ -141,7 +199,8 @@ class LossyRelay {
   std::map<std::uint64_t, Upstream> upstream_;
   std::multimap<Clock::time_point, Pending> queue_;
   std::atomic<bool> stop_{false};
-  std::atomic<std::int64_t> dropped_{0}, delivered_{0};
+  std::atomic<std::int64_t> dropped_{0}, delivered_{0}, pings_dropped_{0};
+  std::atomic<bool> drop_pings_{false}, cut_{false};
   std::atomic<double> cpu_s_{0};
   std::thread thread_;
 };
