@@ -73,6 +73,13 @@ void keepUnreliableFlowing(ENetPeer* peer) {
   enet_peer_throttle_configure(peer, ENET_PEER_PACKET_THROTTLE_INTERVAL, ENET_PEER_PACKET_THROTTLE_SCALE, 0);
 }
 
+void judgeSilenceOurselves(ENetPeer* peer) {
+  // ENet's time differences wrap at a day (ENET_TIME_OVERFLOW), so no wait reaches these: its
+  // minimum and maximum never pass, and the retry limit alone (32) drops no one without them.
+  constexpr enet_uint32 kNeverMs = 0xFFFFFFFFu;
+  enet_peer_timeout(peer, ENET_PEER_TIMEOUT_LIMIT, kNeverMs, kNeverMs);
+}
+
 std::size_t sendBytes(ENetPeer* peer, std::uint8_t channel, const std::vector<std::uint8_t>& bytes, bool reliable) {
   ENetPacket* packet = enet_packet_create(bytes.data(), bytes.size(), reliable ? ENET_PACKET_FLAG_RELIABLE : 0);
   if (!packet) return 0;

@@ -102,7 +102,12 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
     } else if (const Refused* r = std::get_if<Refused>(&m.value())) {
       failure = netError("a place in the race", "refused: " + r->reason);
     } else if (const RaceStart* rs = std::get_if<RaceStart>(&m.value())) {
-      if (welcome && !start) start = *rs;
+      if (welcome && !start) {
+        start = *rs;
+        // From here the race loop's silence_timeout_s judges whether the server is gone, by its
+        // messages: ENet's timeout watches its pings alone (enet_host.h).
+        if (server) judgeSilenceOurselves(server);
+      }
     } else if (const Snapshot* s = std::get_if<Snapshot>(&m.value())) {
       if (!start || s->cars.size() != start->names.size()) return;
       if (latest && s->tick <= latest->tick) return;  // Sequenced, but a stale one is no use.
@@ -140,7 +145,7 @@ Result<ClientOutcome> RaceClient::run(const std::atomic<bool>* stop) {
       if (event.type == ENET_EVENT_TYPE_CONNECT) {
         connected = true;
         keepUnreliableFlowing(event.peer);
-        // As lenient as the server's (race_server.h): a lossy link must not lose the server.
+        // As lenient as the server's in the lobby (race_server.h); off once the race starts.
         enet_peer_timeout(event.peer, 0, 10000, 30000);
       } else if (event.type == ENET_EVENT_TYPE_RECEIVE) {
         onMessage(std::span<const std::uint8_t>(event.packet->data, event.packet->dataLength), nowS());

@@ -237,7 +237,11 @@ void RaceServer::startRace() {
   const RaceClassification names = impl_->field->control()->classification();
   for (const ClassifiedCar& c : names.cars) grid_names_[static_cast<std::size_t>(c.car)] = c.name;
   stats_.clients_at_start = static_cast<int>(in.size());
+  const double now = nowS();
   for (Client* c : in) {
+    // From here the race judges its clients' silence itself (run()), by their messages.
+    judgeSilenceOurselves(c->peer);
+    c->last_heard_s = now;
     RaceStart start;
     start.your_slot = static_cast<std::uint8_t>(c->grid);
     start.names = grid_names_;
@@ -345,6 +349,14 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     const double due = race_start_s + static_cast<double>(tick + 1) * dt;
     serveUntil(due, [this] { return nowS(); }, service, [] { return true; });
     const double now = nowS();
+    for (Client* c : impl_->by_grid) {
+      // Silent for silent_drop_s: gone (killed, unplugged). Told so, in case it can still hear.
+      if (!c || c->gone || !c->peer || now - c->last_heard_s <= settings_.silent_drop_s) continue;
+      enet_peer_disconnect_now(c->peer, 0);
+      if (leaderboard_gone_) leaderboard_gone_(c->id);
+      dropped(*c);
+      c->peer = nullptr;
+    }
     if (now - due > dt) ++stats_.late_ticks;
     // A host far behind (suspended, overloaded) starts again from now rather than race
     // through the backlog: the clients see a pause, not a car in fast forward.

@@ -11,8 +11,8 @@
 // The race: clients on the grid by slot, then `opponents` AI cars. Each tick a client's car
 // takes the next of its inputs (a queue of at most kInputQueueTicks, so that a burst after a
 // stall is not played late), or holds its last, or after kStarvedTicks without one is the AI's
-// until they come again; a car whose client dropped (disconnected, or silent past ENet's
-// timeout) is the AI's from the next tick to the end. No message names a car: a client
+// until they come again; a car whose client dropped (disconnected, or silent for
+// silent_drop_s) is the AI's from the next tick to the end. No message names a car: a client
 // drives the car of its own connection and nothing else, and only the lobby's Hello and Ready
 // change anything before the race.
 
@@ -49,13 +49,16 @@ struct ServerSettings {
   /// needs (two snapshots in its 100 ms of delay) with bytes to spare (README, "LAN races").
   int snapshot_every_ticks = 8;
   std::uint64_t seed = 0;      ///< Race control's (the lights' hold).
-  /// A client whose reliable packets go unanswered this long is dropped (ENet's peer timeout,
-  /// its minimum and maximum; ms). 3 and 8 s dropped a live client in 2 of 5 runs through the
-  /// 10 % relay at 300 ms round trip (ENet's pings are reliable, hundreds a minute, and a few
-  /// losses in a row of one and its resends trip it); the car of a silent client is the AI's
-  /// after 0.5 s anyway (kStarvedTicks), so the drop can wait: ENet's own 30 s maximum, and a
-  /// minimum of 10 s.
+  /// In the lobby, a client whose reliable packets go unanswered this long is dropped (ENet's
+  /// peer timeout, its minimum and maximum; ms). The lobby's Lobby message goes reliably every
+  /// second, and any acknowledgement restarts ENet's count, so a live client is not dropped there.
   std::uint32_t drop_timeout_min_ms = 10000, drop_timeout_max_ms = 30000;
+  /// In the race, a client none of whose messages (its inputs, 60 a second; its pings) has come
+  /// for this long is dropped (s): the server's own rule, ENet's timeout being off from the start
+  /// (enet_host.h, judgeSilenceOurselves: at 10 % loss it dropped a live client in about one race
+  /// in ten). 10 s of a live client's messages all lost at 10 % is 600 in a row; its car is the
+  /// AI's after 0.5 s of silence anyway (kStarvedTicks).
+  double silent_drop_s = 10;
   /// After the last car's flag, race control's cool-down before the results (s): long enough
   /// for the last snapshots to show every client the flag, no longer (a LAN race has no
   /// cool-down lap to drive).

@@ -44,7 +44,7 @@ void WindowLink::pump(const std::function<double()>& clock, std::uint32_t wait_m
     now_s = clock();
     if (event.type == ENET_EVENT_TYPE_CONNECT) {
       keepUnreliableFlowing(event.peer);
-      enet_peer_timeout(event.peer, 0, 10000, 30000);  // As race_client.cpp: lenient on a lossy link.
+      enet_peer_timeout(event.peer, 0, 10000, 30000);  // As race_client.cpp: in the lobby; off in the race.
       Hello hello;
       hello.name = name_;
       hello.bot = bot_;
@@ -89,6 +89,8 @@ void WindowLink::onMessage(std::span<const std::uint8_t> bytes, double now_s) {
     if (welcome_ && !start_) {
       start_ = *rs;
       started_at_s_ = now_s;
+      // kSilenceS judges the server from here, by its messages (enet_host.h).
+      if (server_) judgeSilenceOurselves(server_);
       phase_ = Phase::Racing;
     }
   } else if (const Snapshot* s = std::get_if<Snapshot>(&m.value())) {

@@ -31,7 +31,7 @@ struct SilenceRun {
   std::int64_t pings_dropped = 0;
 };
 
-// One client races through the relay; once the race has started `fault` is put on the link,
+// One client races through the relay; a second after the race started `fault` is put on the link,
 // and both ends run on for `for_s` before they are stopped.
 SilenceRun raceWithAFault(const net::ServerSettings& settings, const net::ClientSettings& client_settings,
                           const std::function<void(test::LossyRelay&)>& fault, double for_s) {
@@ -49,6 +49,8 @@ SilenceRun raceWithAFault(const net::ServerSettings& settings, const net::Client
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (!server.racing() && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_TRUE(server.racing());
+  // RaceStart on its way (racing() is true as it is sent): a second for it to arrive, lossless.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   fault(relay);
   std::this_thread::sleep_for(std::chrono::duration<double>(for_s));
   stop = true;
@@ -85,6 +87,25 @@ TEST(PeerSilence, AClientWhosePingsAloneAreLostIsNotDropped) {
   ASSERT_TRUE(run.client.has_value());
   ASSERT_FALSE(run.client->ok());
   EXPECT_NE(run.client->error().message().find("stopped"), std::string::npos) << run.client->error().message();
+}
+
+// ENet's timeout being off in the race, a client that is really gone (the link cut both ways)
+// is dropped by the server's own rule, silent_drop_s after its last message, and the client
+// gives the server up by its own, silence_timeout_s.
+TEST(PeerSilence, AClientCutOffIsDroppedAfterSilentDropS) {
+  net::ServerSettings settings = oneClientServer();
+  settings.silent_drop_s = 2;
+  net::ClientSettings c;
+  c.name = "Unplugged";
+  c.silence_timeout_s = 3;
+  const SilenceRun run = raceWithAFault(settings, c, [](test::LossyRelay& r) { r.cut(true); }, 5.0);
+  ASSERT_EQ(run.stats.handed_to_ai.size(), 1u);
+  EXPECT_EQ(run.stats.handed_to_ai[0], 0);
+  // Not before 2 s of silence (and within the 5 s the test waited).
+  EXPECT_GE(run.stats.handed_to_ai_silent_s[0], 2.0);
+  ASSERT_TRUE(run.client.has_value());
+  ASSERT_FALSE(run.client->ok());
+  EXPECT_NE(run.client->error().message().find("none for 3 s"), std::string::npos) << run.client->error().message();
 }
 
 }  // namespace
