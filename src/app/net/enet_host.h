@@ -43,7 +43,7 @@ void keepUnreliableFlowing(ENetPeer* peer);
 /// when one ping and its five resends are all lost (the sixth timeout, 63 R after the first
 /// send, for R of 0.16-0.97 s): at 10 % loss each way a try fails 19 % of the time, 0.19^6 =
 /// 4.7e-5 a ping, and a 3-lap race of 8 clients pings some 2000 times both ways together: a
-/// live client, its inputs arriving all along, dropped in about one race in ten.
+/// live client, its inputs arriving all along, dropped in about one race in ten (seen: 1 in 16).
 void judgeSilenceOurselves(ENetPeer* peer);
 
 /// `bytes` to `peer` on `channel`; reliable, or unreliable and sequenced. Returns the size sent.

@@ -54,10 +54,10 @@ struct ServerSettings {
   /// second, and any acknowledgement restarts ENet's count, so a live client is not dropped there.
   std::uint32_t drop_timeout_min_ms = 10000, drop_timeout_max_ms = 30000;
   /// In the race, a client none of whose messages (its inputs, 60 a second; its pings) has come
-  /// for this long is dropped (s): the server's own rule, ENet's timeout being off from the start
-  /// (enet_host.h, judgeSilenceOurselves: at 10 % loss it dropped a live client in about one race
-  /// in ten). 10 s of a live client's messages all lost at 10 % is 600 in a row; its car is the
-  /// AI's after 0.5 s of silence anyway (kStarvedTicks).
+  /// for this long is dropped (s): the server's own rule, ENet's timeout being off from the
+  /// race's start (enet_host.h, judgeSilenceOurselves: at 10 % loss it dropped a live client, the
+  /// lossy race's failure in 1 of 16 runs). 10 s of a live client's messages all lost at 10 % is
+  /// 600 in a row; its car is the AI's after 0.5 s of silence anyway (kStarvedTicks).
   double silent_drop_s = 10;
   /// After the last car's flag, race control's cool-down before the results (s): long enough
   /// for the last snapshots to show every client the flag, no longer (a LAN race has no
@@ -161,7 +161,7 @@ class RaceServer {
   static constexpr std::size_t kInputQueueTicks = 12;
   /// A client with no input for this many ticks in a row (0.5 s at 240 Hz) has its car driven
   /// by the AI until its inputs come again, rather than its last input held into a wall while
-  /// ENet's timeout decides whether it is gone. At 10 % loss with two copies of each tick, this
+  /// silent_drop_s decides whether it is gone. At 10 % loss with two copies of each tick, this
   /// is 15 messages lost in a row: about 1e-15 a tick.
   static constexpr int kStarvedTicks = 120;
   static void queueInputs(Client& client, const InputBatch& batch);

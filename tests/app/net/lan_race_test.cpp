@@ -171,7 +171,8 @@ TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassificati
     relay = std::make_unique<test::LossyRelay>(server_port, loss, 0.150, 20);
     return relay->port();
   });
-  std::printf("relay: %.1f s of CPU over the race's %.1f s\n", relay->cpuS(), run.stats.race_wall_s);
+  std::printf("relay: %.1f s of CPU over the race's %.1f s; %lld datagrams carried an ENet ping\n", relay->cpuS(),
+              run.stats.race_wall_s, static_cast<long long>(relay->pingsSeen()));
   expectEveryClientHasTheServersClassification(run, 8, laps);
   EXPECT_TRUE(run.stats.results_unconfirmed.empty()) << run.stats.results_unconfirmed.size() << " clients never confirmed the results";
   // The relay did lose about a tenth of what it carried, so the run above was a lossy one.

@@ -61,6 +61,8 @@ class LossyRelay {
   /// From now, every datagram is dropped.
   void cut(bool on) { cut_ = on; }
   [[nodiscard]] std::int64_t pingsDropped() const { return pings_dropped_; }
+  /// Datagrams carrying an ENet PING that came to the relay, either way (dropped or not).
+  [[nodiscard]] std::int64_t pingsSeen() const { return pings_seen_; }
 
   /// Whether an ENet datagram carries a PING command. ENet's wire format (enet/protocol.h): a
   /// 2-byte peer id and flags, 2 bytes of sent time if its flag is set, then commands, each a
@@ -126,9 +128,12 @@ class LossyRelay {
       ++dropped_;
       return;
     }
-    if (drop_pings_ && carriesEnetPing(reinterpret_cast<const unsigned char*>(data), static_cast<std::size_t>(n))) {
-      ++pings_dropped_;
-      return;
+    if (carriesEnetPing(reinterpret_cast<const unsigned char*>(data), static_cast<std::size_t>(n))) {
+      ++pings_seen_;
+      if (drop_pings_) {
+        ++pings_dropped_;
+        return;
+      }
     }
     if (std::uniform_real_distribution<double>(0, 1)(rng_) < loss_) {
       ++dropped_;
@@ -199,7 +204,7 @@ class LossyRelay {
   std::map<std::uint64_t, Upstream> upstream_;
   std::multimap<Clock::time_point, Pending> queue_;
   std::atomic<bool> stop_{false};
-  std::atomic<std::int64_t> dropped_{0}, delivered_{0}, pings_dropped_{0};
+  std::atomic<std::int64_t> dropped_{0}, delivered_{0}, pings_dropped_{0}, pings_seen_{0};
   std::atomic<bool> drop_pings_{false}, cut_{false};
   std::atomic<double> cpu_s_{0};
   std::thread thread_;
