@@ -18,8 +18,17 @@ std::optional<Pose> PutBackWatch::onSnapshot(std::uint32_t tick, RacePhase phase
   const bool racing = phase != RacePhase::Grid && phase != RacePhase::Lights;
   if (mine.gear != 0) {
     awaiting_gear_ = false;
-  } else if (racing && !awaiting_gear_ && predicted_gear != 0) {
+    awaiting_since_tick_.reset();
+  } else if (!racing || predicted_gear == 0) {
+    awaiting_since_tick_.reset();  // Our Up not sent yet.
+  } else {
+    if (awaiting_gear_) {
+      // Our Up on its way; past kLostGearS it was lost, and is asked for again the same way.
+      if (!awaiting_since_tick_) awaiting_since_tick_ = tick;
+      if (static_cast<double>(tick - *awaiting_since_tick_) * tick_s_ < kLostGearS) return std::nullopt;
+    }
     awaiting_gear_ = true;
+    awaiting_since_tick_.reset();
     due_ = true;
     ++put_back_in_neutral_;
     const Vec3 p{mine.x_m, mine.y_m, mine.z_m};

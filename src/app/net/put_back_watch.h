@@ -15,6 +15,12 @@
 //     sat in neutral with its engine revving, was put back every 4 s for standing still, and was
 //     retired 30 s on (7 of 8 cars retired in one lossy run). So the prediction is put back the
 //     same way, in neutral, at rest on the road's pose there, and the AI asks for first;
+//     The same when our first gear never reached the server: the server's car still in neutral
+//     kLostGearS after the prediction went into gear with it not yet seen in gear (off the
+//     grid, or after a put-back). Each tick's input goes in two messages, both lost 1 % of the
+//     time at 10 % loss, and a lost Up from neutral is never asked again by an AI whose car is
+//     in gear: the pole car sat in neutral all race in one lossy run (26 resets, retired, and
+//     the car behind it too);
 //  3. the predicted car moved more than kJumpM in one tick: a correction brought a put-back in
 //     that the first two missed (a snapshot lost on the way).
 
@@ -35,6 +41,10 @@ class PutBackWatch {
   static constexpr double kJumpM = 8;
   /// Sign 1's slack over what the speeds allow between two snapshots (m).
   static constexpr double kSlackM = 1;
+  /// Sign 2's wait, not yet seen in gear, for our Up to show in the server's car (s): a round
+  /// trip (0.3 s through the tests' lossy relay) and a snapshot's interval, with room for a
+  /// loaded machine's lateness.
+  static constexpr double kLostGearS = 1.0;
 
   /// `tick_s`: the server's tick (s), to turn two snapshots' ticks into time.
   PutBackWatch(const Track& track, double tick_s) : track_(&track), tick_s_(tick_s) {}
@@ -60,6 +70,8 @@ class PutBackWatch {
   /// Until a snapshot shows the server's car in gear (our Up reached it), its neutral is not a
   /// put-back: off the grid (it starts there), or after the prediction was put back with it.
   bool awaiting_gear_ = true;
+  /// Meanwhile, the server tick of the first snapshot racing with the prediction in gear.
+  std::optional<std::uint32_t> awaiting_since_tick_;
   int rejoins_ = 0;
   int put_back_in_neutral_ = 0;
 };

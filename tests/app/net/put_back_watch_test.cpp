@@ -98,6 +98,34 @@ TEST(PutBackWatch, TheServersCarInNeutralMidRaceIsAPutBackThePredictionFollows) 
   EXPECT_FALSE(other.onSnapshot(16, RacePhase::Racing, car(0.1, 0, 0, 0), 0));
 }
 
+// Sign 2 when our first gear was lost on the way: off the grid the server's car stays in
+// neutral while the prediction went into first. Not a put-back for a round trip and more (the
+// Up on its way); kLostGearS on, the prediction goes back to neutral (the AI asks again), once;
+// and then the same wait again.
+TEST(PutBackWatch, AFirstGearLostOnTheWayIsAskedForAgain) {
+  const Track& track = test::shortLoop();
+  PutBackWatch watch(track, kTickS);
+  EXPECT_FALSE(watch.onSnapshot(8, RacePhase::Lights, car(0, 0, 0, 0), 0));
+  EXPECT_FALSE(watch.onSnapshot(16, RacePhase::Racing, car(0, 0, 0, 0), 0));  // Our Up not sent yet.
+  const auto lost_ticks = static_cast<std::uint32_t>(PutBackWatch::kLostGearS / kTickS);
+  std::uint32_t tick = 24;  // The prediction in first from here; the server's car never.
+  for (; tick < 24 + lost_ticks; tick += kEvery) {
+    EXPECT_FALSE(watch.onSnapshot(tick, RacePhase::Racing, car(0, 0, 0, 0), 1)) << tick;
+  }
+  const std::optional<Pose> at = watch.onSnapshot(tick, RacePhase::Racing, car(0, 0, 0, 0), 1);
+  ASSERT_TRUE(at);
+  EXPECT_NEAR(at->heading_rad, track.roadPose(track.centerline.nearest({0, 0, 0})).heading_rad, 1e-9);
+  EXPECT_TRUE(watch.rejoinNow({0, 0, 0}));
+  EXPECT_EQ(watch.putBackInNeutral(), 1);
+  // The prediction in neutral, then in first again: this Up gets its wait too, and arrives.
+  EXPECT_FALSE(watch.onSnapshot(tick += kEvery, RacePhase::Racing, car(0, 0, 0, 0), 0));
+  EXPECT_FALSE(watch.onSnapshot(tick += kEvery, RacePhase::Racing, car(0, 0, 0, 0), 1));
+  EXPECT_FALSE(watch.onSnapshot(tick += 72, RacePhase::Racing, car(0, 0, 0, 0), 1));  // 0.3 s on.
+  EXPECT_FALSE(watch.onSnapshot(tick += kEvery, RacePhase::Racing, car(0.1, 0, 1, 1), 1));
+  EXPECT_EQ(watch.putBackInNeutral(), 1);
+  EXPECT_FALSE(watch.rejoinNow({0.1, 0, 0}));
+}
+
 // Sign 3: the predicted car moved more than kJumpM in one tick (a correction brought in a
 // put-back whose snapshots were lost); no less.
 TEST(PutBackWatch, APredictedJumpIsAPutBack) {
