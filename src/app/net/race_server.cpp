@@ -349,21 +349,27 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     const double due = race_start_s + static_cast<double>(tick + 1) * dt;
     serveUntil(due, [this] { return nowS(); }, service, [] { return true; });
     const double now = nowS();
-    for (Client* c : impl_->by_grid) {
-      // Silent for silent_drop_s: gone (killed, unplugged). Told so, in case it can still hear.
-      if (!c || c->gone || !c->peer || now - c->last_heard_s <= settings_.silent_drop_s) continue;
-      enet_peer_disconnect_now(c->peer, 0);
-      if (leaderboard_gone_) leaderboard_gone_(c->id);
-      dropped(*c);
-      c->peer = nullptr;
-    }
-    if (now - due > dt) ++stats_.late_ticks;
+    const bool late = now - due > dt;
+    if (late) ++stats_.late_ticks;
     // A host far behind (suspended, overloaded) starts again from now rather than race
     // through the backlog: the clients see a pause, not a car in fast forward.
     if (now - due > 0.25) {
       const auto caught_up = static_cast<std::int64_t>(std::floor((now - race_start_s) / dt));
       stats_.skipped_ticks += caught_up - tick;
       tick = caught_up;
+      // Nor is the time this host did not look its clients' silence.
+      for (Client* c : impl_->by_grid) {
+        if (c) c->last_heard_s += now - due;
+      }
+    }
+    // Silent for silent_drop_s: gone (killed, unplugged), and told so in case it can still hear.
+    // Judged on a tick on time only, whose wait read the network (a late one's did not).
+    for (Client* c : impl_->by_grid) {
+      if (late || !c || c->gone || !c->peer || now - c->last_heard_s <= settings_.silent_drop_s) continue;
+      enet_peer_disconnect_now(c->peer, 0);
+      if (leaderboard_gone_) leaderboard_gone_(c->id);
+      dropped(*c);
+      c->peer = nullptr;
     }
     const double cpu0 = threadCpuS();
     field.observe();
