@@ -250,7 +250,8 @@ add_subdirectory(fuzz)
 # LAN races (app/net): the messages' codec and its refusals, the server's input queue, dead
 # reckoning; then races on loopback, in real time (a lap of the short loop is about 30 s): 8
 # clients for 3 laps, 8 through a lossy relay (10 % loss, 150 ms each way) for 3 too, a client
-# process killed mid-race, a hostile client. Apart, so that `ctest -R LanRace` runs the races.
+# process killed mid-race, a hostile client; a peer's silence through the relay with its pings
+# lost or its link cut (PeerSilence). Apart, so that `ctest -R LanRace` runs the races.
 redline_test(net_tests LINKS redline_app SOURCES app/net/message_codec_test.cpp app/net/own_car_prediction_test.cpp
   app/net/put_back_watch_test.cpp app/net/input_batcher_test.cpp app/net/race_server_input_test.cpp)
 redline_test(lan_race_tests LINKS redline_app SOURCES app/net/lan_race_test.cpp app/net/peer_silence_test.cpp)
