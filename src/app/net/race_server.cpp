@@ -237,7 +237,11 @@ void RaceServer::startRace() {
   const RaceClassification names = impl_->field->control()->classification();
   for (const ClassifiedCar& c : names.cars) grid_names_[static_cast<std::size_t>(c.car)] = c.name;
   stats_.clients_at_start = static_cast<int>(in.size());
+  const double now = nowS();
   for (Client* c : in) {
+    // From here the race judges its clients' silence itself (run()), by their messages.
+    judgeSilenceOurselves(c->peer);
+    c->last_heard_s = now;
     RaceStart start;
     start.your_slot = static_cast<std::uint8_t>(c->grid);
     start.names = grid_names_;
@@ -261,6 +265,7 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     if (racing_ && !race_over && c.grid >= 0) {
       stats_.handed_to_ai.push_back(c.grid);
       stats_.handed_to_ai_tick.push_back(impl_->field ? impl_->field->sim().clock().count() : 0);
+      stats_.handed_to_ai_silent_s.push_back(nowS() - c.last_heard_s);
     }
   };
   // Every event due now; waits up to `wait_ms` for the first.
@@ -282,9 +287,13 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
         auto c = std::make_unique<Client>();
         c->peer = event.peer;
         c->id = next_id_++;
+        c->last_heard_s = now;
         clients_.push_back(std::move(c));
       } else if (event.type == ENET_EVENT_TYPE_RECEIVE) {
-        if (Client* c = clientOf(event.peer); c && !c->gone) onReceive(*c, *event.packet, event.channelID, now);
+        if (Client* c = clientOf(event.peer); c && !c->gone) {
+          c->last_heard_s = now;
+          onReceive(*c, *event.packet, event.channelID, now);
+        }
         enet_packet_destroy(event.packet);
       } else if (event.type == ENET_EVENT_TYPE_DISCONNECT) {
         if (Client* c = clientOf(event.peer)) {
@@ -340,13 +349,27 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
     const double due = race_start_s + static_cast<double>(tick + 1) * dt;
     serveUntil(due, [this] { return nowS(); }, service, [] { return true; });
     const double now = nowS();
-    if (now - due > dt) ++stats_.late_ticks;
+    const bool late = now - due > dt;
+    if (late) ++stats_.late_ticks;
     // A host far behind (suspended, overloaded) starts again from now rather than race
     // through the backlog: the clients see a pause, not a car in fast forward.
     if (now - due > 0.25) {
       const auto caught_up = static_cast<std::int64_t>(std::floor((now - race_start_s) / dt));
       stats_.skipped_ticks += caught_up - tick;
       tick = caught_up;
+      // Nor is the time this host did not look its clients' silence.
+      for (Client* c : impl_->by_grid) {
+        if (c) c->last_heard_s += now - due;
+      }
+    }
+    // Silent for silent_drop_s: gone (killed, unplugged), and told so in case it can still hear.
+    // Judged on a tick on time only, whose wait read the network (a late one's did not).
+    for (Client* c : impl_->by_grid) {
+      if (late || !c || c->gone || !c->peer || now - c->last_heard_s <= settings_.silent_drop_s) continue;
+      enet_peer_disconnect_now(c->peer, 0);
+      if (leaderboard_gone_) leaderboard_gone_(c->id);
+      dropped(*c);
+      c->peer = nullptr;
     }
     const double cpu0 = threadCpuS();
     field.observe();

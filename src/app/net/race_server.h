@@ -11,8 +11,8 @@
 // The race: clients on the grid by slot, then `opponents` AI cars. Each tick a client's car
 // takes the next of its inputs (a queue of at most kInputQueueTicks, so that a burst after a
 // stall is not played late), or holds its last, or after kStarvedTicks without one is the AI's
-// until they come again; a car whose client dropped (disconnected, or silent past ENet's
-// timeout) is the AI's from the next tick to the end. No message names a car: a client
+// until they come again; a car whose client dropped (disconnected, or silent for
+// silent_drop_s) is the AI's from the next tick to the end. No message names a car: a client
 // drives the car of its own connection and nothing else, and only the lobby's Hello and Ready
 // change anything before the race.
 
@@ -49,13 +49,16 @@ struct ServerSettings {
   /// needs (two snapshots in its 100 ms of delay) with bytes to spare (README, "LAN races").
   int snapshot_every_ticks = 8;
   std::uint64_t seed = 0;      ///< Race control's (the lights' hold).
-  /// A client whose reliable packets go unanswered this long is dropped (ENet's peer timeout,
-  /// its minimum and maximum; ms). 3 and 8 s dropped a live client in 2 of 5 runs through the
-  /// 10 % relay at 300 ms round trip (ENet's pings are reliable, hundreds a minute, and a few
-  /// losses in a row of one and its resends trip it); the car of a silent client is the AI's
-  /// after 0.5 s anyway (kStarvedTicks), so the drop can wait: ENet's own 30 s maximum, and a
-  /// minimum of 10 s.
+  /// In the lobby, a client whose reliable packets go unanswered this long is dropped (ENet's
+  /// peer timeout, its minimum and maximum; ms). The lobby's Lobby message goes reliably every
+  /// second, and any acknowledgement restarts ENet's count, so a live client is not dropped there.
   std::uint32_t drop_timeout_min_ms = 10000, drop_timeout_max_ms = 30000;
+  /// In the race, a client none of whose messages (its inputs, 60 a second; its pings) has come
+  /// for this long is dropped (s): the server's own rule, ENet's timeout being off from the
+  /// race's start (enet_host.h, judgeSilenceOurselves: at 10 % loss it dropped a live client, the
+  /// lossy race's failure in 1 of 16 runs). 10 s of a live client's messages all lost at 10 % is
+  /// 600 in a row; its car is the AI's after 0.5 s of silence anyway (kStarvedTicks).
+  double silent_drop_s = 10;
   /// After the last car's flag, race control's cool-down before the results (s): long enough
   /// for the last snapshots to show every client the flag, no longer (a LAN race has no
   /// cool-down lap to drive).
@@ -72,6 +75,9 @@ struct ServerStats {
   int clients_at_start = 0;
   std::vector<int> handed_to_ai;     ///< Grid slots whose client dropped mid-race.
   std::vector<std::int64_t> handed_to_ai_tick;  ///< The race tick at which each of those dropped.
+  /// For each of those, how long it had been silent (no message of any kind) when dropped (s):
+  /// near 0, the link was carrying its inputs and the drop was ENet's alone.
+  std::vector<double> handed_to_ai_silent_s;
   std::int64_t malformed = 0;        ///< Messages refused by the decoder.
   std::int64_t rate_limited = 0;     ///< Messages over a client's rate.
   std::int64_t out_of_turn = 0;      ///< Well-formed but not the client's to send now.
@@ -137,6 +143,7 @@ class RaceServer {
     int grid = -1;   ///< Grid slot once the race started.
     std::string name;
     bool bot = false, ready = false, gone = false;
+    double last_heard_s = 0;  ///< When a message of any kind last came from it (the server's clock, s).
     std::deque<DriverInput> inputs;
     std::deque<std::uint32_t> input_ticks;  ///< The client's tick of each of `inputs`.
     std::optional<std::uint32_t> last_input_tick;
@@ -154,7 +161,7 @@ class RaceServer {
   static constexpr std::size_t kInputQueueTicks = 12;
   /// A client with no input for this many ticks in a row (0.5 s at 240 Hz) has its car driven
   /// by the AI until its inputs come again, rather than its last input held into a wall while
-  /// ENet's timeout decides whether it is gone. At 10 % loss with two copies of each tick, this
+  /// silent_drop_s decides whether it is gone. At 10 % loss with two copies of each tick, this
   /// is 15 messages lost in a row: about 1e-15 a tick.
   static constexpr int kStarvedTicks = 120;
   static void queueInputs(Client& client, const InputBatch& batch);
