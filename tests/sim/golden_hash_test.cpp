@@ -93,7 +93,7 @@ TEST(GoldenHash, InGearClassic) {
 // `redline drive --laps 1 [--model classic] --json`'s state_hash, on Greeble City.
 TEST(GoldenHash, OneLapRaceSim) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 1)).state_hash),
-            "0xff7503ecd861aabc");
+            "0x3aafdc836436c7f0");
 }
 TEST(GoldenHash, OneLapRaceClassic) {
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Classic, 1)).state_hash),
@@ -106,7 +106,7 @@ TEST(GoldenHash, OneLapRaceClassic) {
 TEST(GoldenHash, TwentyFourCarRaceFirst30sSim) {
   RaceOptions options = race(VehicleModel::Sim, 24);
   options.max_ticks = 30 * options.tick_hz;
-  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x9cdd9fb2986fa421");
+  EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), options).state_hash), "0x79906551ee466d3a");
 }
 // The classic's two 24-car hashes moved with its wall-only tire colliders (issue 16, design.md
 // "The classic's bowl rollovers"): in a pack some car's tire meets a wall. Every classic run
@@ -130,7 +130,7 @@ constexpr bool kSanitized = false;
 TEST(GoldenHash, TwentyFourCarRaceSim) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";
   EXPECT_EQ(hex(runRace(greebleCity(), test::shippedR8(), race(VehicleModel::Sim, 24)).state_hash),
-            "0x3d62ff9ae03927da");
+            "0xc109d80d56fd330e");
 }
 TEST(GoldenHash, TwentyFourCarRaceClassic) {
   if (kSanitized) GTEST_SKIP() << "the whole 24-car race is left to the unsanitized build";

@@ -36,8 +36,7 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
 
   DriverInput in;
   in.steer = steering_.steer(c, r, car_, settings_, s, at, speed, offset_.shiftM(), offset_.joinM(), dt_s);
-  const double planned = targetSpeedMps(c, r, settings_, at, speed, offset_.shiftM(), 1e9);
-  const double target = std::min(planned, plan.speed_cap_mps);
+  const double target = targetSpeedMps(c, r, settings_, at, speed, offset_.shiftM(), plan.speed_cap_mps);
   PedalDemand pedals;
   pedals.error_mps = target - speed;
   // The tires' share of the measured cornering and their limit, on the road's banking here.
@@ -49,13 +48,6 @@ DriverInput AiDriver::drive(const VehicleState& s, int index, double lap_distanc
   pedals.drag_decel_mps2 = r.limits.dragDecel(speed) + r.limits.engineBrakeDecel(speed);
   pedals.full_brake_mps2 = r.limits.full_brake_mps2;
   pedals.grip_decel_mps2 = grip.limit_mps2;
-  // The plan's acceleration is the line's, alone on the road: not where a car ahead sets the
-  // speed or the car is off its line (measured: fed forward there too, a 12-car race on Greeble
-  // City touched the walls 19 times among 9 cars, against 5 among 3 without it).
-  const bool on_plan = target >= planned && offset_.shiftM() == 0;
-  pedals.planned_throttle = on_plan ? plannedThrottle(plannedDriveAccelMps2(c, r, at), r.limits.dragDecel(speed),
-                                                      r.limits.engineForceN(speed), r.limits.acceleratedMassKg(speed))
-                                    : 0.0;
   setPedals(pedals, settings_, in);
   const double lift = wideLiftShare(r, settings_, s, at, speed, me.line_now_m, offset_.shiftM());
   in.throttle = static_cast<float>(in.throttle * (1.0 - lift));

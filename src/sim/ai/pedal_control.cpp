@@ -11,12 +11,6 @@ double driveShare(double lateral_accel_mps2, double lateral_limit_mps2) {
   return std::sqrt(1.0 - ratio * ratio);
 }
 
-double plannedThrottle(double planned_accel_mps2, double drag_decel_mps2, double engine_force_N,
-                       double accelerated_mass_kg) {
-  if (planned_accel_mps2 <= 0 || engine_force_N <= 0) return 0;
-  return std::clamp((planned_accel_mps2 + drag_decel_mps2) * accelerated_mass_kg / engine_force_N, 0.0, 1.0);
-}
-
 void setPedals(const PedalDemand& d, const AiDriverSettings& s, DriverInput& in) {
   const double error = d.error_mps;
   const double most = s.feed_forward_pedals ? s.cruise_throttle + (1.0 - s.cruise_throttle) * d.drive_share : 1.0;
@@ -44,8 +38,7 @@ void setPedals(const PedalDemand& d, const AiDriverSettings& s, DriverInput& in)
     }
   }
   if (error >= 0) {
-    const double base = s.feed_forward_pedals ? std::max(s.cruise_throttle, d.planned_throttle) : s.cruise_throttle;
-    in.throttle = static_cast<float>(std::clamp(base + s.throttle_gain_per_mps * error, 0.0, most));
+    in.throttle = static_cast<float>(std::clamp(s.cruise_throttle + s.throttle_gain_per_mps * error, 0.0, most));
   } else if (error > -s.lift_band_mps) {
     in.throttle = static_cast<float>(std::clamp(s.cruise_throttle + s.lift_gain_per_mps * error, 0.0, most));
   } else {

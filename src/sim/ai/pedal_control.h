@@ -9,11 +9,6 @@
 // most cruise + (1 − cruise)·that share (the cruise throttle about holds the speed, asking no
 // force of the tires beyond the drag). Flooring it out of a bend below the planned speed (the plan
 // is a ceiling the car may be under) otherwise spins the rear tires wide into the wall.
-// Where the plan accelerates (out of a bend) the throttle is fed forward too: the pedal its
-// acceleration needs, plus gain·e. With the speed error alone the throttle reached full only 1 m/s
-// under the plan, and the plan's acceleration out of a bend is the full drive the friction circle
-// leaves, so the car stayed behind it all the way out (Zandvoort, lap 2: 3.6 s of the 7.7 s it
-// lost to its own plan where the plan rose and the throttle was part open, 4-8 km/h under it).
 // Braking is fed forward from the plan: where the profile decelerates, the pedal is what gives
 // that deceleration, (a_plan − a_drag) / a_full, plus brake_gain per m/s still over the target.
 // The speed error alone (a P controller with a dead band) lags the plan by some m/s through every
@@ -35,20 +30,10 @@ struct PedalDemand {
   double drag_decel_mps2 = 0;   ///< What drag alone takes off (m/s²).
   double full_brake_mps2 = 10;  ///< What full pedal takes off (m/s²).
   double grip_decel_mps2 = 10;  ///< What the tires' peak grip can take off (m/s²).
-  /// The throttle the plan's own acceleration here asks (0..1; 0 where it does not accelerate):
-  /// plannedThrottle.
-  double planned_throttle = 0;
 };
 
 /// Sets `in`'s throttle and brake; leaves the rest of `in` alone.
 void setPedals(const PedalDemand& d, const AiDriverSettings& s, DriverInput& in);
-
-/// The throttle that gives the plan's acceleration `planned_accel_mps2` at `speed_mps`, with the
-/// drag `drag_decel_mps2` to overcome: θ = (a_plan + a_drag)·m_acc / F_engine (the engine's full
-/// force through the gear, over the mass it spins up), in [0, 1]; 0 where the plan does not
-/// accelerate or the engine has no force.
-double plannedThrottle(double planned_accel_mps2, double drag_decel_mps2, double engine_force_N,
-                       double accelerated_mass_kg);
 
 /// √(1 − (a_y/a_lat)²), 0 at or past the limit (-).
 double driveShare(double lateral_accel_mps2, double lateral_limit_mps2);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/units.h"
-
 namespace redline {
 
 double targetSpeedMps(const Centerline& c, const RacingLine& r, const AiDriverSettings& s, const LinePosition& at,
@@ -23,15 +21,6 @@ double plannedDecelMps2(const Centerline& c, const RacingLine& r, const AiDriver
   const auto k = static_cast<std::size_t>(c.wrap(j)), k_next = static_cast<std::size_t>(c.wrap(j + 1));
   const double v = r.speed_mps[k], v_next = r.speed_mps[k_next];
   return std::max(0.0, (v * v - v_next * v_next) / (2 * std::max(1e-3, r.step_m[k])));
-}
-
-double plannedDriveAccelMps2(const Centerline& c, const RacingLine& r, const LinePosition& at) {
-  const auto k = static_cast<std::size_t>(c.wrap(at.index)), k_next = static_cast<std::size_t>(c.wrap(at.index + 1));
-  const double v = r.speed_mps[k], v_next = r.speed_mps[k_next];
-  if (v_next <= v) return 0;
-  const double step = std::max(1e-3, r.step_m[k]);
-  const double climb = units::kGravity * (r.points[k_next].z - r.points[k].z) / step;
-  return std::max(0.0, (v_next * v_next - v * v) / (2 * step) + climb);
 }
 
 }  // namespace redline

@@ -20,9 +20,4 @@ double targetSpeedMps(const Centerline& c, const RacingLine& r, const AiDriverSe
 double plannedDecelMps2(const Centerline& c, const RacingLine& r, const AiDriverSettings& s, const LinePosition& at,
                         double speed_mps);
 
-/// The acceleration the profile plans the drive to give where the car is: the speed's gain
-/// (v_i+1² − v_i²) / (2·step_i) plus what the climb takes, g·Δz/step (less, downhill, what the
-/// slope gives); 0 where the profile holds or loses speed (m/s²).
-double plannedDriveAccelMps2(const Centerline& c, const RacingLine& r, const LinePosition& at);
-
 }  // namespace redline

@@ -117,34 +117,4 @@ TEST(Pedals, BrakingBeyondThePlanStaysInsideTheFrictionCircle) {
 }
 
 }  // namespace
-// Out of a bend the plan accelerates as hard as the drive allows: the throttle it needs comes at
-// once, not only once the car has fallen 1 m/s behind it (the speed error alone gave 0.52 here).
-TEST(Pedals, WhereThePlanAcceleratesTheThrottleIsFedForward) {
-  const AiDriverSettings s;
-  PedalDemand d;
-  d.error_mps = 0.2;
-  d.planned_throttle = 0.8;
-  DriverInput in;
-  setPedals(d, s, in);
-  EXPECT_NEAR(in.throttle, 0.8 + s.throttle_gain_per_mps * 0.2, 1e-6);
-  // Still inside the friction circle.
-  d.drive_share = 0.5;
-  setPedals(d, s, in);
-  EXPECT_NEAR(in.throttle, s.cruise_throttle + (1 - s.cruise_throttle) * 0.5, 1e-6);
-  // The classic model's pedals (no feed-forward) as before: the speed error alone.
-  AiDriverSettings classic = s;
-  classic.feed_forward_pedals = false;
-  d.drive_share = 1;
-  setPedals(d, classic, in);
-  EXPECT_NEAR(in.throttle, s.cruise_throttle + s.throttle_gain_per_mps * 0.2, 1e-6);
-}
-
-// θ = (a_plan + a_drag)·m / F: 3 m/s² with 1 of drag on 1800 kg from 9 kN is 0.8 of the pedal.
-TEST(PlannedThrottle, IsThePedalThatGivesThePlansAcceleration) {
-  EXPECT_NEAR(plannedThrottle(3, 1, 9000, 1800), 0.8, 1e-12);
-  EXPECT_DOUBLE_EQ(plannedThrottle(8, 1, 9000, 1800), 1.0);  // More than the engine has.
-  EXPECT_DOUBLE_EQ(plannedThrottle(0, 1, 9000, 1800), 0.0);  // The plan holds its speed.
-  EXPECT_DOUBLE_EQ(plannedThrottle(3, 1, 0, 1800), 0.0);     // No engine force.
-}
-
 }  // namespace redline
