@@ -11,6 +11,7 @@
 #include "app/cli/server_json.h"
 #include "app/net/message_codec.h"
 #include "app/net/race_server.h"
+#include "app/records/lap_recorder.h"
 
 namespace redline {
 
@@ -23,7 +24,7 @@ int runServerCommand(const ServerOptions& server, const CommonOptions& options) 
   if (!net::validCarName(car_name)) {
     return badInput(Error{"", 0, "--car", "a stock car name (data/cars/NAME.toml), which every client has too", "'" + car_name + "'"});
   }
-  const Result<CarSettings> car = loadSelectedCar(options);
+  const Result<SelectedCar> car = loadSelectedCarWithSource(options);
   if (!car) return badInput(car.error());
   const std::string track_name = options.track.empty() ? "default" : options.track;
   const Result<Track> track = loadSelectedTrack(track_name);
@@ -55,7 +56,7 @@ int runServerCommand(const ServerOptions& server, const CommonOptions& options) 
   for (int race_number = 0; server.races == 0 || race_number < server.races; ++race_number) {
     // Each race its own host: the last race's clients are gone, its lobby and its stats with them.
     settings.seed = options.seed + static_cast<std::uint64_t>(race_number);  // Another hold each race.
-    net::RaceServer host(track.value(), car.value(), settings);
+    net::RaceServer host(track.value(), car.value().settings, settings);
     if (const Result<bool> opened = host.open(); !opened) return badInput(opened.error());
     if (board) {
       LeaderboardService* service = board.get();
@@ -67,6 +68,25 @@ int runServerCommand(const ServerOptions& server, const CommonOptions& options) 
             return out;
           },
           [service](std::uint32_t id) { service->disconnected(id); });
+      // The race's own laps go on the board too, each as the field counts it (a server killed
+      // mid-race keeps every lap stored before): every client's that it drove itself, a person's
+      // at a window or a headless client's AI under its name, as `drive --server` submits one.
+      // Not the server's own AI opponents': they are the field, not entrants of the board.
+      RunIdentity run;
+      run.car = car.value().id;
+      run.model = "sim";
+      run.setup_hash = car.value().setup_hash;
+      run.modified = car.value().modified;
+      run.track = track.value().name;
+      host.setRacedLapHook([service, run](const net::RacedLap& raced) {
+        RunIdentity who = run;
+        who.driver = raced.driver;
+        const Result<std::int64_t> stored = service->storeRaced(storedLap(who, raced.lap, raced.wall_hits));
+        if (!stored) {
+          std::cerr << "redline server: lap " << raced.lap.lap << " of " << raced.driver
+                    << " could not be stored: " << stored.error().message() << std::endl;
+        }
+      });
     }
     std::cerr << "redline server: " << track.value().name << ", " << server.laps << " laps, race " << race_number + 1
               << ", listening on UDP port " << host.port() << std::endl;

@@ -164,6 +164,13 @@ board::SubmitReply LeaderboardService::verifyAndStore(const std::string& driver,
   return reply;
 }
 
+Result<std::int64_t> LeaderboardService::storeRaced(const StoredLap& lap) {
+  std::lock_guard<std::mutex> lock(records_mutex_);
+  Result<std::int64_t> stored = records_->insert(lap);
+  if (stored) ++counters_.raced;
+  return stored;
+}
+
 board::Message LeaderboardService::query(const board::QueryBoard& m) {
   board::BoardReply reply;
   reply.request = m.request;

@@ -48,6 +48,7 @@ struct LeaderboardServiceSettings {
 
 struct LeaderboardCounters {
   int accepted = 0, refused = 0, malformed = 0, rate_limited = 0, dropped = 0;
+  int raced = 0;  ///< Laps stored from the race this server hosted (storeRaced).
 };
 
 class LeaderboardService {
@@ -76,6 +77,11 @@ class LeaderboardService {
 
   /// The connection is gone: its name is free again (unless claimed with a key).
   void disconnected(std::uint32_t client_id);
+
+  /// Stores a lap raced on the server that holds this board (RaceServer's RacedLapHook): the
+  /// server simulated it from the client's inputs, so there is no replay to verify. Committed
+  /// when this returns, as a verified lap is before its reply; any thread.
+  Result<std::int64_t> storeRaced(const StoredLap& lap);
 
   [[nodiscard]] LeaderboardCounters counters() const;
 

@@ -341,6 +341,14 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
   const std::uint64_t sent_before = host_->totalSentData;
   std::vector<DriverInput> inputs(field.cars());
   stats_.starved_ai_ticks.assign(field.cars(), 0);
+  // Each car at the start of its lap in progress, for RacedLapHook's rule: the ticks the AI drove
+  // it since lights out (for want of the client's inputs), its put-backs and its wall contacts.
+  struct LapStart {
+    std::int64_t ai_ticks = 0;
+    int resets = 0, wall_hits = 0;
+  };
+  std::vector<LapStart> lap_start(field.cars());
+  std::vector<std::int64_t> ai_ticks_racing(field.cars(), 0);
   stats_.trace.assign(field.cars(), {});
   double cpu_total_s = 0;
   std::int64_t tick = 0;
@@ -382,9 +390,20 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
       } else {
         inputs[i] = field.aiInput(i);
         ++stats_.starved_ai_ticks[i];
+        if (field.control()->mayDrive()) ++ai_ticks_racing[i];
       }
     }
-    field.step(inputs);
+    const std::vector<std::optional<LapRecord>>& laps = field.step(inputs);
+    for (std::size_t i = 0; i < field.cars(); ++i) {
+      if (!laps[i]) continue;
+      const CarRaceResult& so_far = field.result(i);
+      const Client* c = impl_->by_grid[i];
+      const LapStart& from = lap_start[i];
+      if (raced_lap_ && c && !c->gone && ai_ticks_racing[i] == from.ai_ticks && so_far.resets == from.resets) {
+        raced_lap_({static_cast<int>(i), c->name, c->bot, *laps[i], so_far.wall_hits - from.wall_hits});
+      }
+      lap_start[i] = {ai_ticks_racing[i], so_far.resets, so_far.wall_hits};
+    }
     ++stats_.ticks;
     if (field.sim().clock().count() % 240 == 0) {
       for (std::size_t i = 0; i < field.cars(); ++i) {

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +109,20 @@ struct ServerStats {
   std::vector<int> results_unconfirmed;
 };
 
+/// A lap a client's car completed in this server's race, the tick the field counted it.
+struct RacedLap {
+  int slot = 0;          ///< Grid slot, 0-based.
+  std::string driver;    ///< The name the server bound to the client.
+  bool bot = false;      ///< A headless client's AI (`drive --connect`), not a person at a window.
+  LapRecord lap;
+  int wall_hits = 0;     ///< Wall contacts during the lap.
+};
+/// Sees each lap a client drove itself: not the server's own AI cars', not one whose client had
+/// gone, not one in which the AI drove the car for a tick for want of the client's inputs, and
+/// not one with a put-back (a lap not driven, as LapRecorder's rule). The server simulated every
+/// tick of it from the client's own inputs, so it needs no replay to be believed.
+using RacedLapHook = std::function<void(const RacedLap&)>;
+
 class RaceServer {
  public:
   RaceServer(const Track& track, const CarSettings& car, ServerSettings settings);
@@ -119,6 +134,8 @@ class RaceServer {
   Result<bool> open();
   [[nodiscard]] std::uint16_t port() const;
   void setLeaderboardHook(LeaderboardHook hook) { leaderboard_ = std::move(hook); }
+  /// Called on the race's thread, between ticks: a slow hook delays the next tick.
+  void setRacedLapHook(RacedLapHook hook) { raced_lap_ = std::move(hook); }
   /// The leaderboard's late replies and its view of connections ending (leaderboard_hook.h).
   void setLeaderboardEvents(LeaderboardReplies replies, LeaderboardGone gone) {
     leaderboard_replies_ = std::move(replies);
@@ -184,6 +201,7 @@ class RaceServer {
   LeaderboardHook leaderboard_;
   LeaderboardReplies leaderboard_replies_;
   LeaderboardGone leaderboard_gone_;
+  RacedLapHook raced_lap_;
   std::vector<std::unique_ptr<Client>> clients_;
   std::uint32_t next_id_ = 1;
   std::optional<double> first_join_s_;

@@ -6,7 +6,9 @@
 
 #include <signal.h>
 #include <sys/types.h>
+#include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <regex>
 #include <thread>
@@ -58,6 +60,14 @@ class BoardServer {
     pid_ = 0;
   }
   [[nodiscard]] std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  /// Waits (up to 60 s) for a server that ends by itself (`server --races N`).
+  void waitForExit() {
+    for (int i = 0; i < 1200 && pid_ > 0 && ::kill(pid_, 0) == 0; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      (void)::waitpid(pid_, nullptr, WNOHANG);
+    }
+    pid_ = 0;
+  }
   [[nodiscard]] int port() const { return port_; }
   [[nodiscard]] std::string err() const { return test::slurp(dir_ / "server.err"); }
 
@@ -118,6 +128,43 @@ TEST(BoardCli, TheRaceServerHoldsTheBoardToo) {
   ASSERT_EQ(board["entries"].size(), 1u) << r.out;
   EXPECT_EQ(board["entries"][0]["driver"], "Alice");
   EXPECT_EQ(board["entries"][0]["lap_s"], drive["best_lap_s"]);
+}
+
+// The race's own laps go on the board of the server that hosted it, each as the server counted
+// it: the client's (a headless client's AI, under its name), none of the server's own AI car's.
+TEST(BoardCli, TheRaceServersOwnLapsGoOnItsBoard) {
+  const std::filesystem::path dir = freshDir("race_laps");
+  const std::filesystem::path db = dir / "board.db";
+  BoardServer server(dir, "--db " + db.string() + " --track " + kShortLoop + " --laps 1 --clients 1 --opponents 1 --races 1",
+                     "server --board --port 24979");
+  ASSERT_GT(server.port(), 0) << server.err();
+  const CommandRun r = redline(dir, "drive --connect " + server.address() + " --name Carol --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json race = nlohmann::json::parse(r.out)["race"];
+  server.waitForExit();
+  Result<LapStore> store = LapStore::open(db, LapStore::Mode::ExistingOnly, "--db");
+  ASSERT_TRUE(store) << store.error().message();
+  const std::vector<StoredLap> laps = store.value().allLaps().value();
+  nlohmann::json carol;
+  for (const nlohmann::json& c : race["classification"]) {
+    if (c["name"] == "Carol") carol = c;
+  }
+  ASSERT_FALSE(carol.is_null()) << race.dump();
+  // Every lap of Carol's that she drove herself: all of them, unless her inputs missed a tick
+  // and the server's AI drove it then (on a starved machine), which is not her lap.
+  ASSERT_GE(laps.size(), 1u) << server.err();
+  EXPECT_LE(laps.size(), carol["laps"].get<std::size_t>());
+  double best_s = 1e9;
+  for (const StoredLap& lap : laps) {
+    EXPECT_EQ(lap.driver, "Carol");
+    EXPECT_EQ(lap.track, "Short Loop");
+    EXPECT_EQ(lap.car, "audi_r8");
+    EXPECT_FALSE(lap.modified);
+    best_s = std::min(best_s, lap.lap_s);
+  }
+  if (laps.size() == carol["laps"].get<std::size_t>()) {
+    EXPECT_NEAR(best_s, carol["best_lap_s"].get<double>(), 0.0005);  // the JSON's 3 decimals
+  }
 }
 
 TEST(BoardCli, ATunedCarIsRankedAsModifiedNeverAsStock) {

@@ -203,6 +203,56 @@ pid_t spawnClient(std::uint16_t port, const std::string& name, const std::filesy
   return pid;
 }
 
+// The server's RacedLapHook sees every lap its clients drove themselves, as the field counted
+// them, and none of its own AI car's (server_command puts them on its board).
+TEST(LanRace, TheRacedLapHookSeesEachClientsOwnLapsAndNoneOfTheServersAi) {
+  net::ServerSettings settings = shortLoopServer(1, 2);
+  settings.opponents = 1;
+  net::RaceServer server(test::shortLoop(), test::shippedR8(), settings);
+  ASSERT_TRUE(server.open().ok());
+  std::vector<net::RacedLap> raced;  // Written on run()'s thread only, read after it is joined.
+  server.setRacedLapHook([&raced](const net::RacedLap& lap) { raced.push_back(lap); });
+  RaceClassification result;
+  std::thread host([&] { result = server.run(); });
+  std::vector<std::thread> clients;
+  for (int i = 0; i < 2; ++i) {
+    clients.emplace_back([port = server.port(), i] {
+      net::ClientSettings s;
+      s.connect = "127.0.0.1:" + std::to_string(port);
+      s.name = "Client " + std::to_string(i + 1);
+      s.connect_timeout_s = 20;
+      (void)net::RaceClient(s).run();
+    });
+  }
+  for (std::thread& t : clients) t.join();
+  host.join();
+  ASSERT_TRUE(result.finished);
+  ASSERT_EQ(result.cars.size(), 3u);
+  const net::ServerStats& stats = server.stats();
+  for (const ClassifiedCar& c : result.cars) {
+    std::vector<double> times;
+    for (const net::RacedLap& lap : raced) {
+      if (lap.slot != c.car) continue;
+      EXPECT_EQ(lap.driver, c.name);
+      EXPECT_TRUE(lap.bot) << "a headless client's AI";
+      times.push_back(lap.lap.time_s);
+    }
+    const bool clients_car = c.name.rfind("Client ", 0) == 0;
+    if (!clients_car) {
+      EXPECT_TRUE(times.empty()) << c.name << ": the server's own AI car";
+      continue;
+    }
+    // Each of its laps, unless the AI drove the car for a tick for want of its inputs.
+    const auto g = static_cast<std::size_t>(c.car);
+    const bool starved = g < stats.starved_ai_ticks.size() && stats.starved_ai_ticks[g] > 0;
+    EXPECT_LE(times.size(), static_cast<std::size_t>(c.laps)) << c.name;
+    if (!starved) {
+      ASSERT_EQ(times.size(), static_cast<std::size_t>(c.laps)) << c.name;
+      EXPECT_EQ(*std::min_element(times.begin(), times.end()), c.best_lap_s.value_or(-1)) << c.name;
+    }
+  }
+}
+
 TEST(LanRace, AClientKilledMidRaceLeavesTheRaceRunningItsCarDrivenByTheAi) {
   const std::filesystem::path dir = test::scratch("lan_kill");
   net::RaceServer server(test::shortLoop(), test::shippedR8(), shortLoopServer(1, 3));
