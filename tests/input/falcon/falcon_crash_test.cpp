@@ -4,8 +4,9 @@
 // sends zero torque before the process dies; SIGKILL runs nothing, and the device's watchdog
 // is what stops the motors (the simulated one's: docs/validation.md). Under AddressSanitizer the
 // SIGSEGV child prints "AddressSanitizer:DEADLYSIGNAL": ASan's handler, which ours hands on to
-// with the signal's siginfo, and which then ends the process with its own exit code, not by the
-// signal. (Handed a null siginfo, ASan's handler faulted in turn and the kernel killed the child.)
+// with the signal's siginfo, and which then ends the process with its own exit code (or abort(),
+// under abort_on_error=1), not by the signal. (Handed a null siginfo, ASan's handler faulted in
+// turn and the kernel killed the child.)
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -163,8 +164,11 @@ void crashWith(int sig, bool expect_zero_packet, Before before = Before::Nothing
     ASSERT_TRUE(WIFEXITED(child.status)) << "the crash reporter ran after ours";
     EXPECT_EQ(WEXITSTATUS(child.status), 9) << "with the signal's siginfo and context";
   } else if (kAsanHandlesSegv && sig == SIGSEGV) {
-    ASSERT_TRUE(WIFEXITED(child.status)) << "AddressSanitizer's handler, after ours, ends it";
-    EXPECT_NE(WEXITSTATUS(child.status), 0);
+    // AddressSanitizer's handler, after ours, ends it: with its exit code, or by abort() where
+    // ASAN_OPTIONS has abort_on_error=1 (as scripts/test runs it).
+    const bool aborted = WIFSIGNALED(child.status) && WTERMSIG(child.status) == SIGABRT;
+    const bool exited_failing = WIFEXITED(child.status) && WEXITSTATUS(child.status) != 0;
+    EXPECT_TRUE(aborted || exited_failing) << "status " << child.status;
   } else {
     ASSERT_TRUE(WIFSIGNALED(child.status)) << "the handler lets the signal take its course";
     EXPECT_EQ(WTERMSIG(child.status), sig);
