@@ -39,6 +39,7 @@ void OwnCarPrediction::placeAt(const Pose& pose) {
   sim_->vehicle(0).resetTo(pose);
   history_.clear();
   ahead_.reset();
+  gear_mismatch_since_.reset();
   previous_ = state();
 }
 
@@ -78,8 +79,29 @@ void OwnCarPrediction::reconcile(std::uint32_t applied_tick, const CarSnapshot& 
   ++stats_.compared;
   stats_.sum_error_m += error_m;
   stats_.max_error_m = std::max(stats_.max_error_m, error_m);
-  if (error_m <= settings_.tolerance_m && error_mps <= settings_.tolerance_mps) return;
+  // The gears at that tick. Neutral on the server mid-race is its put-back (or our first gear
+  // lost), which put_back_watch.h judges and answers with the whole car.
+  bool gear_due = false;
+  if (then.after.sim) {
+    if (server.gear != 0 && server.gear != then.after.sim->gearbox.gear()) {
+      ++stats_.gear_mismatched;
+      if (!gear_mismatch_since_ || *gear_mismatch_since_ > applied_tick) gear_mismatch_since_ = applied_tick;
+      const double for_s = static_cast<double>(applied_tick - *gear_mismatch_since_) * dt_s_;
+      gear_due = settings_.gear_mismatch_s > 0 && for_s >= settings_.gear_mismatch_s;
+    } else {
+      gear_mismatch_since_.reset();
+    }
+  }
+  if (!gear_due && error_m <= settings_.tolerance_m && error_mps <= settings_.tolerance_mps) return;
   ++stats_.corrections;
+  if (gear_due) {
+    // The server's gear, engaged, no shift under way: its driver shifts from there.
+    then.after.sim->gearbox.engage(server.gear);
+    then.after.sim->state.gear = server.gear;
+    then.after.sim->state.target_gear = server.gear;
+    gear_mismatch_since_.reset();
+    ++stats_.gear_corrections;
+  }
 
   // What is drawn now (before the correction), to fade from.
   const VehicleState before = drawn(1.0);

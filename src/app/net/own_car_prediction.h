@@ -6,6 +6,10 @@
 // ticks, the two are compared, and where they differ by more than the snapshot's own rounding
 // the server's state is put in at that tick (its body; the wheels, driveline and springs from
 // our own history, which the snapshot does not carry) and the inputs since are simulated again.
+// The gearbox too, where the two have had different gears for gear_mismatch_s: a gear request
+// is an event of one tick, and one lost on the way (both its messages lost, 1 % of the time at
+// 10 % loss) left the prediction a gear away from the server's car for the rest of the race,
+// its driver (the AI, or a person reading the HUD) shifting from a gear the car was not in.
 // The car drawn does not jump: the difference between what was drawn and the corrected
 // prediction fades out over `blend_s`.
 //
@@ -38,6 +42,11 @@ struct PredictionSettings {
   double snap_beyond_m = 4;
   /// Ticks of history kept: a snapshot older than this (a 2 s round trip) is not compared.
   std::size_t history_ticks = 480;
+  /// A gear the server's car has had, at every compared tick for this long, where ours had
+  /// another (s), is put into ours (OwnCarPrediction::reconcile). A shift seen at both ends
+  /// differs only while one end is a few ticks ahead of the other (ticks the server skipped
+  /// or held: tens of ms); past this, it is a shift one end never had. 0: never.
+  double gear_mismatch_s = 0.5;
 };
 
 struct PredictionStats {
@@ -47,6 +56,10 @@ struct PredictionStats {
   double max_error_m = 0;          ///< The largest position error seen at a compared tick (m).
   double sum_error_m = 0;          ///< Over the compared ticks (m): mean = sum / compared.
   std::int64_t missed = 0;         ///< Snapshots whose tick was not (or no longer) in our history.
+  /// Compared snapshots whose gear (in gear, not neutral: put_back_watch.h's) was not ours at
+  /// that tick, and the times ours was made the server's (gear_mismatch_s).
+  std::int64_t gear_mismatched = 0;
+  std::int64_t gear_corrections = 0;
 };
 
 /// What the drawn car is made of after a tick, as a value: the window's frame loop draws from a
@@ -105,6 +118,8 @@ class OwnCarPrediction {
   std::array<double, 4> offset_rotation_{0, 0, 0, 1};
   std::uint32_t corrected_at_tick_ = 0;
   std::optional<std::pair<std::uint32_t, CarSnapshot>> ahead_;
+  /// The first compared tick of the gears' present disagreement, if they disagree.
+  std::optional<std::uint32_t> gear_mismatch_since_;
   double dt_s_;
 };
 

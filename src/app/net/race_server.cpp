@@ -82,12 +82,16 @@ void RaceServer::queueInputs(Client& client, const InputBatch& batch) {
 
 std::optional<DriverInput> RaceServer::takeInput(Client& client) {
   if (!client.inputs.empty()) {
-    client.held = client.inputs.front();
+    const DriverInput in = client.inputs.front();
     client.inputs.pop_front();
     client.applied_tick = client.input_ticks.front();
     client.input_ticks.pop_front();
     client.starved_ticks = 0;
-    return client.held;
+    // Held, the hands and feet go on; a gear request is its own tick's event, once: held, an Up
+    // shifted again each time the last shift ended, for as long as the inputs were late.
+    client.held = in;
+    client.held.gear = GearRequest::None;
+    return in;
   }
   if (!client.last_input_tick) return RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
   if (++client.starved_ticks > kStarvedTicks) return std::nullopt;

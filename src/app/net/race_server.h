@@ -183,8 +183,9 @@ class RaceServer {
   static constexpr int kStarvedTicks = 120;
   static void queueInputs(Client& client, const InputBatch& batch);
   /// What the car of `client` steps with this tick (run()'s rule, apart for its tests): the next
-  /// of its queued inputs; none queued, its last held, for up to kStarvedTicks in a row; past
-  /// that, nullopt: the AI's until its inputs come again. Before its first input, held on the grid.
+  /// of its queued inputs; none queued, its last held (but not its gear request: that once
+  /// only), for up to kStarvedTicks in a row; past that, nullopt: the AI's until its inputs come
+  /// again. Before its first input, held on the grid.
   static std::optional<DriverInput> takeInput(Client& client);
 
  private:

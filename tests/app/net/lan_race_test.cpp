@@ -114,12 +114,14 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
     if (o.ok()) {
       const net::PredictionStats& p = o.value().prediction;
       std::printf("  client %s (grid %d): %lld snapshots, %lld input batches, ping %.0f ms; prediction: %lld compared, "
-                  "%lld corrected, %lld ticks resimulated, error mean %.3f max %.2f m, %lld missed; %d rejoins (%d put back in neutral); %lld ticks skipped\n",
+                  "%lld corrected, %lld ticks resimulated, error mean %.3f max %.2f m, %lld missed, gear other than the server's at %lld "
+                  "(%lld put right); %d rejoins (%d put back in neutral); %lld ticks skipped\n",
                   o.value().name.c_str(), o.value().grid, static_cast<long long>(o.value().snapshots),
                   static_cast<long long>(o.value().inputs_sent), o.value().ping_ms, static_cast<long long>(p.compared),
                   static_cast<long long>(p.corrections), static_cast<long long>(p.resimulated_ticks),
                   p.compared > 0 ? p.sum_error_m / static_cast<double>(p.compared) : 0.0, p.max_error_m,
-                  static_cast<long long>(p.missed), o.value().rejoins, o.value().put_back_in_neutral, static_cast<long long>(o.value().skipped_ticks));
+                  static_cast<long long>(p.missed), static_cast<long long>(p.gear_mismatched),
+                  static_cast<long long>(p.gear_corrections), o.value().rejoins, o.value().put_back_in_neutral, static_cast<long long>(o.value().skipped_ticks));
     } else {
       std::printf("  client failed: %s\n", o.error().message().c_str());
     }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <deque>
+#include <functional>
 
 #include "app/net/car_snapshot_of.h"
 #include "app/net/message_codec.h"
@@ -149,6 +150,70 @@ TEST(OwnCarPrediction, ThePredictedCarIsTheOneTheServerRaces) {
     EXPECT_EQ(ours.gearbox.shift_map, theirs.gearbox.shift_map) << "car " << i;
   }
   EXPECT_EQ(raceCarFor(test::shippedR8(), false, options.ai).gearbox.mode, ShiftMode::Manual);
+}
+
+// A bot's car (a manual box, its driver's Up requests) on the server and predicted here, with
+// the server's inputs those sent but for `server_gear(t)`'s gear request at each tick; the
+// prediction's gear against the server's at the end, and the stats.
+struct GearRun {
+  int predicted_gear = 0, server_gear = 0;
+  PredictionStats stats;
+};
+GearRun raceGears(const std::function<GearRequest(std::uint32_t t, GearRequest sent)>& server_gear) {
+  FieldOptions options;
+  options.cars = 1;
+  options.rolling_start = false;
+  options.ai = aiSettingsFor(Difficulty::Pro);
+  options.driven_by_person = {false};
+  RaceField server(test::shortLoop(), test::shippedR8(), options);
+  OwnCarPrediction own(test::shortLoop(), raceCarFor(test::shippedR8(), false, options.ai), test::shortLoop().gridPose(0), 240);
+  std::deque<Sent> in_flight;
+  for (std::uint32_t t = 1; t <= 240 * 8; ++t) {
+    DriverInput in = scripted(t);
+    in.throttle = 0.6f;
+    // Into first, then up a gear every 1.5 s.
+    if (t == 1 || t % 360 == 0) in.gear = GearRequest::Up;
+    own.step(t, in);
+    DriverInput at_server = in;
+    at_server.gear = server_gear(t, in.gear);
+    server.observe();
+    server.step({at_server});
+    if (t % 8 == 0) in_flight.push_back({t, sent(server)});
+    while (!in_flight.empty() && in_flight.front().tick + kAgeTicks <= t) {
+      own.reconcile(in_flight.front().tick, in_flight.front().car);
+      in_flight.pop_front();
+    }
+  }
+  return {own.state().gear, server.state(0).gear, own.stats()};
+}
+
+TEST(OwnCarPrediction, TheSameGearRequestsAsTheServerNeedNoGearCorrection) {
+  const GearRun run = raceGears([](std::uint32_t, GearRequest sent) { return sent; });
+  EXPECT_GE(run.server_gear, 4);  // It did shift: 1, then 2, 3, 4 (and 5 if the road allowed).
+  EXPECT_EQ(run.predicted_gear, run.server_gear);
+  EXPECT_EQ(run.stats.gear_mismatched, 0);
+  EXPECT_EQ(run.stats.gear_corrections, 0);
+}
+
+// One Up lost on the way (both its messages): the server's car stays a gear lower, and after
+// gear_mismatch_s the prediction is in the server's gear, not a gear above it for good.
+TEST(OwnCarPrediction, AGearRequestTheServerNeverHadIsTakenBackFromThePrediction) {
+  const GearRun run = raceGears([](std::uint32_t t, GearRequest sent) { return t == 720 ? GearRequest::None : sent; });
+  EXPECT_GT(run.stats.gear_mismatched, 0);
+  EXPECT_EQ(run.stats.gear_corrections, 1);
+  EXPECT_EQ(run.predicted_gear, run.server_gear);
+}
+
+// Each Up reaching the server's car 6 ticks after ours took it (ticks the server skipped and
+// held, in our tick's numbers): the gears differ for those ticks only, and ours stays ours.
+TEST(OwnCarPrediction, AShiftSeenAFewTicksApartIsNotCorrected) {
+  const GearRun run = raceGears([](std::uint32_t t, GearRequest sent) {
+    if (t > 1 && t % 360 == 0) return GearRequest::None;
+    if (t > 1 && t % 360 == 6) return GearRequest::Up;
+    return sent;
+  });
+  EXPECT_EQ(run.stats.gear_corrections, 0);
+  EXPECT_EQ(run.predicted_gear, run.server_gear);
 }
 
 TEST(RemoteCars, DrawnBetweenTheSnapshotsAroundTheirDelay) {

@@ -107,4 +107,28 @@ TEST(ServerInputStall, AClientThatSkippedTicksSendsNoneOfTheOldOnesAsNew) {
   EXPECT_TRUE(after);
 }
 
+// An Up, then no input for a while (late, lost): the car holds the steering and pedals of the
+// last, but asks for the Up once. Held, it shifted again each time a shift ended.
+TEST(ServerInputStall, AHeldInputHoldsTheHandsButAsksForItsGearOnce) {
+  RaceServer::Client client;
+  InputBatch batch;
+  batch.last_tick = 8;
+  batch.inputs.assign(8, DriverInput{});
+  batch.inputs.back().steer = 0.25f;
+  batch.inputs.back().throttle = 1.0f;
+  batch.inputs.back().gear = GearRequest::Up;
+  RaceServer::queueInputs(client, batch);
+  int ups = 0;
+  for (int t = 0; t < 8 + RaceServer::kStarvedTicks; ++t) {
+    const std::optional<DriverInput> in = RaceServer::takeInput(client);
+    ASSERT_TRUE(in);
+    if (in->gear == GearRequest::Up) ++ups;
+    if (t >= 7) {
+      EXPECT_EQ(in->steer, 0.25f);
+      EXPECT_EQ(in->throttle, 1.0f);
+    }
+  }
+  EXPECT_EQ(ups, 1);
+}
+
 }  // namespace redline::net
