@@ -264,9 +264,12 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
       if (actions.camera) camera = nextCameraMode(camera);
       if (actions.reset_car) session.resetCar();
     }
-    // The game stands still while paused, in the menu, while the mouse is over a panel or while
-    // the controls overlay is up.
-    const bool frozen = in_menu || paused || imgui.mouseOverPanel() || competition.blocking() || help.showing();
+    // The game stands still while paused, in the menu, while the mouse is over the tuning panel
+    // (the player tunes) or while the controls overlay is up. Over the tuning panel only: over the
+    // race's results (a window too), the cool-down lap stood still while the pointer rested there,
+    // race control never reached Done, and the autopilot's game never quit.
+    const bool over_panel = panel && !in_menu && imgui.mouseOverPanel();
+    const bool frozen = in_menu || paused || over_panel || competition.blocking() || help.showing();
     if (!frozen) accumulator += std::min(frame_s, kMaxFrameS);
     const RaceControl* race = session.race();
     while (accumulator >= session.tickS()) {
@@ -410,7 +413,7 @@ std::optional<int> runGameWindow(const GameWindowOptions& game, const CommonOpti
     if (paused) io.drawSettings();
     if (paused) {
       drawPauseBanner(nullptr);
-    } else if (!in_menu && !competition.blocking() && !help.showing() && imgui.mouseOverPanel()) {
+    } else if (over_panel && !competition.blocking() && !help.showing()) {
       drawPauseBanner("while the pointer is over the panel");
     }
     imgui.endFrame();
