@@ -51,11 +51,19 @@ std::string clockText(double s, int decimals) {
 }
 }  // namespace
 
+namespace {
+/// The `name` of the spec a track id (or path) selects; empty where it cannot be read or names none.
+std::string trackSpecName(const std::string& track_id) {
+  const Result<TrackSpec> spec = loadTrackSpec(selectedTrackPath(track_id));
+  return spec ? spec.value().name : std::string();
+}
+}  // namespace
+
 std::string replaySummary(const Replay& replay) {
   // The track by its spec's name; a spec given by a path that no longer opens by its file's
   // name, and the default track (a session started with no --track records none) by its own.
-  const Result<TrackSpec> spec = loadTrackSpec(selectedTrackPath(replay.track));
-  std::string text = spec && !spec.value().name.empty() ? spec.value().name : selectedTrackPath(replay.track).stem().string();
+  std::string text = trackSpecName(replay.track);
+  if (text.empty()) text = selectedTrackPath(replay.track).stem().string();
   const auto player = static_cast<std::size_t>(std::max(0, replay.player));
   if (player < replay.names.size() && !replay.names[player].empty()) text += " - " + replay.names[player];
   if (replay.race_control) {
@@ -88,8 +96,8 @@ std::string replayDateLabel(const std::filesystem::path& file) {
 }
 
 std::string trackMenuLabel(const std::string& track_id) {
-  const Result<TrackSpec> spec = loadTrackSpec(selectedTrackPath(track_id));
-  return spec && !spec.value().name.empty() ? spec.value().name : track_id;
+  const std::string name = trackSpecName(track_id);
+  return name.empty() ? track_id : name;
 }
 
 std::string carMenuLabel(const std::string& car_id) {
