@@ -68,15 +68,21 @@ void RaceServer::queueInputs(Client& client, const InputBatch& batch) {
   for (std::uint32_t k = 0; k < n; ++k) {
     const std::uint32_t tick = batch.last_tick - (n - 1) + k;
     if (client.last_input_tick && tick <= *client.last_input_tick) continue;  // Had it (or older).
+    if (client.last_input_tick) client.tally.missing += tick - *client.last_input_tick - 1;
     client.inputs.push_back(sanitized(batch.inputs[k]));
     client.input_ticks.push_back(tick);
     client.last_input_tick = tick;
   }
   // A client that stalled and sent a burst: drop its oldest, so its car answers its driver's
-  // latest hands, not those of a second ago.
+  // latest hands, not those of a second ago. A gear request among them goes on the oldest kept
+  // (unless it has one of its own): dropped, the shift was lost, and the client's prediction
+  // shifted on from a gear its car on the server was not in.
   while (client.inputs.size() > kInputQueueTicks) {
+    const GearRequest gear = client.inputs.front().gear;
+    ++client.tally.dropped;
     client.inputs.pop_front();
     client.input_ticks.pop_front();
+    if (gear != GearRequest::None && client.inputs.front().gear == GearRequest::None) client.inputs.front().gear = gear;
   }
 }
 
@@ -95,6 +101,7 @@ std::optional<DriverInput> RaceServer::takeInput(Client& client) {
   }
   if (!client.last_input_tick) return RaceControl::holdOnGrid();  // Not heard from yet: held on its brakes.
   if (++client.starved_ticks > kStarvedTicks) return std::nullopt;
+  ++client.tally.held;
   return client.held;
 }
 
@@ -451,6 +458,10 @@ RaceClassification RaceServer::run(const std::atomic<bool>* stop) {
 
   race_over = true;
   stats_.cars = field.results();
+  stats_.inputs.assign(field.cars(), {});
+  for (std::size_t i = 0; i < field.cars(); ++i) {
+    if (const Client* c = impl_->by_grid[i]) stats_.inputs[i] = c->tally;
+  }
   RaceClassification result = field.control()->classification();
   const std::vector<std::uint8_t> bytes = encodeMessage(result);
   auto waiting = [this](const auto& c) { return c->peer && !c->gone && c->grid >= 0; };

@@ -91,6 +91,14 @@ struct ServerStats {
   /// did not finish, read after run().
   std::vector<CarRaceResult> cars;
   std::vector<std::int64_t> starved_ai_ticks;
+  /// Each client's inputs as the server took them, by grid slot: the ticks its car held its
+  /// last input (none waiting), the ticks never received (both copies lost: a gap in the
+  /// client's ticks) and the ticks dropped from a burst (kInputQueueTicks). What its prediction
+  /// could not know, read after run().
+  struct InputTally {
+    std::int64_t held = 0, missing = 0, dropped = 0;
+  };
+  std::vector<InputTally> inputs;
   /// Each car once a second of the race, by grid slot: where a car that did not finish went
   /// (the wrong way, stuck, round in circles), read after run().
   struct CarTraceSample {
@@ -168,6 +176,7 @@ class RaceServer {
     std::uint32_t applied_tick = 0;
     DriverInput held;
     int starved_ticks = 0;  ///< Ticks in a row with no input of its own waiting.
+    ServerStats::InputTally tally;
     TokenBucket race_rate{150, 60}, control_rate{10, 10}, leaderboard_rate{20, 20}, byte_rate{32768, 65536};
     /// The leaderboard's bytes apart: a lap submitted with its inputs (9 bytes a tick, some
     /// 200 kB for a 90 s lap) is one message far over the race's 64 KiB; up to ENet's packet

@@ -76,7 +76,14 @@ LanRun race(int clients, int laps, const std::function<std::uint16_t(std::uint16
   return run;
 }
 
-void expectEveryClientHasTheServersClassification(const LanRun& run, int clients, int laps) {
+// Every car takes the flag (none retired, none dropped) and every client has the server's
+// classification. `all_on_the_lead_lap`: every car has the leader's laps too (on loopback).
+// Through the lossy relay a car may be lapped: it takes the flag a lap down and is classified
+// so, as in any race. The bots drive 300 ms from their cars there, and a tangle in the field
+// (a spin in a hairpin, the cars behind queued for the 4 s that put a stopped car back on the
+// road) costs a car some 10 s a time of a 27 s lap: in 1 of 8 runs of 3 laps on 2026-12-21
+// (load 2.5-3.3) a car so put back twice was lapped, every client's classification the server's.
+void expectEveryClientHasTheServersClassification(const LanRun& run, int clients, int laps, bool all_on_the_lead_lap = true) {
   ASSERT_TRUE(run.server.finished);
   ASSERT_EQ(run.server.cars.size(), static_cast<std::size_t>(clients));
   // What the run was like, for the log (never judged: timings).
@@ -94,16 +101,20 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
     const auto g = static_cast<std::size_t>(c.car);
     const CarRaceResult* r = g < run.stats.cars.size() ? &run.stats.cars[g] : nullptr;
     std::printf("  P%d %s (grid %d): %s, %d laps, %.3f s; resets %d (off road %d), walls %d, contacts %d, %.0f m, "
-                "wrong way %d times; AI for want of inputs %lld ticks\n",
+                "wrong way %d times; AI for want of inputs %lld ticks; inputs held %lld ticks, never received %lld, dropped from bursts %lld\n",
                 c.position, c.name.c_str(), c.car, carRaceStatusName(c.status), c.laps, c.time_s.value_or(-1),
                 r ? r->resets : -1, r ? r->off_road_resets : -1, r ? r->wall_hits : -1, r ? r->car_contacts : -1,
                 r ? r->distance_m : -1.0, r ? r->wrong_way_events : -1,
-                static_cast<long long>(g < run.stats.starved_ai_ticks.size() ? run.stats.starved_ai_ticks[g] : -1));
+                static_cast<long long>(g < run.stats.starved_ai_ticks.size() ? run.stats.starved_ai_ticks[g] : -1),
+                static_cast<long long>(g < run.stats.inputs.size() ? run.stats.inputs[g].held : -1),
+                static_cast<long long>(g < run.stats.inputs.size() ? run.stats.inputs[g].missing : -1),
+                static_cast<long long>(g < run.stats.inputs.size() ? run.stats.inputs[g].dropped : -1));
   }
-  // Where each car that did not finish went, second by second.
+  // Where each car that did not finish, or was put back on the road, went, second by second.
   for (const ClassifiedCar& c : run.server.cars) {
     const auto g = static_cast<std::size_t>(c.car);
-    if (c.status == CarRaceStatus::Finished || g >= run.stats.trace.size()) continue;
+    if (g >= run.stats.trace.size()) continue;
+    if (c.status == CarRaceStatus::Finished && (g >= run.stats.cars.size() || run.stats.cars[g].resets == 0)) continue;
     std::printf("  grid %d, every second: race m, odometer m, speed m/s, heading along the road (cos), wrong way, gear\n", c.car);
     for (const net::ServerStats::CarTraceSample& t : run.stats.trace[g]) {
       std::printf("    %5.0f s %7.1f m %7.1f m %5.1f m/s %+5.2f %s g%d\n", t.t_s, t.race_m, t.odometer_m, t.speed_mps, t.along_road,
@@ -130,7 +141,12 @@ void expectEveryClientHasTheServersClassification(const LanRun& run, int clients
   const Json server = raceClassificationJson(run.server);
   for (const ClassifiedCar& c : run.server.cars) {
     EXPECT_EQ(c.status, CarRaceStatus::Finished) << c.name;
-    EXPECT_EQ(c.laps, laps) << c.name;
+    if (all_on_the_lead_lap) {
+      EXPECT_EQ(c.laps, laps) << c.name;
+    } else {
+      EXPECT_GE(c.laps, 1) << c.name;
+      EXPECT_LE(c.laps, laps) << c.name;
+    }
   }
   // A client the server dropped as silent would fail below as "no snapshots"; say so first.
   EXPECT_TRUE(run.stats.handed_to_ai.empty()) << run.stats.handed_to_ai.size() << " dropped, the first at grid slot "
@@ -175,7 +191,8 @@ TEST(LanRace, TenPercentLossAnd150msEachWayStillFinishWithTheServersClassificati
   });
   std::printf("relay: %.1f s of CPU over the race's %.1f s; %lld datagrams carried an ENet ping\n", relay->cpuS(),
               run.stats.race_wall_s, static_cast<long long>(relay->pingsSeen()));
-  expectEveryClientHasTheServersClassification(run, 8, laps);
+  expectEveryClientHasTheServersClassification(run, 8, laps, false);
+  EXPECT_EQ(run.server.cars.front().laps, laps);  // The winner raced the distance.
   EXPECT_TRUE(run.stats.results_unconfirmed.empty()) << run.stats.results_unconfirmed.size() << " clients never confirmed the results";
   // The relay did lose about a tenth of what it carried, so the run above was a lossy one.
   const double lost = static_cast<double>(relay->dropped()) / static_cast<double>(relay->dropped() + relay->delivered());

@@ -131,4 +131,26 @@ TEST(ServerInputStall, AHeldInputHoldsTheHandsButAsksForItsGearOnce) {
   EXPECT_EQ(ups, 1);
 }
 
+// A burst over the queue's length (a stalled client's): the oldest ticks go, but not the gear
+// request one of them carried.
+TEST(ServerInputStall, ABurstsDroppedTicksKeepTheirGearRequest) {
+  RaceServer::Client client;
+  for (std::uint32_t last : {8u, 16u}) {
+    InputBatch batch;
+    batch.last_tick = last;
+    batch.inputs.assign(8, DriverInput{});
+    if (last == 8) batch.inputs[1].gear = GearRequest::Up;  // Tick 2: among the dropped.
+    RaceServer::queueInputs(client, batch);
+  }
+  ASSERT_EQ(client.inputs.size(), RaceServer::kInputQueueTicks);
+  int ups = 0;
+  while (!client.inputs.empty()) {
+    const std::optional<DriverInput> in = RaceServer::takeInput(client);
+    ASSERT_TRUE(in);
+    if (in->gear == GearRequest::Up) ++ups;
+  }
+  EXPECT_EQ(ups, 1);
+  EXPECT_EQ(client.applied_tick, 16u);
+}
+
 }  // namespace redline::net
