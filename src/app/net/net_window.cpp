@@ -15,6 +15,7 @@
 #include "app/cli/race_results_text.h"
 #include "app/cli/result_json.h"
 #include "app/game/gl_window.h"
+#include "app/game/main_menu.h"
 #include "app/game/opponents.h"
 #include "app/game/stop_signal.h"
 #include "app/game/window_loop_timing.h"
@@ -54,7 +55,21 @@ void fitWheels(const VehicleState& own, VehicleState& other) {
   }
 }
 
-void lobbyPanel(const net::NetWindowView& link, const std::string& connect, bool autopilot, bool& want_ready) {
+// The server's track and car as the menu names them ("Figure Eight", the car file's name), read
+// once a Welcome names them: the lobby showed the ids ("figure_eight, car audi_r8").
+struct LobbyLabels {
+  std::string track_id, car_id, track, car;
+  void update(const net::Welcome& w) {
+    if (w.track == track_id && w.car == car_id) return;
+    track_id = w.track;
+    car_id = w.car;
+    track = trackMenuLabel(w.track);
+    car = carMenuLabel(w.car);
+  }
+};
+
+void lobbyPanel(const net::NetWindowView& link, const std::string& connect, bool autopilot, bool& want_ready,
+                LobbyLabels& labels) {
   const ImVec2 screen = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({screen.x / 2, screen.y / 2}, ImGuiCond_Always, {0.5f, 0.5f});
   ImGui::SetNextWindowSize({460, 0}, ImGuiCond_Always);
@@ -63,7 +78,9 @@ void lobbyPanel(const net::NetWindowView& link, const std::string& connect, bool
   if (link.phase == WindowLink::Phase::Connecting) {
     ImGui::TextUnformatted("Connecting...");
   } else if (const auto& w = link.welcome) {
-    ImGui::Text("%s, %d lap%s, car %s", w->track.c_str(), w->laps, w->laps == 1 ? "" : "s", w->car.c_str());
+    labels.update(*w);
+    ImGui::Text("%s, %d lap%s", labels.track.c_str(), w->laps, w->laps == 1 ? "" : "s");
+    ImGui::Text("Car: %s", labels.car.c_str());
     ImGui::Separator();
     if (const auto& lobby = link.lobby) {
       if (ImGui::BeginTable("drivers", 3, ImGuiTableFlags_RowBg)) {
@@ -172,6 +189,7 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
   long frames = 0;
   std::uint32_t last_tick_heard = 0;
   bool quit = false, want_ready = false;
+  LobbyLabels lobby_labels;
   int exit_code = kExitOk;
   std::string failure;
   auto last = Clock::now();
@@ -303,7 +321,7 @@ std::optional<int> runNetWindow(const NetWindowOptions& net, const GameWindowOpt
       drawHud(hud);
       pingPanel(view.ping_ms, last_error_m);
     }
-    if (!started) lobbyPanel(view, net.connect, game.autopilot, want_ready);
+    if (!started) lobbyPanel(view, net.connect, game.autopilot, want_ready, lobby_labels);
     if (view.results) resultsPanel(*view.results);
     imgui.endFrame();
     if (!started) link.wantReady(want_ready);  // The button, pressed in this frame's panel.
