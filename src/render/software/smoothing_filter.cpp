@@ -200,15 +200,7 @@ void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<
   const auto flags = static_cast<std::size_t>(changedSpans(in.width)) * static_cast<std::size_t>(in.height);
   if (in.width <= 0 || in.height <= 0 || out.size() < pixels || (!changed.empty() && changed.size() < flags)) return;
   const int top = rowsWritten(bands, in.width, in.height);
-  {
-    const std::lock_guard lock(mutex_);
-    job_ = Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data(), top};
-    next_chunk_.store(0);
-    readable_ = source ? 0 : in.height;
-    ++generation_;
-    pending_ = static_cast<int>(workers_.size());
-  }
-  start_.notify_all();
+  begin(Job{in, out.data(), bands, sky, changed.empty() ? nullptr : changed.data(), top}, source ? 0 : in.height);
   if (source) {
     // This thread reads the rows in while the others smooth those already in, then joins them.
     const int needed = std::min(top + 1, in.height);
@@ -222,26 +214,42 @@ void SmoothingFilter::run(ImageView in, std::span<std::uint32_t> out, std::span<
       readable_changed_.notify_all();
     }
   }
-  share(job_, 0);
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
+  finish();
 }
 
 void SmoothingFilter::shareParts(int parts, const PartTask& task) {
   if (parts <= 0) return;
+  Job job;
+  job.task = &task;
+  job.parts = parts;
+  begin(job, 0);
+  finish();
+}
+
+void SmoothingFilter::begin(const Job& job, int readable) {
   {
     const std::lock_guard lock(mutex_);
-    job_ = Job{};
-    job_.task = &task;
-    job_.parts = parts;
+    job_ = job;
     next_chunk_.store(0);
+    readable_ = readable;
     ++generation_;
     pending_ = static_cast<int>(workers_.size());
   }
   start_.notify_all();
-  takeParts(job_, 0);
+}
+
+void SmoothingFilter::finish() {
+  doPart(job_, 0);
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
+}
+
+void SmoothingFilter::doPart(const Job& job, std::size_t index) {
+  if (job.task != nullptr) {
+    takeParts(job, index);
+  } else {
+    share(job, index);
+  }
 }
 
 void SmoothingFilter::takeParts(const Job& job, std::size_t index) {
@@ -261,11 +269,7 @@ void SmoothingFilter::work(std::size_t index) {
       seen = generation_;
       job = job_;
     }
-    if (job.task != nullptr) {
-      takeParts(job, index);
-    } else {
-      share(job, index);
-    }
+    doPart(job, index);
     const std::lock_guard lock(mutex_);
     if (--pending_ == 0) done_.notify_one();
   }

@@ -98,6 +98,12 @@ class SmoothingFilter {
   void work(std::size_t index);
   /// A thread's part of a shareParts() job: parts until none is left.
   void takeParts(const Job& job, std::size_t index);
+  /// One thread's part of either kind of job (thread `index`: 0 the caller's).
+  void doPart(const Job& job, std::size_t index);
+  /// Hands `job` to the workers, `readable` of its input rows in so far, and wakes them.
+  void begin(const Job& job, int readable);
+  /// The caller's part of the job begun, then the wait for the workers' parts.
+  void finish();
 
   bool vectorised_ = false;
   std::vector<std::thread> workers_;

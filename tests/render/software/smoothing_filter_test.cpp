@@ -30,6 +30,13 @@ struct Picture {
   [[nodiscard]] ImageView view() const { return {pixels.data(), width, height}; }
 };
 
+// 50 x 20 black with a white line down column 25: something for the filter to smooth.
+Picture aWhiteLine() {
+  Picture in(50, 20, kBlack);
+  for (int y = 0; y < 20; ++y) in.at(25, y) = kWhite;
+  return in;
+}
+
 std::vector<std::uint32_t> smooth(const Picture& in, const std::vector<SmoothingBand>& bands, int threads = 1,
                                   SmoothingFilter::Kernel kernel = SmoothingFilter::Kernel::Best) {
   SmoothingFilter filter(threads, kernel);
@@ -182,8 +189,7 @@ TEST(SmoothingFilter, RowsReadInWhileItRunsGiveTheSameBytes) {
 
 TEST(SmoothingFilter, RunsAgainAndAgainOnItsThreads) {
   // The workers wait for each run and finish each: a hundred runs, the last like the first.
-  Picture in(50, 20, kBlack);
-  for (int y = 0; y < 20; ++y) in.at(25, y) = kWhite;
+  const Picture in = aWhiteLine();
   SmoothingFilter filter(3);
   std::vector<std::uint32_t> first(in.pixels.size()), out(in.pixels.size());
   filter.run(in.view(), first, std::vector<SmoothingBand>{{0, 50, 20}}, kSky);
@@ -195,8 +201,7 @@ TEST(SmoothingFilter, RunsAgainAndAgainOnItsThreads) {
 TEST(SmoothingFilter, SharesPartsOfOtherWorkAmongItsThreadsEachOnce) {
   // The CPU upscale runs on the filter's threads between its runs: every part once, on a thread
   // index the caller can give scratch to, and the filter still smooths as before after it.
-  Picture in(50, 20, kBlack);
-  for (int y = 0; y < 20; ++y) in.at(25, y) = kWhite;
+  const Picture in = aWhiteLine();
   SmoothingFilter filter(3);
   std::vector<std::uint32_t> before(in.pixels.size()), after(in.pixels.size());
   filter.run(in.view(), before, std::vector<SmoothingBand>{{0, 50, 20}}, kSky);
