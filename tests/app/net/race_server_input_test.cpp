@@ -129,6 +129,7 @@ TEST(ServerInputStall, AHeldInputHoldsTheHandsButAsksForItsGearOnce) {
     }
   }
   EXPECT_EQ(ups, 1);
+  EXPECT_EQ(client.tally.held, RaceServer::kStarvedTicks);  // The server's count of them (ServerStats::inputs).
 }
 
 // A burst over the queue's length (a stalled client's): the oldest ticks go, but not the gear
@@ -151,6 +152,23 @@ TEST(ServerInputStall, ABurstsDroppedTicksKeepTheirGearRequest) {
   }
   EXPECT_EQ(ups, 1);
   EXPECT_EQ(client.applied_tick, 16u);
+  EXPECT_EQ(client.tally.dropped, 16 - static_cast<std::int64_t>(RaceServer::kInputQueueTicks));
+  EXPECT_EQ(client.tally.missing, 0);
+}
+
+// Both batches with ticks 9-16 lost: the next one's first tick is counted 8 ticks on.
+TEST(ServerInputStall, TicksNeverReceivedAreCounted) {
+  RaceServer::Client client;
+  for (std::uint32_t last : {8u, 24u}) {
+    InputBatch batch;
+    batch.last_tick = last;
+    batch.inputs.assign(8, DriverInput{});
+    RaceServer::queueInputs(client, batch);
+    while (RaceServer::takeInput(client) && !client.inputs.empty()) {
+    }
+  }
+  EXPECT_EQ(client.tally.missing, 8);
+  EXPECT_EQ(client.tally.dropped, 0);
 }
 
 }  // namespace redline::net
