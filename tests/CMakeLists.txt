@@ -91,7 +91,8 @@ redline_test(assets_tests LINKS redline_assets SOURCES assets/car_loader_test.cp
   assets/xdg_paths_test.cpp assets/io/regular_file_test.cpp assets/mesh_structure_check_test.cpp
   assets/car_body_mesh_test.cpp)
 # The circuit's dressing placed from the built track (assets/scenery).
-redline_test(scenery_tests LINKS redline_assets SOURCES assets/scenery/scenery_layout_test.cpp)
+redline_test(scenery_tests LINKS redline_assets SOURCES assets/scenery/scenery_layout_test.cpp
+  assets/scenery/guardrail_bank_test.cpp)
 # Tracks from other formats (assets/track_import): TORCS track XML to a TUMFTM CSV and a spec,
 # on small XML files of tests/data/torcs; and the TORCS tracks installed on the machine, if any.
 redline_test(assets_track_import_tests LINKS redline_assets SOURCES assets/track_import/xml_text_test.cpp

@@ -14,6 +14,7 @@
 #include "assets/road_controls.h"
 #include "assets/road_crossings.h"
 #include "assets/road_surface_check.h"
+#include "assets/scenery/scenery_layout.h"
 #include "sim/track/spline.h"
 
 namespace redline {
@@ -164,12 +165,31 @@ TriangleMesh collisionMesh(const Centerline& line, double wall_height, double ru
 }
 
 // The visual walls, lower than the collision walls (report 5.1): what of the track casts shadows.
-TriangleMesh visualWalls(const Centerline& line, double runoff_m) {
+// Not where the circuit's dressing puts a guardrail (scenery_layout.h's barrierKinds, the rule the
+// renderer dresses by): a guardrail stands on a verge in front of a sloping earth bank
+// (scenery_meshes.cpp), and a wall there would stand up through the slope. The collision wall
+// stays, unseen behind the rail.
+TriangleMesh visualWalls(const Centerline& line, double runoff_m, bool city) {
   TriangleMesh mesh;
-  addStrip(mesh, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, kVisualWallHeightM, true,
-           [](int) { return kConcrete; });
-  addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(-runoff_m), kVisualWallHeightM, 0, true,
-           [](int) { return kConcrete; });
+  for (int side : {1, -1}) {
+    const std::vector<BarrierKind> kinds = barrierKinds(line, side, city);
+    TriangleMesh strip;
+    if (side > 0) {
+      addStrip(strip, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, kVisualWallHeightM, true,
+               [](int) { return kConcrete; });
+    } else {
+      addStrip(strip, line, rightEdge(-runoff_m), rightEdge(-runoff_m), kVisualWallHeightM, 0, true,
+               [](int) { return kConcrete; });
+    }
+    // addStrip's two triangles a section, section i from point i to i + 1: kept where the
+    // dressing at point i is not a guardrail (scenery_pass draws section i with point i's kind).
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (std::size_t t = 0; t < strip.triangles.size(); ++t) {
+      if (kinds[t / 2] != BarrierKind::Guardrail) kept.push_back(strip.triangles[t]);
+    }
+    strip.triangles = std::move(kept);
+    mesh.append(strip);
+  }
   return mesh;
 }
 
@@ -254,7 +274,7 @@ Result<Track> buildImportedTrack(const TrackSpec& spec) {
                  "no surface at centerline point " + std::to_string(missing) + " " + at(track.centerline[missing].position)};
   }
   if (spec.visual_mesh.empty()) {
-    track.visual = visualWalls(track.centerline, 0);  // An imported track has no run-off (track_spec.cpp).
+    track.visual = visualWalls(track.centerline, 0, false);  // An imported track has no run-off (track_spec.cpp).
     track.visual.append(visualSurfaces(track.centerline, true));
   } else {
     const Result<TriangleMesh> visual = importMesh(
@@ -377,7 +397,7 @@ Result<Track> buildTrack(const TrackSpec& spec, const TrackBuildOptions& options
   track.runoff_m = spec.runoff_m;
   track.collision = collisionMesh(line, spec.wall_height_m, spec.runoff_m, spec.runoff_surface);
   // What casts shadows first (walls, buildings), then what only receives them (road, ground).
-  track.visual = visualWalls(line, spec.runoff_m);
+  track.visual = visualWalls(line, spec.runoff_m, spec.city);
   if (crossings.any()) track.visual.append(bridgeStructures(line, crossings, groundZ(line)));
   if (spec.city) {
     // The planner draws every block of the grid over the lap's extent; a city of a few million

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/scenery/scenery_layout.h"
 #include "assets/track_builder.h"
 #include "assets/track_spec.h"
 
@@ -44,9 +45,21 @@ TEST(VisualWinding, EveryShippedTrackFacesUpAndItsWallsFaceTheRoad) {
     const Facing f = facing(name);
     EXPECT_GT(f.up, 1000) << name;
     EXPECT_EQ(f.down, 0) << name;
-    EXPECT_EQ(f.towards_road, 4000) << name;  // Two walls, 1000 sections, two triangles each.
+    // Two walls, 1000 sections, two triangles each, but for the sections the dressing gives a
+    // guardrail (its earth bank stands there instead: track_builder.cpp's visualWalls). A city's
+    // are all concrete: 4000.
+    const Track track =
+        buildTrack(loadTrackSpec(std::string(REDLINE_DATA_DIR) + "/tracks/" + name + ".toml").value()).value();
+    int sections = 0;
+    for (int side : {1, -1}) {
+      for (BarrierKind k : barrierKinds(wallLine(track), side, !track.occluders.empty())) {
+        sections += k == BarrierKind::Guardrail ? 0 : 1;
+      }
+    }
+    EXPECT_EQ(f.towards_road, 2 * sections) << name;
     EXPECT_EQ(f.away_from_road, 0) << name;
   }
+  EXPECT_EQ(facing("greeble_city").towards_road, 4000);
 }
 
 TEST(VisualWinding, CastersComeFirstAndAreTheWallsAndBuildings) {

@@ -111,11 +111,24 @@ void concreteSegment(TriangleMesh& m, const CenterlinePoint& p, const Centerline
   band(m, p, q, side, 0.32, 0.32, kConcreteHeightM, -0.3, kConcreteBack);
 }
 
+// The earth bank behind a guardrail in section (out beyond the wall, height), m: no plain wall
+// stands there (track_builder.cpp's visualWalls), so its foot is at the road's edge and its face
+// slopes back at about 31° to a verge 0.9 m up, then down again behind. A vertical face was a
+// 1.12 m slab in the bumper camera, dark wherever the sun was behind it; a slope faces the sky
+// and reads as earth.
+constexpr std::array<std::array<double, 2>, 4> kBankProfile{{{-0.02, -0.05}, {1.55, 0.9}, {2.3, 0.9}, {4.0, -0.4}}};
+
+// The bank's open end at point p, where its run meets another barrier's.
+void guardrailBankEnd(TriangleMesh& m, const CenterlinePoint& p, int side) {
+  const auto at = [&](std::size_t k) { return beyondWall(p, side, kBankProfile[k][0], kBankProfile[k][1]); };
+  quad(m, at(0), at(1), at(2), at(3), kBank);
+}
+
 void guardrailSegment(TriangleMesh& m, const CenterlinePoint& p, const CenterlinePoint& q, int side) {
-  // The earth bank behind the rail covers the plain wall: its face, a verge on top, its slope.
-  band(m, p, q, side, -0.02, -0.02, -0.05, 1.12, kBank);
-  band(m, p, q, side, -0.02, 0.9, 1.12, 1.12, kBankTop);
-  band(m, p, q, side, 0.9, 3.5, 1.12, -0.4, kBankTop);
+  for (std::size_t k = 0; k + 1 < kBankProfile.size(); ++k) {
+    band(m, p, q, side, kBankProfile[k][0], kBankProfile[k + 1][0], kBankProfile[k][1], kBankProfile[k + 1][1],
+         k == 0 ? kBank : kBankTop);
+  }
   // The W-beam's profile (out from the wall, height): two ridges towards the road, each face
   // its own plane so that the sun picks the corrugation out.
   constexpr std::array<std::array<double, 2>, 7> kW{{{-0.06, 0.45},
@@ -451,7 +464,11 @@ SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout
       const CenterlinePoint& q = line[i + 1];
       switch (run.kind) {
         case BarrierKind::Concrete: concreteSegment(out.opaque, p, q, run.side, i); break;
-        case BarrierKind::Guardrail: guardrailSegment(out.opaque, p, q, run.side); break;
+        case BarrierKind::Guardrail:
+          guardrailSegment(out.opaque, p, q, run.side);
+          if (run.count < line.size() && k == 0) guardrailBankEnd(out.opaque, p, run.side);
+          if (run.count < line.size() && k + 1 == run.count) guardrailBankEnd(out.opaque, q, run.side);
+          break;
         case BarrierKind::TyreWall: tyreSegment(out.opaque, p, q, run.side, i); break;
       }
     }
