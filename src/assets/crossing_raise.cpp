@@ -27,6 +27,46 @@ bool cross2d(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
 
 }  // namespace
 
+// A sweep along x: only segments whose x extents overlap are tested, so a lap of n points costs
+// about n times the few segments beside each one, not the n²/2 pairs (a fuzzed 23-row file whose one stray
+// row stretched the lap to 45 km took a second to refuse with the double loop).
+std::vector<std::pair<int, int>> crossingPairs(const std::vector<Vec3>& points) {
+  const int n = static_cast<int>(points.size());
+  struct SegmentBox {
+    double x0, x1, y0, y1;
+    int i;
+  };
+  std::vector<SegmentBox> segments;
+  segments.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Vec3& a = points[static_cast<std::size_t>(i)];
+    const Vec3& b = points[static_cast<std::size_t>((i + 1) % n)];
+    segments.push_back({std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), i});
+  }
+  std::sort(segments.begin(), segments.end(), [](const SegmentBox& a, const SegmentBox& b) {
+    return a.x0 < b.x0 || (a.x0 == b.x0 && a.i < b.i);
+  });
+  std::vector<std::pair<int, int>> found;
+  std::vector<const SegmentBox*> active;
+  for (const SegmentBox& s : segments) {
+    active.erase(std::remove_if(active.begin(), active.end(), [&](const SegmentBox* a) { return a->x1 < s.x0; }),
+                 active.end());
+    for (const SegmentBox* a : active) {
+      if (a->y1 < s.y0 || s.y1 < a->y0) continue;
+      const int i = std::min(a->i, s.i), j = std::max(a->i, s.i);
+      if (j < i + 2 || (i == 0 && j == n - 1)) continue;  // Neighbours, also across the start line.
+      const Vec3& p0 = points[static_cast<std::size_t>(i)];
+      const Vec3& p1 = points[static_cast<std::size_t>((i + 1) % n)];
+      const Vec3& q0 = points[static_cast<std::size_t>(j)];
+      const Vec3& q1 = points[static_cast<std::size_t>((j + 1) % n)];
+      if (cross2d(p0, p1, q0, q1)) found.emplace_back(i, j);
+    }
+    active.push_back(&s);
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 std::vector<RaisedCrossing> raiseCrossings(std::vector<Vec3>& points, const std::vector<double>& widths_m) {
   const int n = static_cast<int>(points.size());
   std::vector<RaisedCrossing> raised;
@@ -39,13 +79,7 @@ std::vector<RaisedCrossing> raiseCrossings(std::vector<Vec3>& points, const std:
   const double spacing = length / n;
   const int search = static_cast<int>(std::ceil(kSearchM / spacing));
 
-  std::vector<std::pair<int, int>> found;
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // Neighbours across the start line.
-      if (cross2d(P(i), P(i + 1), P(j), P(j + 1))) found.emplace_back(i, j);
-    }
-  }
+  const std::vector<std::pair<int, int>> found = crossingPairs(points);
   const std::vector<Vec3> flat = points;  // The passes as they were, for every crossing's search.
   for (const std::pair<int, int>& crossing : found) {
     // Plain names, not a structured binding: the lambdas below use them, which clang 14 (the

@@ -12,6 +12,7 @@
 // allows (the steepest an F1 circuit's road climbs is ~10 %, a motorway's ~4–6 %), the one
 // per cent left for the builder's spline through the points; H = 6 m gives ramps of 188 m.
 
+#include <utility>
 #include <vector>
 
 #include "core/vec3.h"
@@ -26,6 +27,11 @@ struct RaisedCrossing {
   int earlier = 0, later = 0;
   double clearance_m = 0;
 };
+
+/// Every pair (i, j), i + 2 ≤ j, of the closed polyline's segments i → i + 1 and j → j + 1 that
+/// cross in plan (strictly, at interior points), in order of i then j; the two segments that
+/// meet at the start line are neighbours too.
+std::vector<std::pair<int, int>> crossingPairs(const std::vector<Vec3>& points);
 
 /// Lifts the later pass at each 2-D crossing of the closed, evenly spaced `points` (full road
 /// widths `widths_m`, one per point), in place; the crossings it raised.

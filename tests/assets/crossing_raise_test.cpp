@@ -77,3 +77,62 @@ TEST(CrossingRaise, TheRaisedCrossingIsReportedWithItsClearance) {
 
 }  // namespace
 }  // namespace redline
+
+namespace redline {
+namespace {
+
+// Every pair the plain double loop over all segments finds, as crossingPairs must.
+std::vector<std::pair<int, int>> allPairsCrossing(const std::vector<Vec3>& p) {
+  const int n = static_cast<int>(p.size());
+  const auto side = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  };
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      const Vec3 &p0 = p[static_cast<std::size_t>(i)], &p1 = p[static_cast<std::size_t>((i + 1) % n)];
+      const Vec3 &q0 = p[static_cast<std::size_t>(j)], &q1 = p[static_cast<std::size_t>((j + 1) % n)];
+      const double d1 = side(q0, q1, p0), d2 = side(q0, q1, p1), d3 = side(p0, p1, q0), d4 = side(p0, p1, q1);
+      if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0) {
+        out.emplace_back(i, j);
+      }
+    }
+  }
+  return out;
+}
+
+TEST(CrossingPairs, TheSweepFindsWhatEveryPairTestedFinds) {
+  // Random walks (many crossings, segments of every slope, a few far-flung points) and a
+  // figure eight: the same pairs in the same order as the double loop.
+  std::uint32_t state = 12345;
+  const auto uniform = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24);
+  };
+  for (int walk = 0; walk < 20; ++walk) {
+    std::vector<Vec3> p;
+    Vec3 at{0, 0, 0};
+    const int n = 50 + 15 * walk;
+    for (int i = 0; i < n; ++i) {
+      const double far = uniform() < 0.02 ? 200.0 : 10.0;
+      at = {at.x + far * (uniform() - 0.5), at.y + far * (uniform() - 0.5), 0};
+      p.push_back(at);
+    }
+    const auto expected = allPairsCrossing(p);
+    EXPECT_EQ(crossingPairs(p), expected) << "walk " << walk;
+    if (walk == 19) {
+      EXPECT_GT(expected.size(), 20u) << "the walks cross themselves often";
+    }
+  }
+  std::vector<Vec3> eight;
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2 * 3.14159265358979 * i / 400;
+    eight.push_back({200 * std::sin(t), 100 * std::sin(2 * t), 0});
+  }
+  EXPECT_EQ(crossingPairs(eight), allPairsCrossing(eight));
+  EXPECT_EQ(crossingPairs(eight).size(), 1u);
+}
+
+}  // namespace
+}  // namespace redline
