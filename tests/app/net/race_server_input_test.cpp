@@ -25,6 +25,14 @@ DriverInput madeFor(std::uint32_t tick) {
 
 std::uint32_t tickOf(const DriverInput& in) { return static_cast<std::uint32_t>(std::lround(in.steer * 100000.0)); }
 
+// A batch of 8 neutral inputs, the last for client tick `last` (an input batcher's size).
+InputBatch eightTicksTo(std::uint32_t last) {
+  InputBatch batch;
+  batch.last_tick = last;
+  batch.inputs.assign(8, DriverInput{});
+  return batch;
+}
+
 // What the server's car took, tick by tick: the client tick its input was made for, 0 for the
 // AI's; and the client tick the server says it was (Client::applied_tick).
 struct Taken {
@@ -111,9 +119,7 @@ TEST(ServerInputStall, AClientThatSkippedTicksSendsNoneOfTheOldOnesAsNew) {
 // last, but asks for the Up once. Held, it shifted again each time a shift ended.
 TEST(ServerInputStall, AHeldInputHoldsTheHandsButAsksForItsGearOnce) {
   RaceServer::Client client;
-  InputBatch batch;
-  batch.last_tick = 8;
-  batch.inputs.assign(8, DriverInput{});
+  InputBatch batch = eightTicksTo(8);
   batch.inputs.back().steer = 0.25f;
   batch.inputs.back().throttle = 1.0f;
   batch.inputs.back().gear = GearRequest::Up;
@@ -137,9 +143,7 @@ TEST(ServerInputStall, AHeldInputHoldsTheHandsButAsksForItsGearOnce) {
 TEST(ServerInputStall, ABurstsDroppedTicksKeepTheirGearRequest) {
   RaceServer::Client client;
   for (std::uint32_t last : {8u, 16u}) {
-    InputBatch batch;
-    batch.last_tick = last;
-    batch.inputs.assign(8, DriverInput{});
+    InputBatch batch = eightTicksTo(last);
     if (last == 8) batch.inputs[1].gear = GearRequest::Up;  // Tick 2: among the dropped.
     RaceServer::queueInputs(client, batch);
   }
@@ -160,10 +164,8 @@ TEST(ServerInputStall, ABurstsDroppedTicksKeepTheirGearRequest) {
 TEST(ServerInputStall, TicksNeverReceivedAreCounted) {
   RaceServer::Client client;
   for (std::uint32_t last : {8u, 24u}) {
-    InputBatch batch;
-    batch.last_tick = last;
-    batch.inputs.assign(8, DriverInput{});
-    RaceServer::queueInputs(client, batch);
+    RaceServer::queueInputs(client, eightTicksTo(last));
+    // Every input this batch brought, taken.
     while (RaceServer::takeInput(client) && !client.inputs.empty()) {
     }
   }
