@@ -96,9 +96,11 @@ Across fromCentre(double left_m) {
   return [left_m](const CenterlinePoint&) { return left_m; };
 }
 
-// A strip between two offset curves along the lap, `from` to `to` left of centre.
+// A strip between two offset curves along the lap, `from` to `to` left of centre; with
+// `section_drawn`, only the sections i → i + 1 it is true for.
 void addStrip(TriangleMesh& mesh, const Centerline& line, const Across& from, const Across& to, double up_from,
-              double up_to, bool vertical, const std::function<Colour(int)>& colour) {
+              double up_to, bool vertical, const std::function<Colour(int)>& colour,
+              const std::function<bool(int)>& section_drawn = {}) {
   const int n = line.size();
   const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
   for (int i = 0; i < n; ++i) {
@@ -112,6 +114,7 @@ void addStrip(TriangleMesh& mesh, const Centerline& line, const Across& from, co
     mesh.colours.push_back(c);
   }
   for (int i = 0; i < n; ++i) {
+    if (section_drawn && !section_drawn(i)) continue;
     const auto a = base + static_cast<std::uint32_t>(2 * i);
     const auto b = base + static_cast<std::uint32_t>(2 * ((i + 1) % n));
     // a, a+1 on this section; b, b+1 on the next.
@@ -171,25 +174,17 @@ TriangleMesh collisionMesh(const Centerline& line, double wall_height, double ru
 // stays, unseen behind the rail.
 TriangleMesh visualWalls(const Centerline& line, double runoff_m, bool city) {
   TriangleMesh mesh;
-  for (int side : {1, -1}) {
-    const std::vector<BarrierKind> kinds = barrierKinds(line, side, city);
-    TriangleMesh strip;
-    if (side > 0) {
-      addStrip(strip, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, kVisualWallHeightM, true,
-               [](int) { return kConcrete; });
-    } else {
-      addStrip(strip, line, rightEdge(-runoff_m), rightEdge(-runoff_m), kVisualWallHeightM, 0, true,
-               [](int) { return kConcrete; });
-    }
-    // addStrip's two triangles a section, section i from point i to i + 1: kept where the
-    // dressing at point i is not a guardrail (scenery_pass draws section i with point i's kind).
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    for (std::size_t t = 0; t < strip.triangles.size(); ++t) {
-      if (kinds[t / 2] != BarrierKind::Guardrail) kept.push_back(strip.triangles[t]);
-    }
-    strip.triangles = std::move(kept);
-    mesh.append(strip);
-  }
+  const auto concrete = [](int) { return kConcrete; };
+  // Section i is dressed with point i's kind (scenery_meshes.cpp's runs).
+  const std::vector<BarrierKind> left = barrierKinds(line, 1, city), right = barrierKinds(line, -1, city);
+  const auto noGuardrail = [](const std::vector<BarrierKind>& kinds) {
+    return [&kinds](int i) { return kinds[static_cast<std::size_t>(i)] != BarrierKind::Guardrail; };
+  };
+  // The right wall from top to foot, so that both face the road.
+  addStrip(mesh, line, leftEdge(-runoff_m), leftEdge(-runoff_m), 0, kVisualWallHeightM, true, concrete,
+           noGuardrail(left));
+  addStrip(mesh, line, rightEdge(-runoff_m), rightEdge(-runoff_m), kVisualWallHeightM, 0, true, concrete,
+           noGuardrail(right));
   return mesh;
 }
 

@@ -464,11 +464,13 @@ SceneryMeshes buildSceneryMeshes(const Track& track, const SceneryLayout& layout
       const CenterlinePoint& q = line[i + 1];
       switch (run.kind) {
         case BarrierKind::Concrete: concreteSegment(out.opaque, p, q, run.side, i); break;
-        case BarrierKind::Guardrail:
+        case BarrierKind::Guardrail: {
           guardrailSegment(out.opaque, p, q, run.side);
-          if (run.count < line.size() && k == 0) guardrailBankEnd(out.opaque, p, run.side);
-          if (run.count < line.size() && k + 1 == run.count) guardrailBankEnd(out.opaque, q, run.side);
+          const bool whole_lap = run.count >= line.size();  // No end to close.
+          if (!whole_lap && k == 0) guardrailBankEnd(out.opaque, p, run.side);
+          if (!whole_lap && k + 1 == run.count) guardrailBankEnd(out.opaque, q, run.side);
           break;
+        }
         case BarrierKind::TyreWall: tyreSegment(out.opaque, p, q, run.side, i); break;
       }
     }
